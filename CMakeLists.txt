@@ -1,0 +1,42 @@
+cmake_minimum_required(VERSION 3.20)
+project(salto LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -march=native -DNDEBUG")
+
+find_package(MPI REQUIRED COMPONENTS C CXX)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(PETSC REQUIRED IMPORTED_TARGET petsc)
+pkg_check_modules(FFTW REQUIRED IMPORTED_TARGET fftw3)
+pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5-openmpi)
+find_package(fmt REQUIRED)
+find_package(GTest REQUIRED)
+find_package(benchmark QUIET)
+
+set(SALTO_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+
+file(GLOB SALTO_LIB_SOURCES CONFIGURE_DEPENDS
+  src/core/*.cpp src/flow/*.cpp src/particles/*.cpp src/coupling/*.cpp)
+add_library(salto_lib STATIC ${SALTO_LIB_SOURCES})
+target_include_directories(salto_lib PUBLIC src)
+# Third-party headers are system includes so our warning flags stay on our code only.
+target_include_directories(salto_lib SYSTEM PUBLIC /usr/include/eigen3)
+target_link_libraries(salto_lib PUBLIC MPI::MPI_C MPI::MPI_CXX PkgConfig::PETSC PkgConfig::FFTW
+  PkgConfig::HDF5 fmt::fmt)
+target_compile_options(salto_lib PRIVATE ${SALTO_WARNINGS})
+
+add_executable(salto src/app/main.cpp src/app/commands.cpp)
+target_link_libraries(salto PRIVATE salto_lib)
+target_compile_options(salto PRIVATE ${SALTO_WARNINGS})
+
+enable_testing()
+add_subdirectory(tests)
+if(benchmark_FOUND)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,2 @@
+add_executable(bench_kernels bench_kernels.cpp)
+target_link_libraries(bench_kernels PRIVATE salto_lib benchmark::benchmark)

@@ -1,0 +1,61 @@
+// Micro-benchmarks of the flow kernels on the thesis grid (one rank).
+#include <benchmark/benchmark.h>
+#include <mpi.h>
+
+#include "core/grid.hpp"
+#include "flow/channel_flow.hpp"
+#include "flow/initial_condition.hpp"
+#include "flow/poisson_fft.hpp"
+#include "flow/poisson_petsc.hpp"
+
+namespace {
+salto::GridSpec thesis_grid() {
+  salto::GridSpec s;
+  s.nx = 120;
+  s.ny = 110;
+  s.nz = 100;
+  s.stretching = salto::stretching_for_first_cell(s.ny, 1.0 / 590.0);
+  return s;
+}
+
+void BM_FftPoisson(benchmark::State& state) {
+  const salto::ChannelGrid g(thesis_grid(), 0, 1);
+  salto::FftPoissonSolver solver(g, MPI_COMM_WORLD);
+  salto::Field3 rhs(g.nx, g.ny, g.nz_local), phi(g.nx, g.ny, g.nz_local);
+  for (int k = 0; k < g.nz; ++k)
+    for (int j = 0; j < g.ny; ++j)
+      for (int i = 0; i < g.nx; ++i) rhs(i, j, k) = std::sin(0.1 * i + 0.2 * j + 0.3 * k);
+  for (auto _ : state) solver.solve(rhs, phi);
+  state.counters["ns_per_cell"] = benchmark::Counter(
+      static_cast<double>(g.cells()), benchmark::Counter::kIsIterationInvariantRate |
+                                          benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_FftPoisson)->Unit(benchmark::kMillisecond);
+
+void BM_Rk3Step(benchmark::State& state) {
+  const salto::ChannelGrid g(thesis_grid(), 0, 1);
+  salto::FlowParams p;
+  p.pressure_solver = state.range(0) ? "petsc" : "fft";
+  p.petsc_options = "-ksp_type cg -pc_type gamg -ksp_rtol 1e-8";
+  salto::ChannelFlow flow(g, p, MPI_COMM_WORLD);
+  salto::set_initial_condition(flow, {});
+  flow.step();
+  for (auto _ : state) flow.step();
+  state.counters["ns_per_cell"] = benchmark::Counter(
+      static_cast<double>(g.cells()), benchmark::Counter::kIsIterationInvariantRate |
+                                          benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_Rk3Step)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+} // namespace
+
+int main(int argc, char** argv) {
+  MPI_Init(&argc, &argv);
+  {
+    salto::PetscSession petsc;
+    benchmark::Initialize(&argc, argv);
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+  }
+  MPI_Finalize();
+  return 0;
+}

@@ -1,0 +1,19 @@
+#pragma once
+// The subcommands of `salto`. Each returns the process exit code:
+// 0 success, 2 bad input, 3 numerical failure, 1 anything else.
+#include <string>
+#include <vector>
+
+namespace salto {
+
+struct RunOptions {
+  std::string case_path;
+  std::string output_dir; // empty: output/<case name>
+  std::vector<std::string> overrides;
+  bool quiet = false;
+};
+
+int run_case(const RunOptions& options);
+int check_case(const RunOptions& options);
+
+} // namespace salto

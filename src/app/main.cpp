@@ -1,0 +1,48 @@
+// salto: sediment saltation over a rough bed in a turbulent channel LES.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+
+#include "app/commands.hpp"
+#include "core/errors.hpp"
+#include "core/mpi_comm.hpp"
+#include "flow/poisson_petsc.hpp"
+
+int main(int argc, char** argv) {
+  salto::MpiSession mpi(&argc, &argv);
+  int code = 1;
+  {
+    salto::PetscSession petsc;
+    const bool root = salto::Comm().is_root();
+    CLI::App app{"salto: channel LES coupled with a Lagrangian saltation model"};
+    app.require_subcommand(1);
+    salto::RunOptions opts;
+    auto* run = app.add_subcommand("run", "run a case file");
+    run->add_option("case", opts.case_path, "case file (TOML)")->required();
+    run->add_option("-o,--output", opts.output_dir, "output folder (default output/<case name>)");
+    run->add_option("--set", opts.overrides, "override a case key: dotted.key=value (repeatable)");
+    run->add_flag("-q,--quiet", opts.quiet, "no progress lines");
+    auto* check = app.add_subcommand("check", "validate a case file and exit");
+    check->add_option("case", opts.case_path, "case file (TOML)")->required();
+    check->add_option("--set", opts.overrides, "override a case key: dotted.key=value");
+    try {
+      app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+      const int rc = root ? app.exit(e) : 0;
+      return rc == 0 ? 0 : 2;
+    }
+    try {
+      if (run->parsed()) code = salto::run_case(opts);
+      if (check->parsed()) code = salto::check_case(opts);
+    } catch (const salto::InputError& e) {
+      if (root) std::fprintf(stderr, "salto: error: %s\n", e.what());
+      code = 2;
+    } catch (const salto::NumericalError& e) {
+      if (root) std::fprintf(stderr, "salto: numerical failure: %s\n", e.what());
+      code = 3;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "salto: error: %s\n", e.what());
+      code = 1;
+    }
+  }
+  return code;
+}

@@ -1,0 +1,181 @@
+#include "core/case_file.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "core/case_schema.hpp"
+#include "core/errors.hpp"
+
+namespace salto {
+
+namespace {
+
+std::vector<std::string> split_dots(const std::string& key) {
+  std::vector<std::string> parts;
+  std::stringstream ss(key);
+  for (std::string part; std::getline(ss, part, '.');) parts.push_back(part);
+  return parts;
+}
+
+// Collects the dotted names of all non-table leaves below `v`.
+void flatten(const toml::value& v, const std::string& prefix, std::vector<std::string>& out) {
+  for (const auto& [k, child] : v.as_table()) {
+    const std::string dotted = prefix.empty() ? k : prefix + "." + k;
+    if (child.is_table() && !find_key_spec(dotted))
+      flatten(child, dotted, out);
+    else
+      out.push_back(dotted);
+  }
+}
+
+toml::value* find_or_null(toml::value& root, const std::string& key) {
+  toml::value* node = &root;
+  for (const auto& part : split_dots(key)) {
+    if (!node->is_table()) return nullptr;
+    auto& table = node->as_table();
+    auto it = table.find(part);
+    if (it == table.end()) return nullptr;
+    node = &it->second;
+  }
+  return node;
+}
+
+toml::value& find_or_create(toml::value& root, const std::string& key, const std::string& origin) {
+  toml::value* node = &root;
+  for (const auto& part : split_dots(key)) {
+    if (node->is_uninitialized()) *node = toml::table{};
+    if (!node->is_table())
+      throw InputError(origin + ": key '" + key + "': '" + part + "' sits under a non-table value");
+    node = &node->as_table()[part];
+  }
+  return *node;
+}
+
+std::string type_name(const toml::value& v) {
+  std::ostringstream ss;
+  ss << v.type();
+  return ss.str();
+}
+
+} // namespace
+
+std::pair<std::string, std::string> split_override(const std::string& text) {
+  const auto eq = text.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw InputError("--set '" + text + "': expected key=value");
+  return {text.substr(0, eq), text.substr(eq + 1)};
+}
+
+CaseFile CaseFile::load(const std::string& path, const std::vector<std::string>& overrides) {
+  if (!std::filesystem::exists(path)) throw InputError(path + ": case file not found");
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot read the case file");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  CaseFile c = from_string(buffer.str(), path, overrides);
+  if (c.text("case.name").empty())
+    c.set("case.name", "\"" + std::filesystem::path(path).stem().string() + "\"");
+  return c;
+}
+
+CaseFile CaseFile::from_string(const std::string& text, const std::string& origin,
+                               const std::vector<std::string>& overrides) {
+  CaseFile c;
+  c.origin_ = origin;
+  try {
+    std::istringstream in(text);
+    c.root_ = toml::parse(in, origin);
+  } catch (const std::exception& e) {
+    throw InputError(origin + ": not valid TOML:\n" + e.what());
+  }
+  for (const auto& o : overrides) {
+    const auto [key, value] = split_override(o);
+    c.set(key, value);
+  }
+  c.validate_and_fill_defaults();
+  return c;
+}
+
+void CaseFile::set(const std::string& dotted_key, const std::string& value_text) {
+  toml::value parsed;
+  try {
+    std::istringstream in("v = " + value_text);
+    parsed = toml::find(toml::parse(in, "--set"), "v");
+  } catch (const std::exception&) {
+    parsed = toml::value(value_text); // a bare word is a string
+  }
+  find_or_create(root_, dotted_key, origin_) = parsed;
+}
+
+void CaseFile::validate_and_fill_defaults() {
+  std::vector<std::string> present;
+  flatten(root_, "", present);
+  for (const auto& key : present) {
+    const KeySpec* spec = find_key_spec(key);
+    if (!spec) throw InputError(origin_ + ": unknown key '" + key + "'");
+    toml::value& v = *find_or_null(root_, key);
+    const std::string expected = describe_expected(*spec);
+    auto fail = [&](const std::string& got) {
+      throw InputError(origin_ + ": key '" + key + "' is " + got + "; expected " + expected);
+    };
+    switch (spec->kind) {
+    case KeyKind::Integer: {
+      if (!v.is_integer()) fail("a " + type_name(v));
+      const auto x = static_cast<double>(v.as_integer());
+      if (x < spec->min || x > spec->max) fail(std::to_string(v.as_integer()));
+      break;
+    }
+    case KeyKind::Float: {
+      if (v.is_integer()) v = toml::value(static_cast<double>(v.as_integer()));
+      if (!v.is_floating()) fail("a " + type_name(v));
+      const double x = v.as_floating();
+      if (!std::isfinite(x) || x < spec->min || x > spec->max) fail(toml::format(v));
+      break;
+    }
+    case KeyKind::Boolean:
+      if (!v.is_boolean()) fail("a " + type_name(v));
+      break;
+    case KeyKind::String: {
+      if (!v.is_string()) fail("a " + type_name(v));
+      const auto& s = v.as_string().str;
+      if (!spec->choices.empty() &&
+          std::find(spec->choices.begin(), spec->choices.end(), s) == spec->choices.end())
+        fail("\"" + s + "\"");
+      break;
+    }
+    case KeyKind::StringList: {
+      if (!v.is_array()) fail("a " + type_name(v));
+      for (const auto& item : v.as_array()) {
+        if (!item.is_string()) fail("a list holding a " + type_name(item));
+        const auto& s = item.as_string().str;
+        if (!spec->choices.empty() &&
+            std::find(spec->choices.begin(), spec->choices.end(), s) == spec->choices.end())
+          fail("a list holding \"" + s + "\"");
+      }
+      break;
+    }
+    }
+  }
+  for (const auto& spec : case_schema())
+    if (!find_or_null(root_, spec.key)) find_or_create(root_, spec.key, origin_) = spec.default_value;
+}
+
+const toml::value& CaseFile::lookup(const std::string& key) const {
+  const toml::value* v = find_or_null(const_cast<toml::value&>(root_), key);
+  if (!v) throw InputError(origin_ + ": key '" + key + "' is not set");
+  return *v;
+}
+
+long long CaseFile::integer(const std::string& key) const { return lookup(key).as_integer(); }
+double CaseFile::real(const std::string& key) const { return lookup(key).as_floating(); }
+bool CaseFile::boolean(const std::string& key) const { return lookup(key).as_boolean(); }
+std::string CaseFile::text(const std::string& key) const { return lookup(key).as_string().str; }
+std::vector<std::string> CaseFile::text_list(const std::string& key) const {
+  std::vector<std::string> out;
+  for (const auto& item : lookup(key).as_array()) out.push_back(item.as_string().str);
+  return out;
+}
+
+} // namespace salto

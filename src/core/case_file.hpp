@@ -1,0 +1,41 @@
+#pragma once
+// A scene: the case file (TOML) merged with --set overrides, checked against
+// the schema, with every default filled in so the resolved case can be echoed.
+#include <string>
+#include <toml.hpp>
+#include <vector>
+
+namespace salto {
+
+class CaseFile {
+public:
+  // Throws InputError naming the file, the key and what is expected.
+  static CaseFile load(const std::string& path, const std::vector<std::string>& overrides = {});
+  static CaseFile from_string(const std::string& text, const std::string& origin = "<string>",
+                              const std::vector<std::string>& overrides = {});
+
+  [[nodiscard]] long long integer(const std::string& key) const;
+  [[nodiscard]] double real(const std::string& key) const;
+  [[nodiscard]] bool boolean(const std::string& key) const;
+  [[nodiscard]] std::string text(const std::string& key) const;
+  [[nodiscard]] std::vector<std::string> text_list(const std::string& key) const;
+
+  [[nodiscard]] const toml::value& resolved() const { return root_; }
+  [[nodiscard]] const std::string& origin() const { return origin_; }
+  [[nodiscard]] std::string name() const { return text("case.name"); }
+
+  // Sets one dotted key to a TOML-parsed value (a bare word becomes a string).
+  void set(const std::string& dotted_key, const std::string& value_text);
+
+private:
+  void validate_and_fill_defaults();
+  [[nodiscard]] const toml::value& lookup(const std::string& key) const;
+
+  toml::value root_;
+  std::string origin_;
+};
+
+// Splits a "key=value" override; throws InputError when there is no '='.
+std::pair<std::string, std::string> split_override(const std::string& text);
+
+} // namespace salto

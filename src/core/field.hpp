@@ -1,0 +1,43 @@
+#pragma once
+// A scalar field on the local z-slab of the channel grid, with one ghost layer
+// on every side: i in [-1, nx], j in [-1, ny], k in [-1, nz_local]. The x ghosts
+// hold periodic copies, the z ghosts the neighbour ranks' planes, the y ghosts
+// the wall boundary values. x varies fastest so x lines are contiguous.
+#include <algorithm>
+#include <cstddef>
+#include <vector>
+
+namespace salto {
+
+class Field3 {
+public:
+  Field3() = default;
+  Field3(int nx, int ny, int nz_local)
+      : nx_(nx), ny_(ny), nzl_(nz_local), sx_(nx + 2), sy_((nx + 2) * (ny + 2)),
+        data_(static_cast<std::size_t>(nx + 2) * (ny + 2) * (nz_local + 2), 0.0) {}
+
+  [[nodiscard]] std::ptrdiff_t index(int i, int j, int k) const {
+    return (i + 1) + static_cast<std::ptrdiff_t>(sx_) * (j + 1) +
+           static_cast<std::ptrdiff_t>(sy_) * (k + 1);
+  }
+  double& operator()(int i, int j, int k) { return data_[index(i, j, k)]; }
+  double operator()(int i, int j, int k) const { return data_[index(i, j, k)]; }
+
+  [[nodiscard]] int nx() const { return nx_; }
+  [[nodiscard]] int ny() const { return ny_; }
+  [[nodiscard]] int nz_local() const { return nzl_; }
+  // Strides in memory between neighbours in x, y and z.
+  [[nodiscard]] std::ptrdiff_t stride_y() const { return sx_; }
+  [[nodiscard]] std::ptrdiff_t stride_z() const { return sy_; }
+  double* data() { return data_.data(); }
+  const double* data() const { return data_.data(); }
+  [[nodiscard]] std::size_t size() const { return data_.size(); }
+  void fill(double value) { std::fill(data_.begin(), data_.end(), value); }
+
+private:
+  int nx_ = 0, ny_ = 0, nzl_ = 0;
+  int sx_ = 0, sy_ = 0;
+  std::vector<double> data_;
+};
+
+} // namespace salto

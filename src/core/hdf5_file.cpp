@@ -1,0 +1,132 @@
+#include "core/hdf5_file.hpp"
+
+#include <stdexcept>
+
+#include "core/errors.hpp"
+
+namespace salto {
+
+H5File::H5File(const std::string& path, Mode mode, MPI_Comm comm) : comm_(comm), path_(path) {
+  H5Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+  H5Pset_fapl_mpio(fapl.get(), comm, MPI_INFO_NULL);
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); // errors become exceptions below
+  const hid_t id = mode == Mode::Create
+                       ? H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get())
+                       : H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl.get());
+  if (id < 0) {
+    if (mode == Mode::Read) throw InputError(path + ": cannot open as an HDF5 file");
+    throw std::runtime_error(path + ": cannot create the HDF5 file");
+  }
+  file_ = H5Handle(id, H5Fclose);
+}
+
+namespace {
+struct SlabSelection {
+  H5Handle file_space, mem_space;
+};
+
+SlabSelection select_slab(const ChannelGrid& g, int ny_extent, hid_t file_space_id) {
+  SlabSelection s;
+  s.file_space = H5Handle(file_space_id, H5Sclose);
+  const hsize_t start[3] = {static_cast<hsize_t>(g.k0), 0, 0};
+  const hsize_t count[3] = {static_cast<hsize_t>(g.nz_local), static_cast<hsize_t>(ny_extent),
+                            static_cast<hsize_t>(g.nx)};
+  H5Sselect_hyperslab(s.file_space.get(), H5S_SELECT_SET, start, nullptr, count, nullptr);
+  s.mem_space = H5Handle(H5Screate_simple(3, count, nullptr), H5Sclose);
+  return s;
+}
+
+H5Handle collective_transfer() {
+  H5Handle dxpl(H5Pcreate(H5P_DATASET_XFER), H5Pclose);
+  H5Pset_dxpl_mpio(dxpl.get(), H5FD_MPIO_COLLECTIVE);
+  return dxpl;
+}
+} // namespace
+
+void H5File::write_field(const std::string& name, const Field3& f, int ny_extent,
+                         const ChannelGrid& g) {
+  const hsize_t dims[3] = {static_cast<hsize_t>(g.nz), static_cast<hsize_t>(ny_extent),
+                           static_cast<hsize_t>(g.nx)};
+  H5Handle space(H5Screate_simple(3, dims, nullptr), H5Sclose);
+  H5Handle dset(H5Dcreate2(file_.get(), name.c_str(), H5T_NATIVE_DOUBLE, space.get(), H5P_DEFAULT,
+                           H5P_DEFAULT, H5P_DEFAULT),
+                H5Dclose);
+  if (!dset.valid()) throw std::runtime_error(path_ + ": cannot create dataset " + name);
+  std::vector<double> buffer(static_cast<std::size_t>(g.nz_local) * ny_extent * g.nx);
+  std::size_t n = 0;
+  for (int k = 0; k < g.nz_local; ++k)
+    for (int j = 0; j < ny_extent; ++j)
+      for (int i = 0; i < g.nx; ++i) buffer[n++] = f(i, j, k);
+  SlabSelection sel = select_slab(g, ny_extent, H5Dget_space(dset.get()));
+  H5Handle dxpl = collective_transfer();
+  if (H5Dwrite(dset.get(), H5T_NATIVE_DOUBLE, sel.mem_space.get(), sel.file_space.get(),
+               dxpl.get(), buffer.data()) < 0)
+    throw std::runtime_error(path_ + ": cannot write dataset " + name);
+}
+
+void H5File::read_field(const std::string& name, Field3& f, int ny_extent, const ChannelGrid& g) {
+  H5Handle dset(H5Dopen2(file_.get(), name.c_str(), H5P_DEFAULT), H5Dclose);
+  if (!dset.valid()) throw InputError(path_ + ": no dataset '" + name + "'");
+  H5Handle space(H5Dget_space(dset.get()), H5Sclose);
+  hsize_t dims[3] = {0, 0, 0};
+  if (H5Sget_simple_extent_ndims(space.get()) != 3 ||
+      H5Sget_simple_extent_dims(space.get(), dims, nullptr) != 3 ||
+      dims[0] != static_cast<hsize_t>(g.nz) || dims[1] != static_cast<hsize_t>(ny_extent) ||
+      dims[2] != static_cast<hsize_t>(g.nx))
+    throw InputError(path_ + ": dataset '" + name + "' does not match the case grid (nx, ny, nz)");
+  SlabSelection sel = select_slab(g, ny_extent, H5Dget_space(dset.get()));
+  std::vector<double> buffer(static_cast<std::size_t>(g.nz_local) * ny_extent * g.nx);
+  H5Handle dxpl = collective_transfer();
+  if (H5Dread(dset.get(), H5T_NATIVE_DOUBLE, sel.mem_space.get(), sel.file_space.get(), dxpl.get(),
+              buffer.data()) < 0)
+    throw InputError(path_ + ": cannot read dataset '" + name + "'");
+  std::size_t n = 0;
+  for (int k = 0; k < g.nz_local; ++k)
+    for (int j = 0; j < ny_extent; ++j)
+      for (int i = 0; i < g.nx; ++i) f(i, j, k) = buffer[n++];
+}
+
+void H5File::write_array(const std::string& name, const std::vector<double>& values) {
+  const hsize_t dims[1] = {values.size()};
+  H5Handle space(H5Screate_simple(1, dims, nullptr), H5Sclose);
+  H5Handle dset(H5Dcreate2(file_.get(), name.c_str(), H5T_NATIVE_DOUBLE, space.get(), H5P_DEFAULT,
+                           H5P_DEFAULT, H5P_DEFAULT),
+                H5Dclose);
+  if (!dset.valid()) throw std::runtime_error(path_ + ": cannot create dataset " + name);
+  // Every rank holds the same values; rank 0 writes them.
+  int rank = 0;
+  MPI_Comm_rank(comm_, &rank);
+  H5Handle file_space(H5Dget_space(dset.get()), H5Sclose);
+  H5Handle mem_space(H5Screate_simple(1, dims, nullptr), H5Sclose);
+  if (rank != 0) {
+    H5Sselect_none(file_space.get());
+    H5Sselect_none(mem_space.get());
+  }
+  H5Handle dxpl = collective_transfer();
+  H5Dwrite(dset.get(), H5T_NATIVE_DOUBLE, mem_space.get(), file_space.get(), dxpl.get(),
+           values.data());
+}
+
+std::vector<double> H5File::read_array(const std::string& name) {
+  H5Handle dset(H5Dopen2(file_.get(), name.c_str(), H5P_DEFAULT), H5Dclose);
+  if (!dset.valid()) throw InputError(path_ + ": no dataset '" + name + "'");
+  H5Handle space(H5Dget_space(dset.get()), H5Sclose);
+  const hssize_t n = H5Sget_simple_extent_npoints(space.get());
+  std::vector<double> values(static_cast<std::size_t>(n));
+  H5Handle dxpl = collective_transfer();
+  if (H5Dread(dset.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, dxpl.get(), values.data()) < 0)
+    throw InputError(path_ + ": cannot read dataset '" + name + "'");
+  return values;
+}
+
+double H5File::read_scalar(const std::string& name) {
+  const auto v = read_array(name);
+  if (v.size() != 1) throw InputError(path_ + ": '" + name + "' is not a scalar");
+  return v[0];
+}
+
+bool H5File::has(const std::string& name) const {
+  return H5Lexists(file_.get(), name.c_str(), H5P_DEFAULT) > 0;
+}
+
+} // namespace salto

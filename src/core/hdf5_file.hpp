@@ -1,0 +1,67 @@
+#pragma once
+// Parallel HDF5 (MPI-IO) access to slab-decomposed fields, with RAII handles.
+// Datasets are stored C-ordered as [z][y][x], each rank writing its z-slab.
+#include <hdf5.h>
+#include <mpi.h>
+
+#include <string>
+#include <vector>
+
+#include "core/field.hpp"
+#include "core/grid.hpp"
+
+namespace salto {
+
+class H5Handle {
+public:
+  H5Handle() = default;
+  H5Handle(hid_t id, herr_t (*close)(hid_t)) : id_(id), close_(close) {}
+  ~H5Handle() { reset(); }
+  H5Handle(H5Handle&& o) noexcept : id_(o.id_), close_(o.close_) { o.id_ = -1; }
+  H5Handle& operator=(H5Handle&& o) noexcept {
+    if (this != &o) {
+      reset();
+      id_ = o.id_;
+      close_ = o.close_;
+      o.id_ = -1;
+    }
+    return *this;
+  }
+  H5Handle(const H5Handle&) = delete;
+  H5Handle& operator=(const H5Handle&) = delete;
+  [[nodiscard]] hid_t get() const { return id_; }
+  [[nodiscard]] bool valid() const { return id_ >= 0; }
+  void reset() {
+    if (id_ >= 0 && close_) close_(id_);
+    id_ = -1;
+  }
+
+private:
+  hid_t id_ = -1;
+  herr_t (*close_)(hid_t) = nullptr;
+};
+
+class H5File {
+public:
+  enum class Mode { Create, Read };
+  H5File(const std::string& path, Mode mode, MPI_Comm comm);
+
+  // Writes rows j in [0, ny_extent) of the slab (ny_extent = ny for centred
+  // and x/z-face fields, ny + 1 for v).
+  void write_field(const std::string& name, const Field3& f, int ny_extent, const ChannelGrid& g);
+  void read_field(const std::string& name, Field3& f, int ny_extent, const ChannelGrid& g);
+  // Small replicated arrays and scalars (every rank passes the same values).
+  void write_array(const std::string& name, const std::vector<double>& values);
+  [[nodiscard]] std::vector<double> read_array(const std::string& name);
+  void write_scalar(const std::string& name, double value) { write_array(name, {value}); }
+  [[nodiscard]] double read_scalar(const std::string& name);
+  [[nodiscard]] bool has(const std::string& name) const;
+  [[nodiscard]] hid_t id() const { return file_.get(); }
+
+private:
+  H5Handle file_;
+  MPI_Comm comm_;
+  std::string path_;
+};
+
+} // namespace salto

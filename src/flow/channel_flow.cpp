@@ -1,0 +1,239 @@
+#include "flow/channel_flow.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/errors.hpp"
+#include "core/halo.hpp"
+#include "core/mpi_comm.hpp"
+#include "flow/projection.hpp"
+
+namespace salto {
+
+namespace {
+// Spalart, Moser & Rogers (1991) low-storage RK3.
+constexpr double rk_gamma[3] = {8.0 / 15.0, 5.0 / 12.0, 3.0 / 4.0};
+constexpr double rk_zeta[3] = {0.0, -17.0 / 60.0, -5.0 / 12.0};
+
+WallCondition wall_from(const std::string& s) {
+  return s == "free_slip" ? WallCondition::FreeSlip : WallCondition::NoSlip;
+}
+} // namespace
+
+double dean_bulk_velocity(double re_tau) {
+  const double re_bulk = std::pow(re_tau / 0.09, 1.0 / 0.88); // based on 2h and U_b
+  return re_bulk / (2.0 * re_tau);
+}
+
+FlowParams flow_params_from_case(const CaseFile& c) {
+  FlowParams p;
+  p.re_tau = c.real("flow.re_tau");
+  p.bottom = wall_from(c.text("flow.walls.bottom"));
+  p.top = wall_from(c.text("flow.walls.top"));
+  p.cfl = c.real("flow.time.cfl");
+  p.dt_max = c.real("flow.time.dt_max");
+  p.fixed_dt = c.real("flow.time.fixed_dt");
+  p.implicit_y_diffusion = c.boolean("flow.time.implicit_y_diffusion");
+  p.driving = c.text("flow.driving.mode") == "flow_rate" ? Driving::FlowRate
+                                                         : Driving::PressureGradient;
+  p.u_bulk_target = c.real("flow.driving.u_bulk");
+  if (p.driving == Driving::FlowRate && p.u_bulk_target <= 0.0)
+    p.u_bulk_target = dean_bulk_velocity(p.re_tau);
+  p.sgs = c.text("flow.sgs.model") == "smagorinsky";
+  p.smagorinsky.cs = c.real("flow.sgs.cs");
+  p.smagorinsky.a_plus = c.real("flow.sgs.a_plus");
+  p.pressure_solver = c.text("flow.pressure.solver");
+  p.petsc_options = c.text("flow.pressure.petsc_options");
+  return p;
+}
+
+GridSpec grid_spec_from_case(const CaseFile& c) {
+  GridSpec s;
+  s.nx = static_cast<int>(c.integer("flow.grid.nx"));
+  s.ny = static_cast<int>(c.integer("flow.grid.ny"));
+  s.nz = static_cast<int>(c.integer("flow.grid.nz"));
+  s.lx = c.real("flow.grid.lx");
+  s.lz = c.real("flow.grid.lz");
+  const double dy_plus = c.real("flow.grid.first_cell_dy_plus");
+  s.stretching = dy_plus > 0.0 ? stretching_for_first_cell(s.ny, dy_plus / c.real("flow.re_tau"))
+                               : 0.0;
+  return s;
+}
+
+ChannelFlow::ChannelFlow(const ChannelGrid& g, const FlowParams& p, MPI_Comm comm)
+    : g_(g), p_(p), comm_(comm), state_(g), n_cur_(g), n_prev_(g), increment_(g),
+      div_(g.nx, g.ny, g.nz_local), phi_(g.nx, g.ny, g.nz_local),
+      pressure_(make_pressure_solver(p.pressure_solver, g, comm, p.petsc_options)),
+      wall_diffusion_(g, p.bottom, p.top) {
+  if (p.sgs) sgs_.emplace(g, p.smagorinsky);
+  state_.dpdx_drive = 1.0;
+}
+
+void ChannelFlow::apply_boundary_conditions() {
+  ScopedTimer t(timers_.slot("boundaries_halo"));
+  salto::apply_boundary_conditions(state_, p_.bottom, p_.top, comm_);
+}
+
+double ChannelFlow::cfl_number(double dt) const {
+  double m = 0.0;
+  const double idx = 1.0 / g_.dx, idz = 1.0 / g_.dz;
+  for (int k = 0; k < g_.nz_local; ++k)
+    for (int j = 0; j < g_.ny; ++j) {
+      const double idy = 1.0 / g_.dyc(j);
+      for (int i = 0; i < g_.nx; ++i) {
+        const double c = std::abs(state_.u(i, j, k)) * idx +
+                         std::abs(state_.v(i, j, k)) * idy +
+                         std::abs(state_.w(i, j, k)) * idz;
+        m = std::max(m, c);
+        if (std::isnan(c)) m = c;
+      }
+    }
+  return dt * Comm(comm_).max(std::isnan(m) ? HUGE_VAL : m);
+}
+
+double ChannelFlow::stable_dt() const {
+  if (p_.fixed_dt > 0.0) return p_.fixed_dt;
+  const double conv = cfl_number(1.0);
+  double dt = p_.dt_max;
+  if (conv > 0.0) dt = std::min(dt, p_.cfl / conv);
+  // Explicit diffusion: RK3 reaches about -2.5 on the real axis.
+  double diff_rate = p_.nu() * (1.0 / (g_.dx * g_.dx) + 1.0 / (g_.dz * g_.dz));
+  if (!p_.implicit_y_diffusion) {
+    double dy_min = *std::min_element(g_.dy_f.begin(), g_.dy_f.end());
+    diff_rate += p_.nu() / (dy_min * dy_min);
+  }
+  if (sgs_) diff_rate += Comm(comm_).max(sgs_->max_nu_t_over_dx2());
+  dt = std::min(dt, 0.6 / diff_rate);
+  return dt;
+}
+
+double ChannelFlow::bulk_velocity() const {
+  double sum = 0.0;
+  for (int k = 0; k < g_.nz_local; ++k)
+    for (int j = 0; j < g_.ny; ++j) {
+      double line = 0.0;
+      for (int i = 0; i < g_.nx; ++i) line += state_.u(i, j, k);
+      sum += line * g_.dyc(j);
+    }
+  return Comm(comm_).sum(sum) / (2.0 * g_.nx * g_.nz);
+}
+
+double ChannelFlow::wall_shear() const {
+  double bottom = 0.0, top = 0.0;
+  for (int k = 0; k < g_.nz_local; ++k)
+    for (int i = 0; i < g_.nx; ++i) {
+      bottom += state_.u(i, 0, k);
+      top += state_.u(i, g_.ny - 1, k);
+    }
+  const double n = static_cast<double>(g_.nx) * g_.nz;
+  bottom = Comm(comm_).sum(bottom) / n * p_.nu() / (0.5 * g_.dyc(0));
+  top = Comm(comm_).sum(top) / n * p_.nu() / (0.5 * g_.dyc(g_.ny - 1));
+  const bool b = p_.bottom == WallCondition::NoSlip, t = p_.top == WallCondition::NoSlip;
+  if (b && t) return 0.5 * (bottom + top);
+  if (b) return bottom;
+  if (t) return top;
+  return 0.0;
+}
+
+void ChannelFlow::project() {
+  apply_boundary_conditions();
+  pressure_projection(1.0);
+  state_.p.fill(0.0);
+}
+
+void ChannelFlow::pressure_projection(double dt_k) {
+  {
+    ScopedTimer t(timers_.slot("pressure_rhs"));
+    divergence(g_, state_, 1.0 / dt_k, div_);
+  }
+  {
+    ScopedTimer t(timers_.slot("pressure_solve"));
+    pressure_->solve(div_, phi_);
+  }
+  {
+    ScopedTimer t(timers_.slot("projection"));
+    exchange_halo(phi_, comm_);
+    subtract_gradient(g_, phi_, dt_k, state_);
+    std::swap(state_.p, phi_);
+  }
+  if (p_.driving == Driving::FlowRate) hold_flow_rate();
+  apply_boundary_conditions();
+}
+
+void ChannelFlow::hold_flow_rate() {
+  const double shift = p_.u_bulk_target - bulk_velocity();
+  for (int k = 0; k < g_.nz_local; ++k)
+    for (int j = 0; j < g_.ny; ++j)
+      for (int i = 0; i < g_.nx; ++i) state_.u(i, j, k) += shift;
+  flow_rate_shift_ += shift;
+}
+
+void ChannelFlow::substep(int k, double dt) {
+  const double gamma = rk_gamma[k], zeta = rk_zeta[k];
+  const double fraction = gamma + zeta; // alpha_k + beta_k
+  const double nu = p_.nu();
+  {
+    ScopedTimer t(timers_.slot("convection_diffusion"));
+    convection_and_diffusion(g_, state_, nu, !p_.implicit_y_diffusion, n_cur_);
+  }
+  if (sgs_) {
+    ScopedTimer t(timers_.slot("sgs"));
+    sgs_->update(state_, nu, std::sqrt(std::max(wall_shear(), 1e-30)), comm_);
+    sgs_->add_stress_divergence(state_, n_cur_);
+  }
+  {
+    ScopedTimer t(timers_.slot("rk_update"));
+    Field3* n_now[3] = {&n_cur_.u, &n_cur_.v, &n_cur_.w};
+    Field3* n_old[3] = {&n_prev_.u, &n_prev_.v, &n_prev_.w};
+    Field3* inc[3] = {&increment_.u, &increment_.v, &increment_.w};
+    for (int c = 0; c < 3; ++c) {
+      const double* a = n_now[c]->data();
+      const double* b = n_old[c]->data();
+      double* o = inc[c]->data();
+      const std::size_t n = inc[c]->size();
+      if (zeta == 0.0)
+        for (std::size_t q = 0; q < n; ++q) o[q] = gamma * a[q];
+      else
+        for (std::size_t q = 0; q < n; ++q) o[q] = gamma * a[q] + zeta * b[q];
+    }
+    if (p_.implicit_y_diffusion) add_wall_normal_diffusion(g_, state_, 0.5 * fraction * nu, increment_);
+    // In flow-rate mode this is the last step's gradient; hold_flow_rate adds the rest.
+    const double drive = state_.dpdx_drive * fraction;
+    for (int kk = 0; kk < g_.nz_local; ++kk)
+      for (int j = 0; j < g_.ny; ++j)
+        for (int i = 0; i < g_.nx; ++i) {
+          state_.u(i, j, kk) += dt * (increment_.u(i, j, kk) + drive);
+          state_.w(i, j, kk) += dt * increment_.w(i, j, kk);
+          if (j > 0) state_.v(i, j, kk) += dt * increment_.v(i, j, kk);
+        }
+  }
+  if (p_.implicit_y_diffusion) {
+    ScopedTimer t(timers_.slot("implicit_diffusion"));
+    wall_diffusion_.solve(0.5 * fraction * dt * nu, state_);
+  }
+  apply_boundary_conditions();
+  pressure_projection(fraction * dt);
+  std::swap(n_cur_, n_prev_);
+}
+
+void ChannelFlow::step_with_dt(double dt) {
+  if (!(dt > 0.0) || !std::isfinite(dt))
+    throw NumericalError("time step " + std::to_string(dt) + " at step " +
+                         std::to_string(state_.step) + " (flow has blown up)");
+  flow_rate_shift_ = 0.0;
+  for (int k = 0; k < 3; ++k) substep(k, dt);
+  // The mean -dP/dx that held the flow rate over this step.
+  if (p_.driving == Driving::FlowRate) state_.dpdx_drive += flow_rate_shift_ / dt;
+  state_.time += dt;
+  ++state_.step;
+  last_dt_ = dt;
+  last_cfl_ = cfl_number(dt);
+  if (!std::isfinite(last_cfl_) || last_cfl_ > 10.0)
+    throw NumericalError("CFL " + std::to_string(last_cfl_) + " at step " +
+                         std::to_string(state_.step) + ", t = " + std::to_string(state_.time) +
+                         ": the flow has blown up");
+}
+
+void ChannelFlow::step() { step_with_dt(stable_dt()); }
+
+} // namespace salto

@@ -1,0 +1,87 @@
+#pragma once
+// The channel LES: low-storage RK3 (Spalart, Moser & Rogers 1991) with the
+// wall-normal viscous term Crank-Nicolson, a projection every substep, and
+// constant pressure-gradient or constant flow-rate driving. Channel units:
+// h = 1, u_tau = 1 nominal, nu = 1/Re_tau.
+#include <memory>
+#include <mpi.h>
+#include <optional>
+#include <string>
+
+#include "core/case_file.hpp"
+#include "core/grid.hpp"
+#include "core/phase_timers.hpp"
+#include "flow/flow_state.hpp"
+#include "flow/momentum_terms.hpp"
+#include "flow/pressure_solver.hpp"
+#include "flow/smagorinsky.hpp"
+#include "flow/wall_normal_diffusion.hpp"
+
+namespace salto {
+
+enum class Driving { PressureGradient, FlowRate };
+
+struct FlowParams {
+  double re_tau = 590.0;
+  WallCondition bottom = WallCondition::NoSlip, top = WallCondition::NoSlip;
+  double cfl = 1.0, dt_max = 0.01, fixed_dt = 0.0;
+  bool implicit_y_diffusion = true;
+  Driving driving = Driving::PressureGradient;
+  double u_bulk_target = 0.0;
+  bool sgs = true;
+  SmagorinskyParams smagorinsky;
+  std::string pressure_solver = "fft";
+  std::string petsc_options;
+  [[nodiscard]] double nu() const { return 1.0 / re_tau; }
+};
+
+FlowParams flow_params_from_case(const CaseFile& c);
+GridSpec grid_spec_from_case(const CaseFile& c);
+// Dean's correlation Re_tau = 0.09 Re_b^0.88, as U_b/u_tau.
+double dean_bulk_velocity(double re_tau);
+
+class ChannelFlow {
+public:
+  ChannelFlow(const ChannelGrid& g, const FlowParams& p, MPI_Comm comm);
+
+  void step();                 // one RK3 step with the adaptive (or fixed) dt
+  void step_with_dt(double dt);
+  void project();              // makes the current velocity divergence-free
+  void apply_boundary_conditions();
+
+  [[nodiscard]] double stable_dt() const;
+  [[nodiscard]] double cfl_number(double dt) const;
+  [[nodiscard]] double bulk_velocity() const;
+  [[nodiscard]] double wall_shear() const; // nu dU/dy, averaged over the no-slip walls
+  [[nodiscard]] double last_dt() const { return last_dt_; }
+  [[nodiscard]] double last_cfl() const { return last_cfl_; }
+
+  FlowState& state() { return state_; }
+  [[nodiscard]] const FlowState& state() const { return state_; }
+  [[nodiscard]] const ChannelGrid& grid() const { return g_; }
+  [[nodiscard]] const FlowParams& params() const { return p_; }
+  [[nodiscard]] const Field3* nu_t() const { return sgs_ ? &sgs_->nu_t() : nullptr; }
+  [[nodiscard]] const PressureSolver& pressure_solver() const { return *pressure_; }
+  PhaseTimers& timers() { return timers_; }
+  [[nodiscard]] MPI_Comm comm() const { return comm_; }
+
+private:
+  void substep(int k, double dt);
+  void pressure_projection(double dt_k);
+  void hold_flow_rate();
+
+  const ChannelGrid& g_;
+  FlowParams p_;
+  MPI_Comm comm_;
+  FlowState state_;
+  MomentumRhs n_cur_, n_prev_, increment_;
+  Field3 div_, phi_;
+  std::unique_ptr<PressureSolver> pressure_;
+  std::optional<Smagorinsky> sgs_;
+  WallNormalDiffusion wall_diffusion_;
+  PhaseTimers timers_;
+  double last_dt_ = 0.0, last_cfl_ = 0.0;
+  double flow_rate_shift_ = 0.0; // uniform u added this step to hold the flow rate
+};
+
+} // namespace salto

@@ -1,0 +1,100 @@
+#include "flow/momentum_terms.hpp"
+
+namespace salto {
+
+void convection_and_diffusion(const ChannelGrid& g, const FlowState& s, double nu,
+                              bool include_y_diffusion, MomentumRhs& out) {
+  const int nx = g.nx, ny = g.ny, nzl = g.nz_local;
+  const std::ptrdiff_t sy = s.u.stride_y(), sz = s.u.stride_z();
+  const double idx = 1.0 / g.dx, idz = 1.0 / g.dz;
+  const double nu_dx2 = nu * idx * idx, nu_dz2 = nu * idz * idz;
+  const double ydiff = include_y_diffusion ? nu : 0.0;
+  for (int k = 0; k < nzl; ++k) {
+    for (int j = 0; j < ny; ++j) {
+      const std::ptrdiff_t o = s.u.index(0, j, k);
+      const double* u = s.u.data() + o;
+      const double* v = s.v.data() + o;
+      const double* w = s.w.data() + o;
+      double* ru = out.u.data() + o;
+      double* rv = out.v.data() + o;
+      double* rw = out.w.data() + o;
+      const double idyc = 1.0 / g.dyc(j);
+      // u and w momentum at the cell-centre height y_c(j).
+      const double yn = ydiff / (g.dyf(j + 1) * g.dyc(j)), ys = ydiff / (g.dyf(j) * g.dyc(j));
+      for (int i = 0; i < nx; ++i) {
+        // u at (x face i, y_c j, z_c k)
+        const double ue = 0.5 * (u[i + 1] + u[i]), uw = 0.5 * (u[i] + u[i - 1]);
+        const double vn = 0.5 * (v[i + sy] + v[i - 1 + sy]), vs = 0.5 * (v[i] + v[i - 1]);
+        const double un = 0.5 * (u[i + sy] + u[i]), us = 0.5 * (u[i] + u[i - sy]);
+        const double wt = 0.5 * (w[i + sz] + w[i - 1 + sz]), wb = 0.5 * (w[i] + w[i - 1]);
+        const double ut = 0.5 * (u[i + sz] + u[i]), ub = 0.5 * (u[i] + u[i - sz]);
+        const double conv_u =
+            (ue * ue - uw * uw) * idx + (vn * un - vs * us) * idyc + (wt * ut - wb * ub) * idz;
+        const double diff_u = nu_dx2 * (u[i + 1] - 2.0 * u[i] + u[i - 1]) +
+                              nu_dz2 * (u[i + sz] - 2.0 * u[i] + u[i - sz]) +
+                              yn * (u[i + sy] - u[i]) - ys * (u[i] - u[i - sy]);
+        ru[i] = diff_u - conv_u;
+        // w at (x_c i, y_c j, z face k)
+        const double we = 0.5 * (w[i + 1] + w[i]), ww = 0.5 * (w[i] + w[i - 1]);
+        const double ue2 = 0.5 * (u[i + 1] + u[i + 1 - sz]), uw2 = 0.5 * (u[i] + u[i - sz]);
+        const double vn2 = 0.5 * (v[i + sy] + v[i + sy - sz]), vs2 = 0.5 * (v[i] + v[i - sz]);
+        const double wn = 0.5 * (w[i + sy] + w[i]), ws = 0.5 * (w[i] + w[i - sy]);
+        const double wt2 = 0.5 * (w[i + sz] + w[i]), wb2 = 0.5 * (w[i] + w[i - sz]);
+        const double conv_w = (ue2 * we - uw2 * ww) * idx + (vn2 * wn - vs2 * ws) * idyc +
+                              (wt2 * wt2 - wb2 * wb2) * idz;
+        const double diff_w = nu_dx2 * (w[i + 1] - 2.0 * w[i] + w[i - 1]) +
+                              nu_dz2 * (w[i + sz] - 2.0 * w[i] + w[i - sz]) +
+                              yn * (w[i + sy] - w[i]) - ys * (w[i] - w[i - sy]);
+        rw[i] = diff_w - conv_w;
+      }
+      if (j == 0) {
+        for (int i = 0; i < nx; ++i) rv[i] = 0.0; // v on the bottom wall is not an unknown
+        continue;
+      }
+      // v momentum at the face y_f(j), between cells j-1 and j.
+      const double idyf = 1.0 / g.dyf(j);
+      const double a_lo = g.dyc(j - 1) * 0.5 * idyf, a_hi = g.dyc(j) * 0.5 * idyf;
+      const double vnorth = ydiff / (g.dyc(j) * g.dyf(j)), vsouth = ydiff / (g.dyc(j - 1) * g.dyf(j));
+      for (int i = 0; i < nx; ++i) {
+        const double fe = (a_lo * u[i + 1 - sy] + a_hi * u[i + 1]) * 0.5 * (v[i + 1] + v[i]);
+        const double fw = (a_lo * u[i - sy] + a_hi * u[i]) * 0.5 * (v[i] + v[i - 1]);
+        const double vcn = 0.5 * (v[i + sy] + v[i]), vcs = 0.5 * (v[i] + v[i - sy]);
+        const double ft = (a_lo * w[i + sz - sy] + a_hi * w[i + sz]) * 0.5 * (v[i + sz] + v[i]);
+        const double fb = (a_lo * w[i - sy] + a_hi * w[i]) * 0.5 * (v[i] + v[i - sz]);
+        const double conv_v = (fe - fw) * idx + (vcn * vcn - vcs * vcs) * idyf + (ft - fb) * idz;
+        const double diff_v = nu_dx2 * (v[i + 1] - 2.0 * v[i] + v[i - 1]) +
+                              nu_dz2 * (v[i + sz] - 2.0 * v[i] + v[i - sz]) +
+                              vnorth * (v[i + sy] - v[i]) - vsouth * (v[i] - v[i - sy]);
+        rv[i] = diff_v - conv_v;
+      }
+    }
+  }
+}
+
+void add_wall_normal_diffusion(const ChannelGrid& g, const FlowState& s, double nu_factor,
+                               MomentumRhs& out) {
+  const int nx = g.nx, ny = g.ny, nzl = g.nz_local;
+  const std::ptrdiff_t sy = s.u.stride_y();
+  for (int k = 0; k < nzl; ++k)
+    for (int j = 0; j < ny; ++j) {
+      const std::ptrdiff_t o = s.u.index(0, j, k);
+      const double* u = s.u.data() + o;
+      const double* v = s.v.data() + o;
+      const double* w = s.w.data() + o;
+      double* ru = out.u.data() + o;
+      double* rv = out.v.data() + o;
+      double* rw = out.w.data() + o;
+      const double yn = nu_factor / (g.dyf(j + 1) * g.dyc(j));
+      const double ys = nu_factor / (g.dyf(j) * g.dyc(j));
+      for (int i = 0; i < nx; ++i) {
+        ru[i] += yn * (u[i + sy] - u[i]) - ys * (u[i] - u[i - sy]);
+        rw[i] += yn * (w[i + sy] - w[i]) - ys * (w[i] - w[i - sy]);
+      }
+      if (j == 0) continue;
+      const double vn = nu_factor / (g.dyc(j) * g.dyf(j));
+      const double vs = nu_factor / (g.dyc(j - 1) * g.dyf(j));
+      for (int i = 0; i < nx; ++i) rv[i] += vn * (v[i + sy] - v[i]) - vs * (v[i] - v[i - sy]);
+    }
+}
+
+} // namespace salto

@@ -1,0 +1,38 @@
+#pragma once
+// Smagorinsky eddy viscosity with van Driest damping near the walls:
+//   nu_t = (C_s Delta f)^2 |S|,  |S| = sqrt(2 S_ij S_ij),
+//   Delta = (dx dy dz)^(1/3),  f = 1 - exp(-y+/A+),
+// and the divergence of the SGS stress 2 nu_t S_ij added to the momentum
+// right-hand side. nu_t lives at cell centres, the off-diagonal S_ij on the
+// cell edges where the staggered differences put them.
+#include <mpi.h>
+
+#include "core/grid.hpp"
+#include "flow/flow_state.hpp"
+#include "flow/momentum_terms.hpp"
+
+namespace salto {
+
+struct SmagorinskyParams {
+  double cs = 0.1;
+  double a_plus = 26.0;
+};
+
+class Smagorinsky {
+public:
+  Smagorinsky(const ChannelGrid& g, SmagorinskyParams params);
+  // Computes nu_t from the current velocity; `u_tau` sets y+ for the damping.
+  void update(const FlowState& s, double nu, double u_tau, MPI_Comm comm);
+  // rhs += div(2 nu_t S) for the three components (uses the last update()).
+  void add_stress_divergence(const FlowState& s, MomentumRhs& rhs) const;
+  [[nodiscard]] const Field3& nu_t() const { return nu_t_; }
+  [[nodiscard]] double max_nu_t_over_dx2() const { return max_rate_; }
+
+private:
+  const ChannelGrid& g_;
+  SmagorinskyParams params_;
+  Field3 nu_t_, s12_, s13_, s23_; // s_ij on edges become 2 nu_t s_ij after update()
+  double max_rate_ = 0.0;         // max of nu_t (1/dx^2 + 1/dy^2 + 1/dz^2)
+};
+
+} // namespace salto

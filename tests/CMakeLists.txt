@@ -1,0 +1,27 @@
+# Unit tests run under mpirun with 1 and 2 ranks; integration tests drive the
+# salto executable through tests/integration/*.sh.
+find_program(MPIEXEC_BIN NAMES mpirun mpiexec REQUIRED)
+set(MPI_FLAGS --oversubscribe --allow-run-as-root)
+
+add_executable(salto_tests
+  test_main.cpp test_case_file.cpp test_poisson.cpp test_laminar.cpp test_orders.cpp
+  test_channel.cpp)
+target_link_libraries(salto_tests PRIVATE salto_lib GTest::gtest)
+target_compile_options(salto_tests PRIVATE ${SALTO_WARNINGS})
+
+add_executable(compare_checkpoints compare_checkpoints.cpp)
+target_link_libraries(compare_checkpoints PRIVATE salto_lib)
+
+foreach(np 1 2)
+  add_test(NAME unit_np${np}
+           COMMAND ${MPIEXEC_BIN} ${MPI_FLAGS} -np ${np} $<TARGET_FILE:salto_tests>)
+  set_tests_properties(unit_np${np} PROPERTIES PROCESSORS ${np} TIMEOUT 600)
+endforeach()
+
+file(GLOB INTEGRATION_SCRIPTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/integration/*.sh)
+foreach(script ${INTEGRATION_SCRIPTS})
+  get_filename_component(name ${script} NAME_WE)
+  add_test(NAME ${name} COMMAND bash ${script} $<TARGET_FILE:salto>
+           $<TARGET_FILE:compare_checkpoints> ${CMAKE_SOURCE_DIR})
+  set_tests_properties(${name} PROPERTIES TIMEOUT 600 PROCESSORS 2)
+endforeach()
