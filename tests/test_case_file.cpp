@@ -1,1 +1,86 @@
+// Case files: the schema rejects bad input with a message naming the key,
+// and --set overrides parse as TOML values.
 #include <gtest/gtest.h>
+
+#include "core/case_file.hpp"
+#include "core/errors.hpp"
+
+using salto::CaseFile;
+using salto::InputError;
+
+namespace {
+std::string error_of(const std::string& text, const std::vector<std::string>& overrides = {}) {
+  try {
+    CaseFile::from_string(text, "test.toml", overrides);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+} // namespace
+
+TEST(CaseFile, DefaultsAreFilledIn) {
+  const CaseFile c = CaseFile::from_string("[flow]\nre_tau = 180.0\n");
+  EXPECT_DOUBLE_EQ(c.real("flow.re_tau"), 180.0);
+  EXPECT_EQ(c.integer("flow.grid.nx"), 120);
+  EXPECT_EQ(c.text("flow.pressure.solver"), "fft");
+}
+
+TEST(CaseFile, IntegerAcceptedForFloat) {
+  const CaseFile c = CaseFile::from_string("[flow]\nre_tau = 180\n");
+  EXPECT_DOUBLE_EQ(c.real("flow.re_tau"), 180.0);
+}
+
+TEST(CaseFile, UnknownKeyNamed) {
+  const auto msg = error_of("[flow]\nre_taux = 180.0\n");
+  EXPECT_NE(msg.find("unknown key 'flow.re_taux'"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("test.toml"), std::string::npos) << msg;
+}
+
+TEST(CaseFile, WrongTypeNamed) {
+  const auto msg = error_of("[flow.grid]\nnx = \"many\"\n");
+  EXPECT_NE(msg.find("'flow.grid.nx'"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("an integer"), std::string::npos) << msg;
+}
+
+TEST(CaseFile, OutOfRangeNamed) {
+  const auto msg = error_of("[flow.time]\ncfl = 5.0\n");
+  EXPECT_NE(msg.find("'flow.time.cfl'"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("1.7"), std::string::npos) << msg;
+}
+
+TEST(CaseFile, BadChoiceNamed) {
+  const auto msg = error_of("[flow.pressure]\nsolver = \"multigrid\"\n");
+  EXPECT_NE(msg.find("'flow.pressure.solver'"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("fft, petsc"), std::string::npos) << msg;
+}
+
+TEST(CaseFile, SyntaxErrorReported) {
+  EXPECT_NE(error_of("[flow\nre_tau = 1").find("not valid TOML"), std::string::npos);
+}
+
+TEST(CaseFile, MissingFile) {
+  try {
+    CaseFile::load("/nonexistent/case.toml");
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("not found"), std::string::npos);
+  }
+}
+
+TEST(CaseFile, OverridesParseAsToml) {
+  const CaseFile c = CaseFile::from_string(
+      "[flow]\nre_tau = 180.0\n", "t",
+      {"flow.re_tau=395", "flow.pressure.solver=petsc", "flow.time.implicit_y_diffusion=false",
+       "case.name=\"quoted\""});
+  EXPECT_DOUBLE_EQ(c.real("flow.re_tau"), 395.0);
+  EXPECT_EQ(c.text("flow.pressure.solver"), "petsc"); // bare word taken as a string
+  EXPECT_FALSE(c.boolean("flow.time.implicit_y_diffusion"));
+  EXPECT_EQ(c.text("case.name"), "quoted");
+}
+
+TEST(CaseFile, OverrideOfUnknownKeyRejected) {
+  const auto msg = error_of("", {"flow.nonsense=1"});
+  EXPECT_NE(msg.find("'flow.nonsense'"), std::string::npos) << msg;
+  EXPECT_NE(error_of("", {"novalue"}).find("key=value"), std::string::npos);
+}

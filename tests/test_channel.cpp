@@ -1,1 +1,103 @@
+// Properties of the full turbulent step: energy conservation of the discrete
+// convection, and the Smagorinsky viscosity of a known shear.
 #include <gtest/gtest.h>
+
+#include "flow/initial_condition.hpp"
+#include "flow/projection.hpp"
+#include "flow_test_utils.hpp"
+
+using namespace salto;
+
+namespace {
+double kinetic_energy(const ChannelGrid& g, const FlowState& s) {
+  double e = 0.0;
+  for (int k = 0; k < g.nz_local; ++k)
+    for (int j = 0; j < g.ny; ++j)
+      for (int i = 0; i < g.nx; ++i) {
+        const double v2 = j > 0 ? s.v(i, j, k) * s.v(i, j, k) * g.dyf(j) : 0.0;
+        e += 0.5 * (s.u(i, j, k) * s.u(i, j, k) * g.dyc(j) + v2 +
+                    s.w(i, j, k) * s.w(i, j, k) * g.dyc(j));
+      }
+  return Comm().sum(e) * g.dx * g.dz;
+}
+
+double energy_drift(double dt, int steps) {
+  const Comm c;
+  GridSpec s;
+  s.nx = 16;
+  s.ny = 16;
+  s.nz = 16;
+  s.stretching = 1.2;
+  const ChannelGrid g(s, c.rank(), c.size());
+  FlowParams p;
+  p.re_tau = 1e12; // inviscid
+  p.sgs = false;
+  p.implicit_y_diffusion = false;
+  p.bottom = p.top = WallCondition::FreeSlip; // impermeable walls, no viscous stress
+  ChannelFlow flow(g, p, MPI_COMM_WORLD);
+  set_initial_condition(flow, {"turbulent", 1.0, 3});
+  flow.state().dpdx_drive = 0.0;
+  // Keep only the perturbations, scaled to unit size, so they drive the convection.
+  const double mean_u = flow.bulk_velocity();
+  FlowState& st = flow.state();
+  double vmax = 0.0;
+  for (int k = 0; k < g.nz_local; ++k)
+    for (int j = 0; j < g.ny; ++j)
+      for (int i = 0; i < g.nx; ++i) {
+        st.u(i, j, k) -= mean_u;
+        vmax = std::max({vmax, std::abs(st.u(i, j, k)), std::abs(st.v(i, j, k))});
+      }
+  vmax = c.max(vmax);
+  for (Field3* f : {&st.u, &st.v, &st.w})
+    for (std::size_t q = 0; q < f->size(); ++q) f->data()[q] /= vmax;
+  flow.project();
+  const double e0 = kinetic_energy(g, flow.state());
+  for (int n = 0; n < steps; ++n) flow.step_with_dt(dt);
+  return std::abs(kinetic_energy(g, flow.state()) - e0) / e0;
+}
+} // namespace
+
+TEST(Channel, InviscidEnergyConservedToTimeError) {
+  // Central convection conserves energy exactly in space; what is left is the
+  // RK3 dissipation: dt^4 per step for a third-order scheme, dt^3 over a fixed time.
+  const double d1 = energy_drift(0.02, 10), d2 = energy_drift(0.01, 20);
+  const double order = test::observed_order(d1, d2);
+  if (Comm().is_root())
+    std::printf("[ energy ] relative KE change over t = 0.2: dt=0.02 %.3e, dt=0.01 %.3e "
+                "(order %.2f)\n",
+                d1, d2, order);
+  EXPECT_LT(d1, 1e-3);
+  EXPECT_GT(order, 2.5);
+}
+
+TEST(Channel, SmagorinskyViscosityOfUniformShear) {
+  const Comm c;
+  GridSpec s;
+  s.nx = 8;
+  s.ny = 16;
+  s.nz = 8;
+  const ChannelGrid g(s, c.rank(), c.size());
+  FlowParams p;
+  p.re_tau = 100.0;
+  ChannelFlow flow(g, p, MPI_COMM_WORLD);
+  const double shear = 3.0;
+  for (int k = 0; k < g.nz_local; ++k)
+    for (int j = 0; j < g.ny; ++j)
+      for (int i = 0; i < g.nx; ++i) flow.state().u(i, j, k) = shear * g.yc(j);
+  flow.apply_boundary_conditions();
+  Smagorinsky sgs(g, p.smagorinsky);
+  const double u_tau = 1.0;
+  sgs.update(flow.state(), p.nu(), u_tau, MPI_COMM_WORLD);
+  // Away from the walls (j = 2..ny-3) the edge average sees the uniform shear.
+  double worst = 0.0;
+  for (int k = 0; k < g.nz_local; ++k)
+    for (int j = 2; j < g.ny - 2; ++j) {
+      const double yplus = std::min(g.yc(j), 2 - g.yc(j)) * u_tau / p.nu();
+      const double delta = std::cbrt(g.dx * g.dyc(j) * g.dz);
+      const double l = p.smagorinsky.cs * delta * (1 - std::exp(-yplus / p.smagorinsky.a_plus));
+      const double expected = l * l * shear; // |S| = sqrt(2 * 2 (shear/2)^2) = shear
+      for (int i = 0; i < g.nx; ++i)
+        worst = std::max(worst, std::abs(sgs.nu_t()(i, j, k) - expected) / expected);
+    }
+  EXPECT_LT(worst, 1e-12);
+}

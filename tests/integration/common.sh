@@ -1,0 +1,15 @@
+# Shared setup of the integration tests: $1 salto, $2 compare_checkpoints, $3 source dir.
+set -euo pipefail
+SALTO=$1
+COMPARE=$2
+SRC=$3
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+MPIRUN="mpirun --oversubscribe --allow-run-as-root"
+WORK=$(mktemp -d)
+trap 'rm -rf "$WORK"' EXIT
+# A small turbulent channel: a few steps of it exercise every term of the step.
+SMALL=(--set flow.grid.nx=16 --set flow.grid.ny=24 --set flow.grid.nz=16
+       --set flow.time.fixed_dt=0.002 --set run.write_fields=false --set run.checkpoint_interval=0
+       --set flow.stats.start_time=0.0 -q)
+CASE=$SRC/cases/channel180.toml
+fail() { echo "FAIL: $*"; exit 1; }

@@ -1,0 +1,32 @@
+# A blow-up exits 3 and keeps the last good checkpoint; a run killed at a
+# random moment never leaves a broken checkpoint.
+source "$(dirname "$0")/common.sh"
+"$SALTO" run "$CASE" -o "$WORK/blow" "${SMALL[@]}" --set run.steps=10
+good=$(md5sum < "$WORK/blow/checkpoint.h5")
+# Continue in the same folder with a time step far past the CFL limit.
+set +e
+"$SALTO" run "$CASE" -o "$WORK/blow" "${SMALL[@]}" --set run.steps=200 \
+  --set run.checkpoint_interval=1 --set flow.time.fixed_dt=0.5 \
+  --set "run.restart=\"$WORK/blow/checkpoint.h5\"" 2>"$WORK/blow.err"
+rc=$?
+set -e
+[ $rc -eq 3 ] || fail "blow-up exited $rc, expected 3: $(cat "$WORK/blow.err")"
+grep -q "numerical failure" "$WORK/blow.err" || fail "no numerical-failure message"
+echo "ok: $(cat "$WORK/blow.err")"
+[ "$(md5sum < "$WORK/blow/checkpoint.h5")" = "$good" ] || fail "the last good checkpoint was replaced"
+# The kept checkpoint is a good state: a restart with a sane dt runs.
+"$SALTO" run "$CASE" -o "$WORK/resume" "${SMALL[@]}" --set run.steps=2 \
+  --set "run.restart=\"$WORK/blow/checkpoint.h5\"" || fail "cannot restart from the kept checkpoint"
+for attempt in 1 2 3; do
+  "$SALTO" run "$CASE" -o "$WORK/kill$attempt" "${SMALL[@]}" --set run.steps=100000 \
+    --set run.checkpoint_interval=1 &
+  pid=$!
+  sleep "$(awk -v a=$attempt 'BEGIN{srand(a); print 1.0 + rand()}')"
+  kill -9 $pid
+  wait $pid 2>/dev/null || true
+  [ -f "$WORK/kill$attempt/checkpoint.h5" ] || fail "no checkpoint after kill $attempt"
+  "$SALTO" run "$CASE" -o "$WORK/after$attempt" "${SMALL[@]}" --set run.steps=1 \
+    --set "run.restart=\"$WORK/kill$attempt/checkpoint.h5\"" ||
+    fail "checkpoint left by kill $attempt is broken"
+done
+echo "1 passed, 0 failed"
