@@ -61,7 +61,7 @@ GridSpec grid_spec_from_case(const CaseFile& c) {
 }
 
 ChannelFlow::ChannelFlow(const ChannelGrid& g, const FlowParams& p, MPI_Comm comm)
-    : g_(g), p_(p), comm_(comm), state_(g), n_cur_(g), n_prev_(g), increment_(g),
+    : g_(g), p_(p), comm_(comm), state_(g), n_cur_(g), n_prev_(g),
       div_(g.nx, g.ny, g.nz_local), phi_(g.nx, g.ny, g.nz_local),
       pressure_(make_pressure_solver(p.pressure_solver, g, comm, p.petsc_options)),
       wall_diffusion_(g, p.bottom, p.top) {
@@ -183,29 +183,10 @@ void ChannelFlow::substep(int k, double dt) {
   }
   {
     ScopedTimer t(timers_.slot("rk_update"));
-    Field3* n_now[3] = {&n_cur_.u, &n_cur_.v, &n_cur_.w};
-    Field3* n_old[3] = {&n_prev_.u, &n_prev_.v, &n_prev_.w};
-    Field3* inc[3] = {&increment_.u, &increment_.v, &increment_.w};
-    for (int c = 0; c < 3; ++c) {
-      const double* a = n_now[c]->data();
-      const double* b = n_old[c]->data();
-      double* o = inc[c]->data();
-      const std::size_t n = inc[c]->size();
-      if (zeta == 0.0)
-        for (std::size_t q = 0; q < n; ++q) o[q] = gamma * a[q];
-      else
-        for (std::size_t q = 0; q < n; ++q) o[q] = gamma * a[q] + zeta * b[q];
-    }
-    if (p_.implicit_y_diffusion) add_wall_normal_diffusion(g_, state_, 0.5 * fraction * nu, increment_);
-    // In flow-rate mode this is the last step's gradient; hold_flow_rate adds the rest.
-    const double drive = state_.dpdx_drive * fraction;
-    for (int kk = 0; kk < g_.nz_local; ++kk)
-      for (int j = 0; j < g_.ny; ++j)
-        for (int i = 0; i < g_.nx; ++i) {
-          state_.u(i, j, kk) += dt * (increment_.u(i, j, kk) + drive);
-          state_.w(i, j, kk) += dt * increment_.w(i, j, kk);
-          if (j > 0) state_.v(i, j, kk) += dt * increment_.v(i, j, kk);
-        }
+    // In flow-rate mode `drive` is the last step's gradient; hold_flow_rate adds the rest.
+    const RkUpdate c{dt, gamma, zeta, p_.implicit_y_diffusion ? 0.5 * fraction * nu : 0.0,
+                     state_.dpdx_drive * fraction};
+    rk_explicit_update(g_, c, n_cur_, n_prev_, state_);
   }
   if (p_.implicit_y_diffusion) {
     ScopedTimer t(timers_.slot("implicit_diffusion"));

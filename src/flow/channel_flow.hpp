@@ -74,7 +74,7 @@ private:
   FlowParams p_;
   MPI_Comm comm_;
   FlowState state_;
-  MomentumRhs n_cur_, n_prev_, increment_;
+  MomentumRhs n_cur_, n_prev_;
   Field3 div_, phi_;
   std::unique_ptr<PressureSolver> pressure_;
   std::optional<Smagorinsky> sgs_;

@@ -1,5 +1,7 @@
 #include "flow/momentum_terms.hpp"
 
+#include <vector>
+
 namespace salto {
 
 void convection_and_diffusion(const ChannelGrid& g, const FlowState& s, double nu,
@@ -95,6 +97,56 @@ void add_wall_normal_diffusion(const ChannelGrid& g, const FlowState& s, double 
       const double vs = nu_factor / (g.dyc(j - 1) * g.dyf(j));
       for (int i = 0; i < nx; ++i) rv[i] += vn * (v[i + sy] - v[i]) - vs * (v[i] - v[i - sy]);
     }
+}
+
+} // namespace salto
+
+namespace salto {
+
+void rk_explicit_update(const ChannelGrid& g, const RkUpdate& c, const MomentumRhs& n_now,
+                        const MomentumRhs& n_old, FlowState& s) {
+  const int nx = g.nx, ny = g.ny;
+  const std::ptrdiff_t sy = s.u.stride_y();
+  // Rows are updated from the top down; the old values of the row above,
+  // needed by the wall-normal second difference, are kept in a line buffer.
+  std::vector<double> old_u(nx), old_v(nx), old_w(nx);
+  const double a = c.explicit_y_diffusion;
+  for (int k = 0; k < g.nz_local; ++k) {
+    for (int j = ny - 1; j >= 0; --j) {
+      const auto o = s.u.index(0, j, k);
+      double* u = s.u.data() + o;
+      double* v = s.v.data() + o;
+      double* w = s.w.data() + o;
+      const double *nu_ = n_now.u.data() + o, *nv = n_now.v.data() + o, *nw = n_now.w.data() + o;
+      const double *pu = n_old.u.data() + o, *pv = n_old.v.data() + o, *pw = n_old.w.data() + o;
+      const bool top_row = (j == ny - 1);
+      // Above the top row is the wall ghost (u, w) or the wall face (v): never updated.
+      const double* au = top_row ? u + sy : old_u.data();
+      const double* aw = top_row ? w + sy : old_w.data();
+      const double* av = top_row ? v + sy : old_v.data();
+      const double yn = a / (g.dyf(j + 1) * g.dyc(j)), ys = a / (g.dyf(j) * g.dyc(j));
+      for (int i = 0; i < nx; ++i) {
+        const double uo = u[i], wo = w[i];
+        const double du = c.gamma * nu_[i] + c.zeta * pu[i] + c.drive +
+                          yn * (au[i] - uo) - ys * (uo - u[i - sy]);
+        const double dw =
+            c.gamma * nw[i] + c.zeta * pw[i] + yn * (aw[i] - wo) - ys * (wo - w[i - sy]);
+        old_u[i] = uo;
+        old_w[i] = wo;
+        u[i] = uo + c.dt * du;
+        w[i] = wo + c.dt * dw;
+      }
+      if (j == 0) continue;
+      const double vn = a / (g.dyc(j) * g.dyf(j)), vs = a / (g.dyc(j - 1) * g.dyf(j));
+      for (int i = 0; i < nx; ++i) {
+        const double vo = v[i];
+        const double dv =
+            c.gamma * nv[i] + c.zeta * pv[i] + vn * (av[i] - vo) - vs * (vo - v[i - sy]);
+        old_v[i] = vo;
+        v[i] = vo + c.dt * dv;
+      }
+    }
+  }
 }
 
 } // namespace salto

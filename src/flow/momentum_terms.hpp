@@ -22,4 +22,15 @@ void convection_and_diffusion(const ChannelGrid& g, const FlowState& s, double n
 void add_wall_normal_diffusion(const ChannelGrid& g, const FlowState& s, double nu_factor,
                                MomentumRhs& out);
 
+// The explicit part of one RK3 substep, in place:
+//   q += dt [gamma N(q) + zeta N_prev + a d2q/dy2 + drive e_x],
+// with a = alpha_k nu the Crank-Nicolson explicit half (0 when y is explicit).
+struct RkUpdate {
+  double dt, gamma, zeta;
+  double explicit_y_diffusion; // alpha_k nu
+  double drive;                // -dP/dx times the substep fraction
+};
+void rk_explicit_update(const ChannelGrid& g, const RkUpdate& c, const MomentumRhs& n_now,
+                        const MomentumRhs& n_old, FlowState& s);
+
 } // namespace salto

@@ -20,7 +20,8 @@ FftPoissonSolver::FftPoissonSolver(const ChannelGrid& grid, MPI_Comm comm)
 
   real_lines_.resize(static_cast<std::size_t>(nx) * ny * nzl);
   slab_modes_.resize(static_cast<std::size_t>(nkx_) * ny * nzl);
-  z_lines_.resize(static_cast<std::size_t>(std::max(nkxl_, 1)) * ny * nz);
+  // With one rank the slab layout is already [kz][j][kx]: no transpose.
+  if (nranks > 1) z_lines_.resize(static_cast<std::size_t>(std::max(nkxl_, 1)) * ny * nz);
   send_.resize(slab_modes_.size());
   recv_.resize(z_lines_.size());
   send_counts_.resize(nranks);
@@ -37,17 +38,20 @@ FftPoissonSolver::FftPoissonSolver(const ChannelGrid& grid, MPI_Comm comm)
   }
 
   auto* modes = reinterpret_cast<fftw_complex*>(slab_modes_.data());
-  auto* zl = reinterpret_cast<fftw_complex*>(z_lines_.data());
+  auto* zl = reinterpret_cast<fftw_complex*>(z_line_data());
   const int lines_x = ny * nzl;
+  // FFTW_MEASURE overwrites the buffers while planning; they hold no data yet.
+  const unsigned flags = FFTW_MEASURE;
   forward_x_.reset(fftw_plan_many_dft_r2c(1, &nx, lines_x, real_lines_.data(), nullptr, 1, nx,
-                                          modes, nullptr, 1, nkx_, FFTW_ESTIMATE));
+                                          modes, nullptr, 1, nkx_, flags));
   backward_x_.reset(fftw_plan_many_dft_c2r(1, &nx, lines_x, modes, nullptr, 1, nkx_,
-                                           real_lines_.data(), nullptr, 1, nx, FFTW_ESTIMATE));
+                                           real_lines_.data(), nullptr, 1, nx, flags));
+  // z transforms along the slowest index: stride ny * nkxl, lines side by side.
   const int lines_z = std::max(nkxl_, 1) * ny;
-  forward_z_.reset(fftw_plan_many_dft(1, &nz, lines_z, zl, nullptr, 1, nz, zl, nullptr, 1, nz,
-                                      FFTW_FORWARD, FFTW_ESTIMATE));
-  backward_z_.reset(fftw_plan_many_dft(1, &nz, lines_z, zl, nullptr, 1, nz, zl, nullptr, 1, nz,
-                                       FFTW_BACKWARD, FFTW_ESTIMATE));
+  forward_z_.reset(fftw_plan_many_dft(1, &nz, lines_z, zl, nullptr, lines_z, 1, zl, nullptr,
+                                      lines_z, 1, FFTW_FORWARD, flags));
+  backward_z_.reset(fftw_plan_many_dft(1, &nz, lines_z, zl, nullptr, lines_z, 1, zl, nullptr,
+                                       lines_z, 1, FFTW_BACKWARD, flags));
 
   // Factorise the y operator for each wavenumber pair once.
   const std::size_t n_lu = static_cast<std::size_t>(nkxl_) * ny * nz;
@@ -60,23 +64,23 @@ FftPoissonSolver::FftPoissonSolver(const ChannelGrid& grid, MPI_Comm comm)
     upper[j] = j < ny - 1 ? 1.0 / (grid.dyf(j + 1) * grid.dyc(j)) : 0.0;
     diag0[j] = -(lower_[j] + upper[j]);
   }
-  for (int a = 0; a < nkxl_; ++a) {
-    const double sx = std::sin(M_PI * (kx0_ + a) / nx);
-    const double lambda_x = 4.0 / (grid.dx * grid.dx) * sx * sx;
-    for (int m = 0; m < nz; ++m) {
-      const double sz = std::sin(M_PI * m / nz);
-      const double lambda = lambda_x + 4.0 / (grid.dz * grid.dz) * sz * sz;
+  for (int m = 0; m < nz; ++m) {
+    const double sz = std::sin(M_PI * m / nz);
+    const double lambda_z = 4.0 / (grid.dz * grid.dz) * sz * sz;
+    for (int a = 0; a < nkxl_; ++a) {
+      const double sx = std::sin(M_PI * (kx0_ + a) / nx);
+      const double lambda = lambda_z + 4.0 / (grid.dx * grid.dx) * sx * sx;
       const bool singular = (kx0_ + a == 0 && m == 0);
       double prev_upper = 0.0;
       for (int j = 0; j < ny; ++j) {
-        const std::size_t idx = (static_cast<std::size_t>(a) * ny + j) * nz + m;
+        const std::size_t idx = (static_cast<std::size_t>(m) * ny + j) * nkxl_ + a;
         // The mean mode is fixed by pinning phi at the first row.
         const double d = singular && j == 0 ? 1.0 : diag0[j] - lambda;
         const double up = singular && j == 0 ? 0.0 : upper[j];
         const double lo = singular && j == 1 ? 0.0 : lower_[j];
         const double pivot = d - (j > 0 ? lo * prev_upper : 0.0);
         inv_pivot_[idx] = 1.0 / pivot;
-        upper_prime_[idx] = up * inv_pivot_[idx];
+        upper_prime_[idx] = up / pivot;
         prev_upper = upper_prime_[idx];
       }
     }
@@ -84,7 +88,7 @@ FftPoissonSolver::FftPoissonSolver(const ChannelGrid& grid, MPI_Comm comm)
 }
 
 void FftPoissonSolver::transpose_to_z_lines() {
-  const int ny = grid_.ny, nzl = grid_.nz_local, nz = grid_.nz;
+  const int ny = grid_.ny, nzl = grid_.nz_local;
   for (int r = 0; r < grid_.nranks; ++r) {
     std::complex<double>* out = send_.data() + send_displs_[r];
     for (int k = 0; k < nzl; ++k)
@@ -101,18 +105,19 @@ void FftPoissonSolver::transpose_to_z_lines() {
     for (int k = 0; k < grid_.slab_sizes[r]; ++k)
       for (int j = 0; j < ny; ++j)
         for (int a = 0; a < nkxl_; ++a)
-          z_lines_[(static_cast<std::size_t>(a) * ny + j) * nz + grid_.slab_starts[r] + k] = *in++;
+          z_lines_[(static_cast<std::size_t>(grid_.slab_starts[r] + k) * ny + j) * nkxl_ + a] =
+              *in++;
   }
 }
 
 void FftPoissonSolver::transpose_to_slabs() {
-  const int ny = grid_.ny, nzl = grid_.nz_local, nz = grid_.nz;
+  const int ny = grid_.ny, nzl = grid_.nz_local;
   for (int r = 0; r < grid_.nranks; ++r) {
     std::complex<double>* out = recv_.data() + recv_displs_[r];
     for (int k = 0; k < grid_.slab_sizes[r]; ++k)
       for (int j = 0; j < ny; ++j)
         for (int a = 0; a < nkxl_; ++a)
-          *out++ = z_lines_[(static_cast<std::size_t>(a) * ny + j) * nz + grid_.slab_starts[r] + k];
+          *out++ = z_lines_[(static_cast<std::size_t>(grid_.slab_starts[r] + k) * ny + j) * nkxl_ + a];
   }
   MPI_Alltoallv(recv_.data(), recv_counts_.data(), recv_displs_.data(), MPI_C_DOUBLE_COMPLEX,
                 send_.data(), send_counts_.data(), send_displs_.data(), MPI_C_DOUBLE_COMPLEX,
@@ -128,29 +133,29 @@ void FftPoissonSolver::transpose_to_slabs() {
 }
 
 void FftPoissonSolver::solve_tridiagonal_lines() {
-  const int ny = grid_.ny, nz = grid_.nz;
-  for (int a = 0; a < nkxl_; ++a) {
-    auto* base = z_lines_.data() + static_cast<std::size_t>(a) * ny * nz;
-    const double* ip = inv_pivot_.data() + static_cast<std::size_t>(a) * ny * nz;
-    const double* up = upper_prime_.data() + static_cast<std::size_t>(a) * ny * nz;
-    const bool has_mean = (kx0_ + a == 0);
-    if (has_mean) base[0] = 0.0; // pinned row of the mean mode
-    for (int m = 0; m < nz; ++m) base[m] *= ip[m];
+  const int ny = grid_.ny, nz = grid_.nz, na = nkxl_;
+  const std::size_t plane = static_cast<std::size_t>(ny) * na;
+  std::complex<double>* data = z_line_data();
+  for (int m = 0; m < nz; ++m) {
+    auto* base = data + m * plane;
+    const double* ip = inv_pivot_.data() + m * plane;
+    const double* up = upper_prime_.data() + m * plane;
+    const bool has_mean = (m == 0 && kx0_ == 0);
+    // Pinned row of the mean mode: phi = 0 there, so row 1 sees no coupling to it.
+    if (has_mean) base[0] = 0.0;
+    for (int a = 0; a < na; ++a) base[a] *= ip[a];
     for (int j = 1; j < ny; ++j) {
-      auto* row = base + static_cast<std::size_t>(j) * nz;
-      const auto* prev = row - nz;
-      const double* ipj = ip + static_cast<std::size_t>(j) * nz;
+      auto* row = base + static_cast<std::size_t>(j) * na;
+      const auto* prev = row - na;
+      const double* ipj = ip + static_cast<std::size_t>(j) * na;
       const double l = lower_[j];
-      for (int m = 0; m < nz; ++m) {
-        const double lo = (has_mean && m == 0 && j == 1) ? 0.0 : l;
-        row[m] = (row[m] - lo * prev[m]) * ipj[m];
-      }
+      for (int a = 0; a < na; ++a) row[a] = (row[a] - l * prev[a]) * ipj[a];
     }
     for (int j = ny - 2; j >= 0; --j) {
-      auto* row = base + static_cast<std::size_t>(j) * nz;
-      const auto* next = row + nz;
-      const double* upj = up + static_cast<std::size_t>(j) * nz;
-      for (int m = 0; m < nz; ++m) row[m] -= upj[m] * next[m];
+      auto* row = base + static_cast<std::size_t>(j) * na;
+      const auto* next = row + na;
+      const double* upj = up + static_cast<std::size_t>(j) * na;
+      for (int a = 0; a < na; ++a) row[a] -= upj[a] * next[a];
     }
   }
 }
@@ -163,11 +168,11 @@ void FftPoissonSolver::solve(const Field3& rhs, Field3& phi) {
       std::copy(src, src + nx, real_lines_.data() + (static_cast<std::size_t>(k) * ny + j) * nx);
     }
   fftw_execute(forward_x_.get());
-  transpose_to_z_lines();
+  if (grid_.nranks > 1) transpose_to_z_lines();
   if (nkxl_ > 0) fftw_execute(forward_z_.get());
   solve_tridiagonal_lines();
   if (nkxl_ > 0) fftw_execute(backward_z_.get());
-  transpose_to_slabs();
+  if (grid_.nranks > 1) transpose_to_slabs();
   fftw_execute(backward_x_.get());
   const double norm = 1.0 / (static_cast<double>(nx) * grid_.nz);
   for (int k = 0; k < nzl; ++k)

@@ -27,6 +27,10 @@ private:
   void transpose_to_z_lines();
   void transpose_to_slabs();
   void solve_tridiagonal_lines();
+  // The [kz][j][kx_local] layout of the z transforms: the slab buffer itself on one rank.
+  std::complex<double>* z_line_data() {
+    return grid_.nranks > 1 ? z_lines_.data() : slab_modes_.data();
+  }
 
   const ChannelGrid& grid_;
   MPI_Comm comm_;
@@ -35,10 +39,10 @@ private:
   std::vector<int> kx_starts_, kx_sizes_;
   std::vector<double> real_lines_;                 // [k][j][i]
   std::vector<std::complex<double>> slab_modes_;   // [k][j][kx]
-  std::vector<std::complex<double>> z_lines_;      // [kx_local][j][kz]
+  std::vector<std::complex<double>> z_lines_;      // [kz][j][kx_local], several ranks only
   std::vector<std::complex<double>> send_, recv_;
   std::vector<int> send_counts_, send_displs_, recv_counts_, recv_displs_;
-  // LU factors of the y operator for every (kx_local, kz): [kx_local][j][kz].
+  // LU factors of the y operator for every (kz, kx_local): [kz][j][kx_local].
   std::vector<double> lower_, inv_pivot_, upper_prime_;
   FftwPlan forward_x_, backward_x_, forward_z_, backward_z_;
 };

@@ -14,23 +14,26 @@ Smagorinsky::Smagorinsky(const ChannelGrid& g, SmagorinskyParams params)
 void Smagorinsky::update(const FlowState& s, double nu, double u_tau, MPI_Comm comm) {
   const int nx = g_.nx, ny = g_.ny, nzl = g_.nz_local;
   const double idx = 1.0 / g_.dx, idz = 1.0 / g_.dz;
+  const std::ptrdiff_t sy = s.u.stride_y(), sz = s.u.stride_z();
   // Edge strain rates. s12 at (x face i, y face j, z_c k), j = 0..ny;
   // s13 at (x face i, y_c j, z face k), k = 0..nzl; s23 at (x_c i, y face j, z face k).
   for (int k = 0; k <= nzl; ++k)
     for (int j = 0; j <= ny; ++j) {
-      const double idyf = 1.0 / g_.dyf(j);
-      for (int i = 0; i <= nx; ++i) {
-        if (k < nzl)
-          s12_(i, j, k) = 0.5 * ((s.u(i, j, k) - s.u(i, j - 1, k)) * idyf +
-                                 (s.v(i, j, k) - s.v(i - 1, j, k)) * idx);
-        if (j < ny)
-          s13_(i, j, k) = 0.5 * ((s.u(i, j, k) - s.u(i, j, k - 1)) * idz +
-                                 (s.w(i, j, k) - s.w(i - 1, j, k)) * idx);
-        s23_(i, j, k) = 0.5 * ((s.v(i, j, k) - s.v(i, j, k - 1)) * idz +
-                               (s.w(i, j, k) - s.w(i, j - 1, k)) * idyf);
-      }
+      const double idyf = 0.5 / g_.dyf(j), hx = 0.5 * idx, hz = 0.5 * idz;
+      const auto o = s.u.index(0, j, k);
+      const double* u = s.u.data() + o;
+      const double* v = s.v.data() + o;
+      const double* w = s.w.data() + o;
+      double* e12 = s12_.data() + o;
+      double* e13 = s13_.data() + o;
+      double* e23 = s23_.data() + o;
+      if (k < nzl)
+        for (int i = 0; i <= nx; ++i) e12[i] = (u[i] - u[i - sy]) * idyf + (v[i] - v[i - 1]) * hx;
+      if (j < ny)
+        for (int i = 0; i <= nx; ++i) e13[i] = (u[i] - u[i - sz]) * hz + (w[i] - w[i - 1]) * hx;
+      for (int i = 0; i <= nx; ++i) e23[i] = (v[i] - v[i - sz]) * hz + (w[i] - w[i - sy]) * idyf;
     }
-  max_rate_ = 0.0;
+  double max_rate = 0.0;
   for (int k = 0; k < nzl; ++k)
     for (int j = 0; j < ny; ++j) {
       const double idyc = 1.0 / g_.dyc(j);
@@ -40,73 +43,92 @@ void Smagorinsky::update(const FlowState& s, double nu, double u_tau, MPI_Comm c
       const double delta = std::cbrt(g_.dx * g_.dyc(j) * g_.dz);
       const double length2 = std::pow(params_.cs * delta * damping, 2);
       const double rate = idx * idx + idyc * idyc + idz * idz;
+      const auto o = s.u.index(0, j, k);
+      const double* u = s.u.data() + o;
+      const double* v = s.v.data() + o;
+      const double* w = s.w.data() + o;
+      const double* e12 = s12_.data() + o;
+      const double* e13 = s13_.data() + o;
+      const double* e23 = s23_.data() + o;
+      double* nt = nu_t_.data() + o;
+      double row_max = 0.0;
       for (int i = 0; i < nx; ++i) {
-        const double s11 = (s.u(i + 1, j, k) - s.u(i, j, k)) * idx;
-        const double s22 = (s.v(i, j + 1, k) - s.v(i, j, k)) * idyc;
-        const double s33 = (s.w(i, j, k + 1) - s.w(i, j, k)) * idz;
-        const double a12 = 0.25 * (s12_(i, j, k) + s12_(i + 1, j, k) + s12_(i, j + 1, k) +
-                                   s12_(i + 1, j + 1, k));
-        const double a13 = 0.25 * (s13_(i, j, k) + s13_(i + 1, j, k) + s13_(i, j, k + 1) +
-                                   s13_(i + 1, j, k + 1));
-        const double a23 = 0.25 * (s23_(i, j, k) + s23_(i, j + 1, k) + s23_(i, j, k + 1) +
-                                   s23_(i, j + 1, k + 1));
-        const double s2 = s11 * s11 + s22 * s22 + s33 * s33 + 2.0 * (a12 * a12 + a13 * a13 + a23 * a23);
-        const double nt = length2 * std::sqrt(2.0 * s2);
-        nu_t_(i, j, k) = nt;
-        max_rate_ = std::max(max_rate_, nt * rate);
+        const double s11 = (u[i + 1] - u[i]) * idx;
+        const double s22 = (v[i + sy] - v[i]) * idyc;
+        const double s33 = (w[i + sz] - w[i]) * idz;
+        const double a12 = 0.25 * (e12[i] + e12[i + 1] + e12[i + sy] + e12[i + 1 + sy]);
+        const double a13 = 0.25 * (e13[i] + e13[i + 1] + e13[i + sz] + e13[i + 1 + sz]);
+        const double a23 = 0.25 * (e23[i] + e23[i + sy] + e23[i + sz] + e23[i + sy + sz]);
+        const double s2 =
+            s11 * s11 + s22 * s22 + s33 * s33 + 2.0 * (a12 * a12 + a13 * a13 + a23 * a23);
+        nt[i] = length2 * std::sqrt(2.0 * s2);
+        row_max = std::max(row_max, nt[i]);
       }
+      max_rate = std::max(max_rate, row_max * rate);
     }
+  max_rate_ = max_rate;
   // nu_t vanishes on the walls, so the stresses on wall edges are zero.
   exchange_halo(nu_t_, comm);
   for (int k = 0; k <= nzl; ++k)
-    for (int j = 0; j <= ny; ++j)
-      for (int i = 0; i <= nx; ++i) {
-        const bool wall = (j == 0 || j == ny);
-        if (k < nzl) {
-          const double nt = wall ? 0.0
-                                 : 0.25 * (nu_t_(i, j, k) + nu_t_(i - 1, j, k) +
-                                           nu_t_(i, j - 1, k) + nu_t_(i - 1, j - 1, k));
-          s12_(i, j, k) *= 2.0 * nt;
-        }
-        if (j < ny) {
-          const double nt = 0.25 * (nu_t_(i, j, k) + nu_t_(i - 1, j, k) + nu_t_(i, j, k - 1) +
-                                    nu_t_(i - 1, j, k - 1));
-          s13_(i, j, k) *= 2.0 * nt;
-        }
-        const double nt = wall ? 0.0
-                               : 0.25 * (nu_t_(i, j, k) + nu_t_(i, j - 1, k) +
-                                         nu_t_(i, j, k - 1) + nu_t_(i, j - 1, k - 1));
-        s23_(i, j, k) *= 2.0 * nt;
+    for (int j = 0; j <= ny; ++j) {
+      const bool wall = (j == 0 || j == ny);
+      const auto o = s.u.index(0, j, k);
+      const double* n = nu_t_.data() + o;
+      double* e12 = s12_.data() + o;
+      double* e13 = s13_.data() + o;
+      double* e23 = s23_.data() + o;
+      // 2 nu_t at the edge: the average of the four cells around it, times two.
+      if (k < nzl) {
+        if (wall)
+          for (int i = 0; i <= nx; ++i) e12[i] = 0.0;
+        else
+          for (int i = 0; i <= nx; ++i)
+            e12[i] *= 0.5 * (n[i] + n[i - 1] + n[i - sy] + n[i - 1 - sy]);
       }
+      if (j < ny)
+        for (int i = 0; i <= nx; ++i) e13[i] *= 0.5 * (n[i] + n[i - 1] + n[i - sz] + n[i - 1 - sz]);
+      if (wall)
+        for (int i = 0; i <= nx; ++i) e23[i] = 0.0;
+      else
+        for (int i = 0; i <= nx; ++i) e23[i] *= 0.5 * (n[i] + n[i - sy] + n[i - sz] + n[i - sy - sz]);
+    }
 }
 
 void Smagorinsky::add_stress_divergence(const FlowState& s, MomentumRhs& rhs) const {
   const int nx = g_.nx, ny = g_.ny, nzl = g_.nz_local;
   const double idx = 1.0 / g_.dx, idz = 1.0 / g_.dz;
-  // Normal stresses 2 nu_t S_ii at cell centres, computed where needed.
-  auto t11 = [&](int i, int j, int k) {
-    return 2.0 * nu_t_(i, j, k) * (s.u(i + 1, j, k) - s.u(i, j, k)) * idx;
-  };
-  auto t22 = [&](int i, int j, int k) {
-    return 2.0 * nu_t_(i, j, k) * (s.v(i, j + 1, k) - s.v(i, j, k)) / g_.dyc(j);
-  };
-  auto t33 = [&](int i, int j, int k) {
-    return 2.0 * nu_t_(i, j, k) * (s.w(i, j, k + 1) - s.w(i, j, k)) * idz;
-  };
+  const std::ptrdiff_t sy = s.u.stride_y(), sz = s.u.stride_z();
+  const double two_idx2 = 2.0 * idx * idx, two_idz2 = 2.0 * idz * idz;
   for (int k = 0; k < nzl; ++k)
     for (int j = 0; j < ny; ++j) {
       const double idyc = 1.0 / g_.dyc(j);
+      const auto o = s.u.index(0, j, k);
+      const double* u = s.u.data() + o;
+      const double* v = s.v.data() + o;
+      const double* w = s.w.data() + o;
+      const double* n = nu_t_.data() + o;
+      const double* e12 = s12_.data() + o;
+      const double* e13 = s13_.data() + o;
+      const double* e23 = s23_.data() + o;
+      double* ru = rhs.u.data() + o;
+      double* rv = rhs.v.data() + o;
+      double* rw = rhs.w.data() + o;
+      // Normal stresses 2 nu_t S_ii at the cell centres either side of each face.
       for (int i = 0; i < nx; ++i) {
-        rhs.u(i, j, k) += (t11(i, j, k) - t11(i - 1, j, k)) * idx +
-                          (s12_(i, j + 1, k) - s12_(i, j, k)) * idyc +
-                          (s13_(i, j, k + 1) - s13_(i, j, k)) * idz;
-        rhs.w(i, j, k) += (s13_(i + 1, j, k) - s13_(i, j, k)) * idx +
-                          (s23_(i, j + 1, k) - s23_(i, j, k)) * idyc +
-                          (t33(i, j, k) - t33(i, j, k - 1)) * idz;
-        if (j > 0)
-          rhs.v(i, j, k) += (s12_(i + 1, j, k) - s12_(i, j, k)) * idx +
-                            (t22(i, j, k) - t22(i, j - 1, k)) / g_.dyf(j) +
-                            (s23_(i, j, k + 1) - s23_(i, j, k)) * idz;
+        const double t11 = n[i] * (u[i + 1] - u[i]), t11w = n[i - 1] * (u[i] - u[i - 1]);
+        const double t33 = n[i] * (w[i + sz] - w[i]), t33b = n[i - sz] * (w[i] - w[i - sz]);
+        ru[i] += (t11 - t11w) * two_idx2 + (e12[i + sy] - e12[i]) * idyc +
+                 (e13[i + sz] - e13[i]) * idz;
+        rw[i] += (e13[i + 1] - e13[i]) * idx + (e23[i + sy] - e23[i]) * idyc +
+                 (t33 - t33b) * two_idz2;
+      }
+      if (j == 0) continue;
+      const double idyf = 1.0 / g_.dyf(j);
+      const double c_hi = 2.0 / g_.dyc(j) * idyf, c_lo = 2.0 / g_.dyc(j - 1) * idyf;
+      for (int i = 0; i < nx; ++i) {
+        const double t22 = n[i] * (v[i + sy] - v[i]) * c_hi;
+        const double t22s = n[i - sy] * (v[i] - v[i - sy]) * c_lo;
+        rv[i] += (e12[i + 1] - e12[i]) * idx + (t22 - t22s) + (e23[i + sz] - e23[i]) * idz;
       }
     }
 }
