@@ -50,3 +50,33 @@ TEST_P(Poiseuille, SecondOrderInY) {
 
 // 0: uniform grid; 0.02: tanh grid with the wall cell at 0.02 h for ny = 32.
 INSTANTIATE_TEST_SUITE_P(Grids, Poiseuille, ::testing::Values(0.0, 0.02));
+
+TEST(Poiseuille, ConstantFlowRateHoldsBulkAndFindsTheGradient) {
+  // Laminar flow held at U_b = 2: the steady gradient is -dP/dx = 3 nu U_b / h^2.
+  const Comm c;
+  GridSpec s;
+  s.nx = 4;
+  s.nz = 4;
+  s.ny = 64;
+  const ChannelGrid g(s, c.rank(), c.size());
+  FlowParams p;
+  p.re_tau = 10.0;
+  p.sgs = false;
+  p.driving = Driving::FlowRate;
+  p.u_bulk_target = 2.0;
+  ChannelFlow flow(g, p, MPI_COMM_WORLD);
+  set_initial_condition(flow, {"rest", 0.0, 1});
+  flow.project(); // puts the flow at the target bulk velocity
+  double worst_bulk = 0.0;
+  for (int n = 0; n < 2400; ++n) {
+    flow.step_with_dt(0.05);
+    worst_bulk = std::max(worst_bulk, std::abs(flow.bulk_velocity() - 2.0));
+  }
+  const double expected = 3.0 * p.nu() * 2.0;
+  const double rel = std::abs(flow.state().dpdx_drive - expected) / expected;
+  if (c.is_root())
+    std::printf("[ flow rate ] max |U_b - 2| = %.2e; -dP/dx = %.6f vs 3 nu U_b = %.6f (%.2e)\n",
+                worst_bulk, flow.state().dpdx_drive, expected, rel);
+  EXPECT_LT(worst_bulk, 1e-12);
+  EXPECT_LT(rel, 1e-3); // the second-order wall error at ny = 64
+}

@@ -21,6 +21,8 @@ int main(int argc, char** argv) {
     run->add_option("-o,--output", opts.output_dir, "output folder (default output/<case name>)");
     run->add_option("--set", opts.overrides, "override a case key: dotted.key=value (repeatable)");
     run->add_flag("-q,--quiet", opts.quiet, "no progress lines");
+    // Anything else that looks like a PETSc option (-ksp_*, -pc_*, ...) goes to PETSc.
+    run->allow_extras();
     auto* check = app.add_subcommand("check", "validate a case file and exit");
     check->add_option("case", opts.case_path, "case file (TOML)")->required();
     check->add_option("--set", opts.overrides, "override a case key: dotted.key=value");
@@ -29,6 +31,13 @@ int main(int argc, char** argv) {
     } catch (const CLI::ParseError& e) {
       const int rc = root ? app.exit(e) : 0;
       return rc == 0 ? 0 : 2;
+    }
+    for (const auto& extra : run->remaining()) {
+      if (extra.empty() || extra[0] != '-') {
+        if (root) std::fprintf(stderr, "salto: error: unexpected argument '%s'\n", extra.c_str());
+        return 2;
+      }
+      salto::command_line_petsc_options() += extra + " ";
     }
     try {
       if (run->parsed()) code = salto::run_case(opts);

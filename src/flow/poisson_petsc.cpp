@@ -13,6 +13,11 @@ void check(PetscErrorCode code, const char* what) {
 }
 } // namespace
 
+std::string& command_line_petsc_options() {
+  static std::string options;
+  return options;
+}
+
 PetscSession::PetscSession() {
   PetscBool initialized = PETSC_FALSE;
   PetscInitialized(&initialized);
@@ -80,28 +85,19 @@ PetscPoissonSolver::PetscPoissonSolver(const ChannelGrid& grid, MPI_Comm comm,
   check(MatSetNullSpace(matrix_.get(), null_space_.get()), "MatSetNullSpace");
 
   check(KSPCreate(comm, ksp_.out()), "KSPCreate");
-  check(KSPSetOptionsPrefix(ksp_.get(), "salto_p_"), "KSPSetOptionsPrefix");
   check(KSPSetOperators(ksp_.get(), matrix_.get(), matrix_.get()), "KSPSetOperators");
   check(KSPSetType(ksp_.get(), KSPCG), "KSPSetType");
   PC pc = nullptr;
   check(KSPGetPC(ksp_.get(), &pc), "KSPGetPC");
   check(PCSetType(pc, PCGAMG), "PCSetType");
   check(KSPSetTolerances(ksp_.get(), 1e-12, 1e-50, PETSC_DEFAULT, 10000), "KSPSetTolerances");
-  // Options from the case file apply to this solver's prefix; options given
-  // without a prefix in PETSC_OPTIONS still act through KSPSetFromOptions.
-  std::string prefixed;
-  std::string token;
-  for (std::size_t pos = 0; pos <= options.size(); ++pos) {
-    if (pos == options.size() || options[pos] == ' ') {
-      if (!token.empty())
-        prefixed += (token[0] == '-' ? "-salto_p_" + token.substr(1) : token) + " ";
-      token.clear();
-    } else {
-      token += options[pos];
-    }
-  }
-  if (PetscOptionsInsertString(nullptr, prefixed.c_str()) != 0)
+  // Case-file options first; options on the command line (inserted at start-up)
+  // and in $PETSC_OPTIONS take precedence because they are inserted again after.
+  if (PetscOptionsInsertString(nullptr, options.c_str()) != 0)
     throw InputError("flow.pressure.petsc_options: PETSc rejected '" + options + "'");
+  if (PetscOptionsInsertString(nullptr, command_line_petsc_options().c_str()) != 0)
+    throw InputError("PETSc rejected the command-line options '" + command_line_petsc_options() +
+                     "'");
   check(KSPSetFromOptions(ksp_.get()), "KSPSetFromOptions");
   check(KSPSetInitialGuessNonzero(ksp_.get(), PETSC_TRUE), "KSPSetInitialGuessNonzero");
   check(KSPSetUp(ksp_.get()), "KSPSetUp");

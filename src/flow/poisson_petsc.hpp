@@ -5,6 +5,8 @@
 #include <petscdmda.h>
 #include <petscksp.h>
 
+#include <string>
+
 #include "flow/pressure_solver.hpp"
 
 namespace salto {
@@ -24,6 +26,10 @@ public:
 private:
   T obj_ = nullptr;
 };
+
+// PETSc options given on salto's command line (e.g. -ksp_monitor), applied after
+// the case file's flow.pressure.petsc_options.
+std::string& command_line_petsc_options();
 
 // Calls PetscInitialize for the lifetime of the object unless PETSc already runs.
 class PetscSession {
