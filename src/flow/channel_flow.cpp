@@ -172,14 +172,15 @@ void ChannelFlow::substep(int k, double dt) {
   const double gamma = rk_gamma[k], zeta = rk_zeta[k];
   const double fraction = gamma + zeta; // alpha_k + beta_k
   const double nu = p_.nu();
-  {
-    ScopedTimer t(timers_.slot("convection_diffusion"));
-    convection_and_diffusion(g_, state_, nu, !p_.implicit_y_diffusion, n_cur_);
-  }
   if (sgs_) {
-    ScopedTimer t(timers_.slot("sgs"));
+    ScopedTimer t(timers_.slot("sgs_viscosity"));
     sgs_->update(state_, nu, std::sqrt(std::max(wall_shear(), 1e-30)), comm_);
-    sgs_->add_stress_divergence(state_, n_cur_);
+  }
+  {
+    // Convection, molecular diffusion and the SGS stress divergence in one pass.
+    ScopedTimer t(timers_.slot("momentum_terms"));
+    convection_and_diffusion(g_, state_, nu, !p_.implicit_y_diffusion, n_cur_,
+                             sgs_ ? &*sgs_ : nullptr);
   }
   {
     ScopedTimer t(timers_.slot("rk_update"));

@@ -1,11 +1,13 @@
 #include "flow/momentum_terms.hpp"
 
+#include "flow/smagorinsky.hpp"
+
 #include <vector>
 
 namespace salto {
 
 void convection_and_diffusion(const ChannelGrid& g, const FlowState& s, double nu,
-                              bool include_y_diffusion, MomentumRhs& out) {
+                              bool include_y_diffusion, MomentumRhs& out, const Smagorinsky* sgs) {
   const int nx = g.nx, ny = g.ny, nzl = g.nz_local;
   const std::ptrdiff_t sy = s.u.stride_y(), sz = s.u.stride_z();
   const double idx = 1.0 / g.dx, idz = 1.0 / g.dz;
@@ -51,6 +53,7 @@ void convection_and_diffusion(const ChannelGrid& g, const FlowState& s, double n
       }
       if (j == 0) {
         for (int i = 0; i < nx; ++i) rv[i] = 0.0; // v on the bottom wall is not an unknown
+        if (sgs) sgs->add_stress_divergence_row(s, j, k, out);
         continue;
       }
       // v momentum at the face y_f(j), between cells j-1 and j.
@@ -69,6 +72,8 @@ void convection_and_diffusion(const ChannelGrid& g, const FlowState& s, double n
                               vnorth * (v[i + sy] - v[i]) - vsouth * (v[i] - v[i - sy]);
         rv[i] = diff_v - conv_v;
       }
+      // While the row is in cache.
+      if (sgs) sgs->add_stress_divergence_row(s, j, k, out);
     }
   }
 }

@@ -14,9 +14,13 @@ struct MomentumRhs {
   Field3 u, v, w;
 };
 
-// out = -div(u u) + nu (d2/dx2 + d2/dz2 [+ d2/dy2 if include_y_diffusion]).
+class Smagorinsky;
+
+// out = -div(u u) + nu (d2/dx2 + d2/dz2 [+ d2/dy2 if include_y_diffusion])
+//       [+ div(2 nu_t S) when an updated SGS model is given].
 void convection_and_diffusion(const ChannelGrid& g, const FlowState& s, double nu,
-                              bool include_y_diffusion, MomentumRhs& out);
+                              bool include_y_diffusion, MomentumRhs& out,
+                              const Smagorinsky* sgs = nullptr);
 
 // out += nu d2/dy2 applied to u, v, w (scaled by `factor`).
 void add_wall_normal_diffusion(const ChannelGrid& g, const FlowState& s, double nu_factor,

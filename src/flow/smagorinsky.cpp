@@ -94,43 +94,46 @@ void Smagorinsky::update(const FlowState& s, double nu, double u_tau, MPI_Comm c
     }
 }
 
-void Smagorinsky::add_stress_divergence(const FlowState& s, MomentumRhs& rhs) const {
-  const int nx = g_.nx, ny = g_.ny, nzl = g_.nz_local;
+void Smagorinsky::add_stress_divergence_row(const FlowState& s, int j, int k,
+                                           MomentumRhs& rhs) const {
+  const int nx = g_.nx;
   const double idx = 1.0 / g_.dx, idz = 1.0 / g_.dz;
   const std::ptrdiff_t sy = s.u.stride_y(), sz = s.u.stride_z();
   const double two_idx2 = 2.0 * idx * idx, two_idz2 = 2.0 * idz * idz;
-  for (int k = 0; k < nzl; ++k)
-    for (int j = 0; j < ny; ++j) {
-      const double idyc = 1.0 / g_.dyc(j);
-      const auto o = s.u.index(0, j, k);
-      const double* u = s.u.data() + o;
-      const double* v = s.v.data() + o;
-      const double* w = s.w.data() + o;
-      const double* n = nu_t_.data() + o;
-      const double* e12 = s12_.data() + o;
-      const double* e13 = s13_.data() + o;
-      const double* e23 = s23_.data() + o;
-      double* ru = rhs.u.data() + o;
-      double* rv = rhs.v.data() + o;
-      double* rw = rhs.w.data() + o;
-      // Normal stresses 2 nu_t S_ii at the cell centres either side of each face.
-      for (int i = 0; i < nx; ++i) {
-        const double t11 = n[i] * (u[i + 1] - u[i]), t11w = n[i - 1] * (u[i] - u[i - 1]);
-        const double t33 = n[i] * (w[i + sz] - w[i]), t33b = n[i - sz] * (w[i] - w[i - sz]);
-        ru[i] += (t11 - t11w) * two_idx2 + (e12[i + sy] - e12[i]) * idyc +
-                 (e13[i + sz] - e13[i]) * idz;
-        rw[i] += (e13[i + 1] - e13[i]) * idx + (e23[i + sy] - e23[i]) * idyc +
-                 (t33 - t33b) * two_idz2;
-      }
-      if (j == 0) continue;
-      const double idyf = 1.0 / g_.dyf(j);
-      const double c_hi = 2.0 / g_.dyc(j) * idyf, c_lo = 2.0 / g_.dyc(j - 1) * idyf;
-      for (int i = 0; i < nx; ++i) {
-        const double t22 = n[i] * (v[i + sy] - v[i]) * c_hi;
-        const double t22s = n[i - sy] * (v[i] - v[i - sy]) * c_lo;
-        rv[i] += (e12[i + 1] - e12[i]) * idx + (t22 - t22s) + (e23[i + sz] - e23[i]) * idz;
-      }
-    }
+  const double idyc = 1.0 / g_.dyc(j);
+  const auto o = s.u.index(0, j, k);
+  const double* u = s.u.data() + o;
+  const double* v = s.v.data() + o;
+  const double* w = s.w.data() + o;
+  const double* n = nu_t_.data() + o;
+  const double* e12 = s12_.data() + o;
+  const double* e13 = s13_.data() + o;
+  const double* e23 = s23_.data() + o;
+  double* ru = rhs.u.data() + o;
+  double* rv = rhs.v.data() + o;
+  double* rw = rhs.w.data() + o;
+  // Normal stresses 2 nu_t S_ii at the cell centres either side of each face.
+  for (int i = 0; i < nx; ++i) {
+    const double t11 = n[i] * (u[i + 1] - u[i]), t11w = n[i - 1] * (u[i] - u[i - 1]);
+    const double t33 = n[i] * (w[i + sz] - w[i]), t33b = n[i - sz] * (w[i] - w[i - sz]);
+    ru[i] +=
+        (t11 - t11w) * two_idx2 + (e12[i + sy] - e12[i]) * idyc + (e13[i + sz] - e13[i]) * idz;
+    rw[i] +=
+        (e13[i + 1] - e13[i]) * idx + (e23[i + sy] - e23[i]) * idyc + (t33 - t33b) * two_idz2;
+  }
+  if (j == 0) return;
+  const double idyf = 1.0 / g_.dyf(j);
+  const double c_hi = 2.0 / g_.dyc(j) * idyf, c_lo = 2.0 / g_.dyc(j - 1) * idyf;
+  for (int i = 0; i < nx; ++i) {
+    const double t22 = n[i] * (v[i + sy] - v[i]) * c_hi;
+    const double t22s = n[i - sy] * (v[i] - v[i - sy]) * c_lo;
+    rv[i] += (e12[i + 1] - e12[i]) * idx + (t22 - t22s) + (e23[i + sz] - e23[i]) * idz;
+  }
+}
+
+void Smagorinsky::add_stress_divergence(const FlowState& s, MomentumRhs& rhs) const {
+  for (int k = 0; k < g_.nz_local; ++k)
+    for (int j = 0; j < g_.ny; ++j) add_stress_divergence_row(s, j, k, rhs);
 }
 
 } // namespace salto
