@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "core/case_file.hpp"
+#include "core/case_schema.hpp"
 #include "core/errors.hpp"
 #include "core/json_writer.hpp"
 #include "core/mpi_comm.hpp"
@@ -85,6 +86,14 @@ toml::value summary_table(const PreparedRun& run, const ChannelFlow& flow,
 }
 
 } // namespace
+
+int print_case_keys() {
+  std::printf("| key | type | default | meaning |\n|---|---|---|---|\n");
+  for (const auto& spec : case_schema())
+    std::printf("| `%s` | %s | `%s` | %s |\n", spec.key.c_str(), describe_expected(spec).c_str(),
+                toml::format(spec.default_value).c_str(), spec.doc.c_str());
+  return 0;
+}
 
 int check_case(const RunOptions& options) {
   const PreparedRun r = prepare(options);

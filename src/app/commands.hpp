@@ -15,5 +15,6 @@ struct RunOptions {
 
 int run_case(const RunOptions& options);
 int check_case(const RunOptions& options);
+int print_case_keys();
 
 } // namespace salto

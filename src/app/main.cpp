@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
     auto* check = app.add_subcommand("check", "validate a case file and exit");
     check->add_option("case", opts.case_path, "case file (TOML)")->required();
     check->add_option("--set", opts.overrides, "override a case key: dotted.key=value");
+    auto* keys = app.add_subcommand("keys", "list every case-file key as a Markdown table");
     try {
       app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -42,6 +43,7 @@ int main(int argc, char** argv) {
     try {
       if (run->parsed()) code = salto::run_case(opts);
       if (check->parsed()) code = salto::check_case(opts);
+      if (keys->parsed()) code = root ? salto::print_case_keys() : 0;
     } catch (const salto::InputError& e) {
       if (root) std::fprintf(stderr, "salto: error: %s\n", e.what());
       code = 2;

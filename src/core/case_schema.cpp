@@ -1,6 +1,7 @@
 #include "core/case_schema.hpp"
 
 #include <cmath>
+#include <cstdio>
 
 namespace salto {
 
@@ -86,10 +87,19 @@ std::string describe_expected(const KeySpec& spec) {
   case KeyKind::String: what = "a string"; break;
   case KeyKind::StringList: what = "a list of strings"; break;
   }
-  if (std::isfinite(spec.min) || std::isfinite(spec.max)) {
-    what += " in [" + (std::isfinite(spec.min) ? toml::format(toml::value(spec.min)) : "-inf") +
-            ", " + (std::isfinite(spec.max) ? toml::format(toml::value(spec.max)) : "inf") + "]";
-  }
+  auto number = [&](double x) {
+    if (spec.kind == KeyKind::Integer) return std::to_string(static_cast<long long>(x));
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", x);
+    return std::string(buf);
+  };
+  const bool lo = std::isfinite(spec.min), hi = std::isfinite(spec.max);
+  if (lo && hi)
+    what += " in [" + number(spec.min) + ", " + number(spec.max) + "]";
+  else if (lo)
+    what += " >= " + number(spec.min);
+  else if (hi)
+    what += " <= " + number(spec.max);
   if (!spec.choices.empty()) {
     what += " from {";
     for (std::size_t i = 0; i < spec.choices.size(); ++i)

@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Flow solver cost on the thesis grid (120 x 110 x 100, Re_tau = 590):
+# ns per cell per RK3 step and the split by phase, for fft and petsc on 1 and
+# 2 MPI ranks. Usage: bench/run_flow_bench.sh [STEPS]   (from the repository root)
+set -euo pipefail
+steps=${1:-20}
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
+echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)"
+echo
+echo "| solver | ranks | ns/cell/step | phases (ns/cell/step) |"
+echo "|---|---|---|---|"
+for solver in fft petsc; do
+  for np in 1 2; do
+    mpirun --oversubscribe --allow-run-as-root -np $np build/salto run cases/channel590.toml \
+      -o "$out/$solver$np" -q --set run.steps=$steps --set run.write_fields=false \
+      --set flow.pressure.solver=$solver
+    /usr/bin/python3 - "$out/$solver$np/summary.json" $solver $np <<'PY'
+import json, sys
+d = json.load(open(sys.argv[1]))
+t = d["timing"]
+cells, n = d["flow"]["cells"], t["timed_steps"]
+ph = ", ".join(f"{k} {v / n / cells * 1e9:.1f}" for k, v in sorted(t["phases_s"].items(), key=lambda kv: -kv[1]))
+print(f"| {sys.argv[2]} | {sys.argv[3]} | {t['flow_ns_per_cell_step']:.1f} | {ph} |")
+PY
+  done
+done

@@ -1,0 +1,33 @@
+#pragma once
+// Analytic flows for particle runs without the LES.
+#include "coupling/flow_sampler.hpp"
+
+namespace salto {
+
+// Still water.
+class QuiescentSampler final : public FlowSampler {
+public:
+  [[nodiscard]] FluidSample sample(const Vec3&, double) const override { return {}; }
+  [[nodiscard]] const char* name() const override { return "quiescent"; }
+};
+
+// Mean law of the wall over a bed of grains of size d: Reichardt's smooth-wall
+// profile shifted down by the Cebeci-Bradshaw fit of Nikuradse's roughness
+// function Delta B(ks+) with ks = d. The shift is blended in as
+// Delta B (1 - exp(-y+/ks+)) so the profile stays continuous from the wall.
+// y+ = (y + y0) Re*, the virtual origin y0 below the grain crests.
+class LogLawSampler final : public FlowSampler {
+public:
+  LogLawSampler(double re_star, double virtual_origin);
+  [[nodiscard]] FluidSample sample(const Vec3& x, double t) const override;
+  [[nodiscard]] const char* name() const override { return "loglaw"; }
+  [[nodiscard]] double velocity(double y) const; // u/u* at height y (d) above the crests
+  [[nodiscard]] double shear(double y) const;    // du/dy in u*/d
+
+private:
+  double re_star_, y0_, delta_b_;
+};
+
+double roughness_function_delta_b(double ks_plus);
+
+} // namespace salto

@@ -1,0 +1,25 @@
+#pragma once
+// What a particle needs to know about the fluid at its position, in particle
+// units (length d, velocity u*, time d/u*; y measured up from the crests of
+// the bed grains). Implementations: analytic log-law profile, quiescent fluid
+// (here); live LES and replay of stored LES fields (coupling issue).
+#include "particles/vec3.hpp"
+
+namespace salto {
+
+struct FluidSample {
+  Vec3 u = Vec3::Zero();        // fluid velocity at the particle centre
+  Vec3 u_top = Vec3::Zero();    // at the particle top (y + 1/2), for lift
+  Vec3 u_bottom = Vec3::Zero(); // at the particle bottom (y - 1/2)
+  Vec3 vorticity = Vec3::Zero(); // curl u
+  Vec3 dudt = Vec3::Zero();     // fluid material derivative Du/Dt
+};
+
+class FlowSampler {
+public:
+  virtual ~FlowSampler() = default;
+  [[nodiscard]] virtual FluidSample sample(const Vec3& x, double t) const = 0;
+  [[nodiscard]] virtual const char* name() const = 0;
+};
+
+} // namespace salto

@@ -1,0 +1,120 @@
+#include "particles/basset_history.hpp"
+
+#include <cmath>
+
+namespace salto {
+
+namespace {
+// van Hinsberg, ten Thije Boonkkamp & Clercx (2011), m = 10 (as tabulated in
+// Kratos' SwimmingDEMApplication): t^(-1/2) ~ sum a_i sqrt(e/T_i) exp(-t/(2 T_i)),
+// T_i = t_i t_win.
+constexpr double kTilde[10] = {0.1, 0.3, 1, 3, 10, 40, 190, 1000, 6500, 50000};
+constexpr double kA[10] = {0.23477481312586, 0.28549576238194, 0.28479416718255,
+                           0.26149775537574, 0.32056200511938, 0.35354490689146,
+                           0.39635904496921, 0.42253908596514, 0.48317384225265,
+                           0.63661146557001};
+constexpr std::size_t kHeader = 7; // steps, w_last, w0
+} // namespace
+
+BassetHistory::BassetHistory(BassetMethod method, int window, double h, bool initial_slip)
+    : method_(method), window_(window), h_(h), initial_slip_(initial_slip),
+      stride_(kHeader + 3 * kTerms + 3 * static_cast<std::size_t>(window)) {
+  const double sh = std::sqrt(h);
+  window_weight_.resize(window);
+  for (int m = 0; m < window; ++m) window_weight_[m] = 2.0 * sh * (std::sqrt(m + 1.0) - std::sqrt(m));
+  const double t_win = window * h;
+  for (int i = 0; i < kTerms; ++i) {
+    const double T = kTilde[i] * t_win;
+    const double decay = std::exp(-h / (2.0 * T));
+    tail_decay_.push_back(decay);
+    // Weight of a step entering the tail at lag `window`: int exp(-s/2T) ds over it.
+    tail_entry_.push_back(2.0 * T * std::exp(-t_win / (2.0 * T)) * (1.0 - decay));
+    tail_coefficient_.push_back(kA[i] * std::sqrt(std::exp(1.0) / T));
+  }
+}
+
+void BassetHistory::resize(std::size_t n) {
+  data_.resize(n * stride_, 0.0);
+  if (method_ == BassetMethod::Full) full_.resize(n);
+}
+
+void BassetHistory::reset(std::size_t p, const Vec3& w0) {
+  double* s = state(p);
+  std::fill(s, s + stride_, 0.0);
+  for (int c = 0; c < 3; ++c) s[1 + c] = s[4 + c] = w0[c];
+  if (method_ == BassetMethod::Full) full_[p].clear();
+}
+
+Vec3 BassetHistory::integral(std::size_t p) const {
+  const double* s = state(p);
+  const auto steps = static_cast<long long>(s[0]);
+  Vec3 b = Vec3::Zero();
+  if (method_ == BassetMethod::Full) {
+    const auto& g = full_[p]; // oldest first, 3 per step
+    const std::size_t n = g.size() / 3;
+    const double sh = std::sqrt(h_);
+    for (std::size_t j = 0; j < n; ++j) {
+      const double m = static_cast<double>(n - 1 - j);
+      const double wgt = 2.0 * sh * (std::sqrt(m + 1.0) - std::sqrt(m));
+      for (int c = 0; c < 3; ++c) b[c] += wgt * g[3 * j + c];
+    }
+  } else {
+    const double* tail = s + kHeader;
+    const double* ring = tail + 3 * kTerms;
+    const long long in_window = std::min<long long>(steps, window_);
+    for (long long m = 0; m < in_window; ++m) {
+      const long long slot = (steps - 1 - m) % window_;
+      for (int c = 0; c < 3; ++c) b[c] += window_weight_[m] * ring[3 * slot + c];
+    }
+    for (int i = 0; i < kTerms; ++i)
+      for (int c = 0; c < 3; ++c) b[c] += tail_coefficient_[i] * tail[3 * i + c];
+  }
+  if (initial_slip_) {
+    // w0 / sqrt(t - t0) averaged over [t_n, t_n + h].
+    const double tn = static_cast<double>(steps);
+    const double avg = 2.0 * (std::sqrt(tn + 1.0) - std::sqrt(tn)) / std::sqrt(h_);
+    for (int c = 0; c < 3; ++c) b[c] += s[4 + c] * avg;
+  }
+  return b;
+}
+
+void BassetHistory::push(std::size_t p, const Vec3& w_new) {
+  double* s = state(p);
+  const auto steps = static_cast<long long>(s[0]);
+  double g[3];
+  for (int c = 0; c < 3; ++c) {
+    g[c] = (w_new[c] - s[1 + c]) / h_;
+    s[1 + c] = w_new[c];
+  }
+  if (method_ == BassetMethod::Full) {
+    full_[p].insert(full_[p].end(), g, g + 3);
+  } else {
+    double* tail = s + kHeader;
+    double* ring = tail + 3 * kTerms;
+    const long long slot = steps % window_;
+    // The oldest window entry moves into the exponential tail.
+    for (int i = 0; i < kTerms; ++i)
+      for (int c = 0; c < 3; ++c) {
+        tail[3 * i + c] *= tail_decay_[i];
+        if (steps >= window_) tail[3 * i + c] += tail_entry_[i] * ring[3 * slot + c];
+      }
+    for (int c = 0; c < 3; ++c) ring[3 * slot + c] = g[c];
+  }
+  s[0] = static_cast<double>(steps + 1);
+}
+
+void BassetHistory::copy(std::size_t from, std::size_t to) {
+  if (from == to) return;
+  std::copy(state(from), state(from) + stride_, state(to));
+  if (method_ == BassetMethod::Full) full_[to] = full_[from];
+}
+
+void BassetHistory::pack(std::size_t p, std::vector<double>& out) const {
+  out.insert(out.end(), state(p), state(p) + stride_);
+}
+
+void BassetHistory::unpack(std::size_t p, const double* in) {
+  std::copy(in, in + stride_, state(p));
+}
+
+} // namespace salto

@@ -1,0 +1,53 @@
+#pragma once
+// The Basset history integral B(t) = int_{t0}^{t} g(tau) (t - tau)^(-1/2) dtau,
+// g = dw/dtau, w = u_f - u_p, on the particle's uniform step h, with g taken
+// constant over each step and the kernel integrated exactly over it:
+//   - WindowTail: the last `window` steps exactly, older ones through the
+//     exponential fit of the kernel of van Hinsberg et al. (2011), m = 10
+//     terms, updated recursively: O(window + 10) work and memory per particle;
+//   - Full: every step since t0 (the O(n) reference it is tested against).
+// After a reset at t0 with slip w0 != 0 the initial-slip term w0 / sqrt(t - t0)
+// is added, averaged exactly over the coming step (it is singular at t0).
+#include <vector>
+
+#include "particles/vec3.hpp"
+
+namespace salto {
+
+enum class BassetMethod { WindowTail, Full };
+
+class BassetHistory {
+public:
+  BassetHistory(BassetMethod method, int window, double h, bool initial_slip);
+  void resize(std::size_t n);
+  void reset(std::size_t p, const Vec3& w0);
+  // B at the current time of particle p (without the 9/sqrt(pi Re*) factor).
+  [[nodiscard]] Vec3 integral(std::size_t p) const;
+  // Appends the slip at the end of the step just taken.
+  void push(std::size_t p, const Vec3& w_new);
+  // Copies the whole state of particle `from` to `to` (for compaction after migration).
+  void copy(std::size_t from, std::size_t to);
+  [[nodiscard]] std::size_t doubles_per_particle() const { return stride_; }
+  void pack(std::size_t p, std::vector<double>& out) const;
+  void unpack(std::size_t p, const double* in);
+
+  static constexpr int kTerms = 10;
+
+private:
+  [[nodiscard]] double* state(std::size_t p) { return data_.data() + p * stride_; }
+  [[nodiscard]] const double* state(std::size_t p) const { return data_.data() + p * stride_; }
+
+  BassetMethod method_;
+  int window_;
+  double h_;
+  bool initial_slip_;
+  std::vector<double> window_weight_; // exact kernel weight of lag m = 0..window-1
+  std::vector<double> tail_decay_, tail_entry_, tail_coefficient_;
+  // Per particle: [steps, w_last(3), w0(3), tail F (3 x kTerms), ring g (3 x window)]
+  std::size_t stride_;
+  std::vector<double> data_;
+  // Full method: the whole history per particle.
+  std::vector<std::vector<double>> full_;
+};
+
+} // namespace salto

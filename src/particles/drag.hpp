@@ -1,0 +1,26 @@
+#pragma once
+// Drag: (3/4) C_D(Re_p) |u_r| u_r per unit particle volume (units rho u*^2/d),
+// with Yen's (1992) drag law for a sphere,
+//   C_D = 24/Re (1 + 0.15 sqrt(Re) + 0.017 Re) - 0.208 / (1 + 1e4 / sqrt(Re)),
+// valid to Re = 2e5 (as coded in CalebBell/fluids, `Yen`).
+#include <cmath>
+
+namespace salto {
+
+inline double yen_drag_coefficient(double re) {
+  return 24.0 / re * (1.0 + 0.15 * std::sqrt(re) + 0.017 * re) -
+         0.208 / (1.0 + 1e4 / std::sqrt(re));
+}
+
+// K = (3/4) C_D |u_r|, the factor that multiplies u_r; finite as |u_r| -> 0
+// (C_D |u_r| -> 24 / Re*).
+inline double drag_factor(double slip_speed, double re_star) {
+  const double re = re_star * slip_speed;
+  if (re < 1e-8) return 0.75 * 24.0 / re_star;
+  const double sr = std::sqrt(re);
+  const double cd_times_speed = 24.0 / re_star * (1.0 + 0.15 * sr + 0.017 * re) -
+                                0.208 * slip_speed / (1.0 + 1e4 / sr);
+  return 0.75 * cd_times_speed;
+}
+
+} // namespace salto

@@ -1,0 +1,59 @@
+#pragma once
+// The particle model's parameters, dimensionless with the grain diameter d and
+// the bed friction velocity u* (time in d/u*, force per unit volume in
+// rho u*^2 / d), as in Nino & Garcia (1994) and the seed thesis.
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace salto {
+
+enum class Force : unsigned {
+  Weight = 1u << 0,
+  Drag = 1u << 1,
+  Lift = 1u << 2,
+  Basset = 1u << 3,
+  Magnus = 1u << 4,
+  AddedMass = 1u << 5,
+  FluidAcceleration = 1u << 6,
+};
+
+class ForceSet {
+public:
+  ForceSet() = default;
+  static ForceSet from_names(const std::vector<std::string>& names); // throws on unknown
+  void add(Force f) { bits_ |= static_cast<unsigned>(f); }
+  [[nodiscard]] bool has(Force f) const { return (bits_ & static_cast<unsigned>(f)) != 0; }
+  [[nodiscard]] std::vector<std::string> names() const;
+
+private:
+  unsigned bits_ = 0;
+};
+
+enum class BassetReset { AtCollision, Keep };
+
+struct ParticleParams {
+  double rp = 73.0;         // particle Reynolds number sqrt(R g d) d / nu
+  double r = 1.65;          // submerged specific gravity rho_s/rho - 1
+  double tau_star = 0.0573; // Shields number u*^2 / (R g d)
+  double restitution = 0.65;
+  double friction = 0.10;
+  double c_m = 0.5;         // added-mass coefficient
+  double c_l = 0.2;         // lift coefficient
+  ForceSet forces;
+  bool spin = true;         // integrate the spin (rotational drag)
+  int basset_window = 32;   // steps in the exact window of the history integral
+  BassetReset basset_reset = BassetReset::AtCollision;
+  bool basset_initial_slip = true; // include w(t0)/sqrt(t - t0) after a (re)start
+  double pocket_angle = M_PI / 6.0; // largest bed-normal tilt of the rough bed (rad)
+  double rest_speed = 0.05;  // below this rebound normal speed (u*) a grain rests
+
+  [[nodiscard]] double s() const { return r + 1.0; }
+  [[nodiscard]] double re_star() const { return rp * std::sqrt(tau_star); } // u* d / nu = d+
+  // Mass coefficient on the left-hand side: s + C_m when added mass is on.
+  [[nodiscard]] double inertia() const {
+    return s() + (forces.has(Force::AddedMass) ? c_m : 0.0);
+  }
+};
+
+} // namespace salto
