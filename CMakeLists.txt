@@ -31,7 +31,8 @@ target_link_libraries(salto_lib PUBLIC MPI::MPI_C MPI::MPI_CXX PkgConfig::PETSC 
   PkgConfig::HDF5 fmt::fmt)
 target_compile_options(salto_lib PRIVATE ${SALTO_WARNINGS})
 
-add_executable(salto src/app/main.cpp src/app/commands.cpp)
+file(GLOB SALTO_APP_SOURCES CONFIGURE_DEPENDS src/app/*.cpp)
+add_executable(salto ${SALTO_APP_SOURCES})
 target_link_libraries(salto PRIVATE salto_lib)
 target_compile_options(salto PRIVATE ${SALTO_WARNINGS})
 

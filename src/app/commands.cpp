@@ -1,91 +1,12 @@
-#include "app/commands.hpp"
+#include "app/run_support.hpp"
 
-#include <chrono>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 
-#include "core/case_file.hpp"
 #include "core/case_schema.hpp"
 #include "core/errors.hpp"
-#include "core/json_writer.hpp"
 #include "core/mpi_comm.hpp"
-#include "core/progress.hpp"
-#include "flow/channel_flow.hpp"
-#include "flow/flow_output.hpp"
-#include "flow/initial_condition.hpp"
-#include "flow/statistics.hpp"
 
 namespace salto {
-
-namespace fs = std::filesystem;
-
-namespace {
-
-struct PreparedRun {
-  CaseFile scene;
-  fs::path output;
-};
-
-// Everything that can be wrong with the input is found here, before any file
-// is written.
-PreparedRun prepare(const RunOptions& options) {
-  PreparedRun r{CaseFile::load(options.case_path, options.overrides), {}};
-  r.output = options.output_dir.empty() ? fs::path("output") / r.scene.name()
-                                        : fs::path(options.output_dir);
-  const GridSpec spec = grid_spec_from_case(r.scene);
-  const Comm world;
-  ChannelGrid grid(spec, world.rank(), world.size()); // checks nz against the rank count
-  if (spec.nx % 2 != 0)
-    throw InputError(r.scene.origin() + ": key 'flow.grid.nx' must be even for the real FFT");
-  const std::string restart = r.scene.text("run.restart");
-  if (!restart.empty() && !fs::exists(restart))
-    throw InputError(r.scene.origin() + ": key 'run.restart': file '" + restart + "' not found");
-  if (fs::exists(r.output) && !fs::is_directory(r.output))
-    throw InputError("output path '" + r.output.string() + "' exists and is not a folder");
-  return r;
-}
-
-toml::value summary_table(const PreparedRun& run, const ChannelFlow& flow,
-                          const FlowStatistics& stats, double wall_s, double flow_step_s,
-                          long long timed_steps) {
-  const FlowSummary fs_ = stats.summary(flow);
-  const ChannelGrid& g = flow.grid();
-  toml::table flow_t;
-  flow_t["re_tau"] = fs_.re_tau;
-  flow_t["re_tau_nominal"] = flow.params().re_tau;
-  flow_t["u_tau"] = fs_.u_tau;
-  flow_t["u_bulk_plus"] = fs_.u_bulk_plus;
-  flow_t["u_centre_plus"] = fs_.u_centre_plus;
-  flow_t["u_bulk_instant"] = flow.bulk_velocity();
-  flow_t["dpdx_drive"] = flow.state().dpdx_drive;
-  flow_t["steps"] = static_cast<std::int64_t>(flow.state().step);
-  flow_t["time"] = flow.state().time;
-  flow_t["stats_samples"] = static_cast<std::int64_t>(fs_.samples);
-  flow_t["averaging_time"] = fs_.averaging_time;
-  flow_t["cells"] = static_cast<std::int64_t>(g.cells());
-  flow_t["stretching"] = g.stretching;
-  flow_t["first_cell_dy_plus"] = g.dyc(0) * flow.params().re_tau;
-  flow_t["pressure_iterations_last"] = flow.pressure_solver().last_iterations();
-  toml::table timing;
-  timing["wall_s"] = wall_s;
-  timing["flow_step_s"] = flow_step_s;
-  timing["timed_steps"] = static_cast<std::int64_t>(timed_steps);
-  timing["mpi_ranks"] = Comm().size();
-  timing["flow_ns_per_cell_step"] =
-      timed_steps > 0 ? flow_step_s * 1e9 / (static_cast<double>(g.cells()) * static_cast<double>(timed_steps)) : 0.0;
-  toml::table phases;
-  for (const auto& [name, t] : const_cast<ChannelFlow&>(flow).timers().phases()) phases[name] = t;
-  timing["phases_s"] = phases;
-  toml::table root;
-  root["case"] = run.scene.resolved();
-  root["flow"] = flow_t;
-  root["timing"] = timing;
-  root["status"] = "ok";
-  return toml::value(root);
-}
-
-} // namespace
 
 int print_case_keys() {
   std::printf("| key | type | default | meaning |\n|---|---|---|---|\n");
@@ -106,85 +27,20 @@ int check_case(const RunOptions& options) {
 }
 
 int run_case(const RunOptions& options) {
-  const auto t_start = std::chrono::steady_clock::now();
   const PreparedRun run = prepare(options);
-  const CaseFile& scene = run.scene;
-  const Comm world;
-  const ChannelGrid grid(grid_spec_from_case(scene), world.rank(), world.size());
-  ChannelFlow flow(grid, flow_params_from_case(scene), world.get());
-  FlowStatistics stats(grid);
-
-  const std::string restart = scene.text("run.restart");
-  if (!restart.empty()) {
-    read_checkpoint(restart, flow, stats);
-  } else {
-    set_initial_condition(flow, {scene.text("flow.init.type"), scene.real("flow.init.amplitude"),
-                                 static_cast<std::uint64_t>(scene.integer("run.seed"))});
+  const std::string mode = run.scene.text("flow.mode");
+  if (mode == "les") {
+    if (run.scene.integer("particles.count") > 0)
+      throw InputError(run.scene.origin() +
+                       ": key 'particles.count': grains in a live LES need the flow-particle "
+                       "coupling, which this version does not have yet; use flow.mode = "
+                       "\"loglaw\" or \"quiescent\"");
+    return run_flow_case(run, options);
   }
-  // Input is valid: from here on files are written.
-  if (world.is_root()) fs::create_directories(run.output);
-  world.barrier();
-  const std::string checkpoint = (run.output / "checkpoint.h5").string();
-
-  const long long max_steps = scene.integer("run.steps");
-  const double end_time = scene.real("run.end_time");
-  const double stats_start = scene.real("flow.stats.start_time");
-  const long long stats_every = scene.integer("flow.stats.interval");
-  const long long checkpoint_every = scene.integer("run.checkpoint_interval");
-  ProgressReporter progress(world.is_root() && !options.quiet,
-                            scene.real("run.progress_interval_s"),
-                            flow.state().step + max_steps, end_time);
-  if (world.is_root() && !options.quiet)
-    std::fprintf(stderr, "salto: case '%s', %d x %d x %d cells on %d rank(s), %s pressure, out %s\n",
-                 scene.name().c_str(), grid.nx, grid.ny, grid.nz, world.size(),
-                 flow.pressure_solver().name().c_str(), run.output.string().c_str());
-
-  double flow_step_s = 0.0;
-  long long timed_steps = 0, done = 0;
-  flow.timers().reset();
-  while (done < max_steps && flow.state().time < end_time * (1.0 - 1e-12)) {
-    const auto t0 = std::chrono::steady_clock::now();
-    if (done == 1) flow.timers().reset(); // the first step carries start-up costs
-    if (scene.real("flow.time.fixed_dt") <= 0.0 && end_time < 1e29) {
-      // Land exactly on end_time.
-      const double dt = std::min(flow.stable_dt(), end_time - flow.state().time);
-      flow.step_with_dt(dt);
-    } else {
-      flow.step();
-    }
-    if (done >= 1) {
-      flow_step_s += seconds_since(t0);
-      ++timed_steps;
-    }
-    ++done;
-    if (flow.state().time >= stats_start && flow.state().step % stats_every == 0) stats.sample(flow);
-    if (checkpoint_every > 0 && flow.state().step % checkpoint_every == 0)
-      write_checkpoint(checkpoint, flow, stats);
-    progress.update(flow.state().step, flow.state().time, flow.last_dt(), flow.last_cfl());
-  }
-  progress.update(flow.state().step, flow.state().time, flow.last_dt(), flow.last_cfl(), true);
-
-  write_checkpoint(checkpoint, flow, stats);
-  if (scene.boolean("run.write_fields"))
-    write_fields((run.output / "fields.h5").string(), (run.output / "fields.xdmf").string(), flow);
-  const double wall_s = seconds_since(t_start);
-  const toml::value summary = summary_table(run, flow, stats, wall_s, flow_step_s, timed_steps);
-  if (world.is_root()) {
-    stats.write_csv((run.output / "profiles.csv").string(), flow);
-    std::ofstream out(run.output / "summary.json");
-    write_json(out, summary);
-    out << "\n";
-    const FlowSummary s = stats.summary(flow);
-    if (!options.quiet)
-      std::fprintf(stderr,
-                   "salto: done: %lld steps to t = %.4f h/u_tau; Re_tau = %.2f, U_bulk+ = %.3f "
-                   "(%lld samples over %.2f h/u_tau); %.1f ns/cell/step; outputs in %s\n",
-                   flow.state().step, flow.state().time, s.re_tau, s.u_bulk_plus, s.samples,
-                   s.averaging_time,
-                   timed_steps ? flow_step_s * 1e9 / (double(grid.cells()) * double(timed_steps)) : 0.0,
-                   run.output.string().c_str());
-  }
-  return 0;
+  if (mode == "replay")
+    throw InputError(run.scene.origin() +
+                     ": key 'flow.mode': \"replay\" (stored LES snapshots) is not available yet");
+  return run_particle_case(run, options);
 }
 
 } // namespace salto

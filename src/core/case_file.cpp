@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 
 #include "core/case_schema.hpp"
@@ -22,6 +23,7 @@ std::vector<std::string> split_dots(const std::string& key) {
 // Collects the dotted names of all non-table leaves below `v`.
 void flatten(const toml::value& v, const std::string& prefix, std::vector<std::string>& out) {
   for (const auto& [k, child] : v.as_table()) {
+    if (prefix.empty() && k == "sweep") continue; // checked by sweep_entries()
     const std::string dotted = prefix.empty() ? k : prefix + "." + k;
     if (child.is_table() && !find_key_spec(dotted))
       flatten(child, dotted, out);
@@ -160,6 +162,38 @@ void CaseFile::validate_and_fill_defaults() {
   }
   for (const auto& spec : case_schema())
     if (!find_or_null(root_, spec.key)) find_or_create(root_, spec.key, origin_) = spec.default_value;
+}
+
+std::vector<std::pair<std::string, std::vector<std::string>>> CaseFile::sweep_entries() const {
+  std::vector<std::pair<std::string, std::vector<std::string>>> out;
+  const auto& table = root_.as_table();
+  const auto it = table.find("sweep");
+  if (it == table.end()) return out;
+  if (!it->second.is_table()) throw InputError(origin_ + ": 'sweep' must be a table");
+  // Keys may be written quoted ("flow.re_tau" = [...]) or as nested tables.
+  std::vector<std::pair<std::string, const toml::value*>> leaves;
+  std::function<void(const toml::value&, const std::string&)> walk = [&](const toml::value& t,
+                                                                          const std::string& pre) {
+    for (const auto& [k, child] : t.as_table()) {
+      const std::string dotted = pre.empty() ? k : pre + "." + k;
+      if (child.is_table())
+        walk(child, dotted);
+      else
+        leaves.emplace_back(dotted, &child);
+    }
+  };
+  walk(it->second, "");
+  std::sort(leaves.begin(), leaves.end());
+  for (const auto& [key, v] : leaves) {
+    if (!find_key_spec(key))
+      throw InputError(origin_ + ": sweep key '" + key + "' is not a case key");
+    if (!v->is_array() || v->as_array().empty())
+      throw InputError(origin_ + ": sweep key '" + key + "' must be a non-empty array");
+    std::vector<std::string> values;
+    for (const auto& item : v->as_array()) values.push_back(toml::format(item));
+    out.emplace_back(key, values);
+  }
+  return out;
 }
 
 const toml::value& CaseFile::lookup(const std::string& key) const {

@@ -24,6 +24,9 @@ public:
   [[nodiscard]] const std::string& origin() const { return origin_; }
   [[nodiscard]] std::string name() const { return text("case.name"); }
 
+  // The [sweep] table: each swept key with its values as TOML text, keys sorted.
+  [[nodiscard]] std::vector<std::pair<std::string, std::vector<std::string>>> sweep_entries() const;
+
   // Sets one dotted key to a TOML-parsed value (a bare word becomes a string).
   void set(const std::string& dotted_key, const std::string& value_text);
 

@@ -10,7 +10,7 @@ void ParticleStore::resize(std::size_t n) {
     a->resize(n, 0.0);
   id.resize(n, 0);
   resting.resize(n, 0);
-  for (auto* a : {&jump_steps, &jumps_done, &collisions, &rest_events}) a->resize(n, 0);
+  for (auto* a : {&jump_steps, &jumps_done, &collisions, &rest_events, &bed_impacts}) a->resize(n, 0);
 }
 
 void ParticleStore::copy(std::size_t from, std::size_t to) {
@@ -20,7 +20,7 @@ void ParticleStore::copy(std::size_t from, std::size_t to) {
     (*a)[to] = (*a)[from];
   id[to] = id[from];
   resting[to] = resting[from];
-  for (auto* a : {&jump_steps, &jumps_done, &collisions, &rest_events}) (*a)[to] = (*a)[from];
+  for (auto* a : {&jump_steps, &jumps_done, &collisions, &rest_events, &bed_impacts}) (*a)[to] = (*a)[from];
 }
 
 namespace {
@@ -42,7 +42,7 @@ void ParticleStore::pack(std::size_t p, std::vector<double>& out) const {
                                static_cast<double>(resting[p]), jump_t0[p], jump_x0[p],
                                jump_max_y[p], jump_u_sum[p], bits_of(jump_steps[p]),
                                bits_of(jumps_done[p]), bits_of(collisions[p]),
-                               bits_of(rest_events[p]), rest_until[p], 0.0};
+                               bits_of(rest_events[p]), rest_until[p], bits_of(bed_impacts[p])};
   out.insert(out.end(), rec, rec + kRecord);
 }
 
@@ -55,6 +55,7 @@ void ParticleStore::unpack(std::size_t p, const double* r) {
   jump_steps[p] = int_of(r[15]), jumps_done[p] = int_of(r[16]);
   collisions[p] = int_of(r[17]), rest_events[p] = int_of(r[18]);
   rest_until[p] = r[19];
+  bed_impacts[p] = int_of(r[20]);
 }
 
 } // namespace salto

@@ -20,6 +20,7 @@ struct ParticleStore {
   std::vector<std::int64_t> jump_steps, jumps_done;
   std::vector<std::int64_t> collisions;  // particle-particle, per particle
   std::vector<std::int64_t> rest_events; // times it came to rest
+  std::vector<std::int64_t> bed_impacts; // impacts on the bed (keys the bed's random numbers)
   std::vector<double> rest_until;        // time at which a resting grain relaunches
 
   [[nodiscard]] std::size_t size() const { return x.size(); }

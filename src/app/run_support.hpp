@@ -1,0 +1,22 @@
+#pragma once
+// What every run shares: the checked scene and its output folder, found
+// before any file is written.
+#include <filesystem>
+
+#include "app/commands.hpp"
+#include "core/case_file.hpp"
+
+namespace salto {
+
+struct PreparedRun {
+  CaseFile scene;
+  std::filesystem::path output;
+};
+
+// Loads and checks the scene (throws InputError naming the key); writes nothing.
+PreparedRun prepare(const RunOptions& options);
+
+int run_flow_case(const PreparedRun& run, const RunOptions& options);
+int run_particle_case(const PreparedRun& run, const RunOptions& options);
+
+} // namespace salto

@@ -1,0 +1,45 @@
+#include "particles/particle_setup.hpp"
+
+#include <cmath>
+
+#include "core/errors.hpp"
+
+namespace salto {
+
+ParticleRunSetup particle_setup_from_case(const CaseFile& c) {
+  ParticleRunSetup s;
+  ParticleParams& p = s.params;
+  p.r = c.real("particles.r");
+  p.rp = c.real("particles.rp");
+  if (p.rp <= 0.0) {
+    const double d = c.real("particles.diameter"), nu = c.real("particles.nu");
+    p.rp = std::sqrt(p.r * c.real("particles.gravity") * d) * d / nu;
+  }
+  p.tau_star = c.real("particles.tau_ratio") * c.real("particles.tau_c");
+  if (p.tau_star <= 0.0)
+    throw InputError(c.origin() + ": key 'particles.tau_ratio' must be > 0 for a particle run");
+  p.restitution = c.real("particles.restitution");
+  p.friction = c.real("particles.friction");
+  p.c_m = c.real("particles.c_m");
+  p.c_l = c.real("particles.c_l");
+  p.forces = ForceSet::from_names(c.text_list("particles.forces"));
+  p.spin = c.boolean("particles.spin");
+  p.basset_window = static_cast<int>(c.integer("particles.basset.window"));
+  p.basset_reset = c.text("particles.basset.on_collision") == "keep" ? BassetReset::Keep
+                                                                    : BassetReset::AtCollision;
+  p.basset_initial_slip = c.boolean("particles.basset.initial_slip");
+  p.pocket_angle = c.real("particles.bed.pocket_angle") * M_PI / 180.0;
+  p.rest_speed = c.real("particles.rest_speed");
+  s.dt = c.real("particles.dt");
+  s.lx = c.real("particles.lx");
+  s.lz = c.real("particles.lz");
+  s.collisions = c.boolean("particles.collisions");
+  s.basset_method =
+      c.text("particles.basset.method") == "full" ? BassetMethod::Full : BassetMethod::WindowTail;
+  s.rest_time = c.real("particles.rest_time");
+  s.launch_velocity = Vec3(c.real("particles.launch_u"), c.real("particles.launch_v"), 0.0);
+  s.seed = static_cast<std::uint64_t>(c.integer("particles.seed"));
+  return s;
+}
+
+} // namespace salto

@@ -1,0 +1,93 @@
+#pragma once
+// The Lagrangian saltation model: free flight under the scene's forces and
+// spin, collisions with the random rough bed and between grains, resting and
+// relaunch, jump and dispersion statistics. Particles live on the MPI rank
+// whose z-slab holds them and migrate after every step; copies of grains near
+// slab faces serve the collision search of the neighbour.
+#include <mpi.h>
+
+#include <memory>
+#include <vector>
+
+#include "core/phase_timers.hpp"
+#include "coupling/flow_sampler.hpp"
+#include "particles/basset_history.hpp"
+#include "particles/cell_list.hpp"
+#include "particles/counter_rng.hpp"
+#include "particles/jump_statistics.hpp"
+#include "particles/particle_params.hpp"
+#include "particles/particle_store.hpp"
+
+namespace salto {
+
+struct ParticleRunSetup {
+  ParticleParams params;
+  double dt = 0.02;                 // d/u*
+  double lx = 255.0, lz = 127.5;    // periodic footprint of the bed (d)
+  bool collisions = false;          // particle-particle
+  BassetMethod basset_method = BassetMethod::WindowTail;
+  double rest_time = 0.0;           // d/u* a resting grain waits before relaunch
+  Vec3 launch_velocity{4.5, 1.5, 0.0}; // u*, at start and at relaunch
+  std::uint64_t seed = 1;
+};
+
+class ParticleSystem {
+public:
+  ParticleSystem(const ParticleRunSetup& setup, const FlowSampler& flow, MPI_Comm comm);
+
+  // Places `count` grains over the footprint (ids 0..count-1), just above the bed.
+  void seed_particles(long long count, double max_height);
+  // Adds one particle (on the rank that owns its z); for tests.
+  void add_particle(std::uint64_t id, const Vec3& x, const Vec3& u, const Vec3& spin = Vec3::Zero());
+
+  void step(); // one particle step of dt
+  [[nodiscard]] double time() const { return time_; }
+  [[nodiscard]] long long steps() const { return step_; }
+  [[nodiscard]] const ParticleStore& store() const { return store_; }
+  ParticleStore& store() { return store_; }
+  [[nodiscard]] const std::vector<Jump>& local_jumps() const { return jumps_; }
+  [[nodiscard]] long long global_count() const;
+  PhaseTimers& timers() { return timers_; }
+  [[nodiscard]] const ParticleRunSetup& setup() const { return setup_; }
+
+  // Counters summed over ranks.
+  struct Counters {
+    long long bed_impacts = 0, particle_collisions = 0, rest_events = 0, double_collisions = 0;
+  };
+  [[nodiscard]] Counters counters() const;
+  // All jumps, gathered on the root rank (empty elsewhere).
+  [[nodiscard]] std::vector<Jump> gather_jumps() const;
+  // Unwrapped positions of every particle, gathered on the root.
+  void gather_positions(std::vector<std::uint64_t>& ids, std::vector<double>& x,
+                        std::vector<double>& z) const;
+
+private:
+  struct Flight {
+    Vec3 x, u, spin, slip_end;
+  };
+  [[nodiscard]] Flight free_flight(std::size_t p, const Vec3& x0, const Vec3& u0,
+                                   const Vec3& spin0, double h, double t) const;
+  void advance_particle(std::size_t p);
+  void bed_impact(std::size_t p, Vec3& x, Vec3& u, Vec3& spin, double t_impact);
+  void record_jump_end(std::size_t p, double t_impact);
+  void come_to_rest(std::size_t p, Vec3& x, Vec3& u, Vec3& spin);
+  void particle_collisions(const std::vector<Vec3>& start, const std::vector<Vec3>& end);
+  void migrate();
+  [[nodiscard]] int owner_of(double z) const;
+
+  ParticleRunSetup setup_;
+  const FlowSampler& flow_;
+  MPI_Comm comm_;
+  int rank_ = 0, nranks_ = 1;
+  ParticleStore store_;
+  BassetHistory basset_;
+  CounterRng rng_;
+  double basset_coefficient_;
+  double time_ = 0.0;
+  long long step_ = 0;
+  std::vector<Jump> jumps_;
+  Counters counters_;
+  PhaseTimers timers_;
+};
+
+} // namespace salto
