@@ -16,5 +16,6 @@ struct RunOptions {
 int run_case(const RunOptions& options);
 int check_case(const RunOptions& options);
 int print_case_keys();
+int sweep_case(const RunOptions& options, int jobs);
 
 } // namespace salto

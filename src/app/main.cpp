@@ -26,6 +26,12 @@ int main(int argc, char** argv) {
     auto* check = app.add_subcommand("check", "validate a case file and exit");
     check->add_option("case", opts.case_path, "case file (TOML)")->required();
     check->add_option("--set", opts.overrides, "override a case key: dotted.key=value");
+    int jobs = 1;
+    auto* sweep = app.add_subcommand("sweep", "run every combination of the [sweep] table");
+    sweep->add_option("case", opts.case_path, "case file (TOML) with a [sweep] table")->required();
+    sweep->add_option("-o,--output", opts.output_dir, "output folder (default output/<case name>)");
+    sweep->add_option("--set", opts.overrides, "override a case key in every run");
+    sweep->add_option("-j,--jobs", jobs, "runs at a time")->check(CLI::PositiveNumber);
     auto* keys = app.add_subcommand("keys", "list every case-file key as a Markdown table");
     try {
       app.parse(argc, argv);
@@ -43,6 +49,7 @@ int main(int argc, char** argv) {
     try {
       if (run->parsed()) code = salto::run_case(opts);
       if (check->parsed()) code = salto::check_case(opts);
+      if (sweep->parsed()) code = salto::sweep_case(opts, jobs);
       if (keys->parsed()) code = root ? salto::print_case_keys() : 0;
     } catch (const salto::InputError& e) {
       if (root) std::fprintf(stderr, "salto: error: %s\n", e.what());

@@ -150,6 +150,15 @@ int run_particle_case(const PreparedRun& run, const RunOptions& options) {
   std::ofstream out(run.output / "summary.json");
   write_json(out, toml::value(root));
   out << "\n";
+  // The key results again as flat TOML, for `salto sweep` to gather.
+  toml::table flat;
+  for (const char* k : {"H_mean", "H_std", "L_mean", "L_std", "up_mean", "up_std", "jumps",
+                        "collisions_per_particle", "gamma_x_local", "gamma_x_inter",
+                        "gamma_z_local", "gamma_z_inter"})
+    flat[k] = pt.at(k);
+  flat["particle_ns_per_particle_step"] = timing.at("particle_ns_per_particle_step");
+  std::ofstream res(run.output / "results.toml");
+  res << toml::value(flat);
   if (!options.quiet)
     std::fprintf(stderr,
                  "salto: done: %lld jumps kept (of %zu); H/d = %.2f +- %.2f, L/d = %.2f +- %.2f, "

@@ -15,9 +15,26 @@ double roughness_function_delta_b(double ks_plus) {
 }
 
 LogLawSampler::LogLawSampler(double re_star, double virtual_origin)
-    : re_star_(re_star), y0_(virtual_origin), delta_b_(roughness_function_delta_b(re_star)) {}
+    : re_star_(re_star), y0_(virtual_origin), delta_b_(roughness_function_delta_b(re_star)) {
+  const auto n = static_cast<std::size_t>((kTableTop + y0_) / kTableStep) + 2;
+  u_table_.resize(n);
+  shear_table_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) u_table_[i] = analytic_velocity(-y0_ + static_cast<double>(i) * kTableStep);
+  for (std::size_t i = 0; i + 1 < n; ++i)
+    shear_table_[i] = (u_table_[i + 1] - u_table_[i]) / kTableStep;
+  shear_table_[n - 1] = shear_table_[n - 2];
+}
 
 double LogLawSampler::velocity(double y) const {
+  const double s = (y + y0_) / kTableStep;
+  if (s <= 0.0) return 0.0;
+  const auto i = static_cast<std::size_t>(s);
+  if (i + 1 >= u_table_.size()) return analytic_velocity(y);
+  const double f = s - static_cast<double>(i);
+  return u_table_[i] + f * (u_table_[i + 1] - u_table_[i]);
+}
+
+double LogLawSampler::analytic_velocity(double y) const {
   const double yp = (y + y0_) * re_star_;
   if (yp <= 0.0) return 0.0;
   const double u = reichardt_u_plus(yp) - delta_b_ * (1.0 - std::exp(-yp / re_star_));
@@ -25,8 +42,19 @@ double LogLawSampler::velocity(double y) const {
 }
 
 double LogLawSampler::shear(double y) const {
-  const double h = 1e-4;
-  return (velocity(y + h) - velocity(std::max(y - h, -y0_))) / (y + h - std::max(y - h, -y0_));
+  const double s = (y + y0_) / kTableStep;
+  if (s <= 0.0) return 0.0;
+  const auto i = static_cast<std::size_t>(s);
+  if (i + 1 >= u_table_.size()) {
+    const double h = 1e-4;
+    return (analytic_velocity(y + h) - analytic_velocity(y - h)) / (2.0 * h);
+  }
+  // Interpolated between cell slopes, so it is continuous.
+  const double f = s - static_cast<double>(i);
+  const std::size_t lo = i > 0 ? i - 1 : 0;
+  const double a = 0.5 * (shear_table_[lo] + shear_table_[i]);
+  const double b = 0.5 * (shear_table_[i] + shear_table_[i + 1]);
+  return a + f * (b - a);
 }
 
 FluidSample LogLawSampler::sample(const Vec3& x, double) const {

@@ -1,5 +1,7 @@
 #pragma once
 // Analytic flows for particle runs without the LES.
+#include <vector>
+
 #include "coupling/flow_sampler.hpp"
 
 namespace salto {
@@ -25,7 +27,11 @@ public:
   [[nodiscard]] double shear(double y) const;    // du/dy in u*/d
 
 private:
+  [[nodiscard]] double analytic_velocity(double y) const;
   double re_star_, y0_, delta_b_;
+  // u and du/dy tabulated near the bed, where grains sample it, for speed.
+  static constexpr double kTableTop = 40.0, kTableStep = 1e-3;
+  std::vector<double> u_table_, shear_table_;
 };
 
 double roughness_function_delta_b(double ks_plus);

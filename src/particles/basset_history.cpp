@@ -62,10 +62,16 @@ Vec3 BassetHistory::integral(std::size_t p) const {
     const double* tail = s + kHeader;
     const double* ring = tail + 3 * kTerms;
     const long long in_window = std::min<long long>(steps, window_);
+    // Newest first: walk the ring backwards from the last slot written.
+    long long slot = steps > 0 ? (steps - 1) % window_ : 0;
+    double bx = 0.0, by = 0.0, bz = 0.0;
     for (long long m = 0; m < in_window; ++m) {
-      const long long slot = (steps - 1 - m) % window_;
-      for (int c = 0; c < 3; ++c) b[c] += window_weight_[m] * ring[3 * slot + c];
+      const double wgt = window_weight_[m];
+      const double* g = ring + 3 * slot;
+      bx += wgt * g[0], by += wgt * g[1], bz += wgt * g[2];
+      slot = slot == 0 ? window_ - 1 : slot - 1;
     }
+    b = Vec3(bx, by, bz);
     for (int i = 0; i < kTerms; ++i)
       for (int c = 0; c < 3; ++c) b[c] += tail_coefficient_[i] * tail[3 * i + c];
   }

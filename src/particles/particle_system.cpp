@@ -1,6 +1,7 @@
 #include "particles/particle_system.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <tuple>
 
@@ -203,11 +204,7 @@ void ParticleSystem::advance_particle(std::size_t p) {
   double t = time_, h_left = setup_.dt;
   Vec3 slip_end = Vec3::Zero();
   for (int sub = 0; sub < 8 && h_left > 1e-14; ++sub) {
-    Flight f;
-    {
-      ScopedTimer timer(timers_.slot("free_flight"));
-      f = free_flight(p, x, u, spin, h_left, t);
-    }
+    const Flight f = free_flight(p, x, u, spin, h_left, t);
     slip_end = f.slip_end;
     if (f.x.y() >= kContactLevel) {
       store_.jump_u_sum[p] += 0.5 * (u.x() + f.u.x()) * h_left;
@@ -244,7 +241,14 @@ void ParticleSystem::step() {
     start.resize(n);
     for (std::size_t p = 0; p < n; ++p) start[p] = store_.position(p);
   }
-  for (std::size_t p = 0; p < n; ++p) advance_particle(p);
+  {
+    // Free flight is the advance loop less the bed collisions timed inside it.
+    const double bed_before = timers_.slot("bed_collision");
+    const auto t0 = std::chrono::steady_clock::now();
+    for (std::size_t p = 0; p < n; ++p) advance_particle(p);
+    timers_.slot("free_flight") +=
+        seconds_since(t0) - (timers_.slot("bed_collision") - bed_before);
+  }
   if (setup_.collisions) {
     ScopedTimer timer(timers_.slot("particle_collision"));
     end.resize(n);

@@ -1,0 +1,173 @@
+// `salto sweep`: expands the scene's [sweep] table (every combination of the
+// listed values) into runs of this same executable, N at a time, each in its
+// own sub-folder, and gathers their key results into DIR/results.csv.
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "app/run_support.hpp"
+#include "core/errors.hpp"
+#include "core/mpi_comm.hpp"
+
+extern char** environ;
+
+namespace salto {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Numbers as short as they are exact enough to read back (1.87, not 1.8700000000000001).
+std::string short_text(const toml::value& v) {
+  char buf[64];
+  if (v.is_floating()) {
+    std::snprintf(buf, sizeof buf, "%.10g", v.as_floating());
+    return buf;
+  }
+  if (v.is_string()) return v.as_string().str;
+  return toml::format(v);
+}
+
+const char* const kResultColumns[] = {
+    "H_mean", "H_std", "L_mean", "L_std", "up_mean", "up_std", "jumps",
+    "collisions_per_particle", "gamma_x_local", "gamma_x_inter", "gamma_z_local",
+    "gamma_z_inter", "particle_ns_per_particle_step"};
+
+struct SweepRun {
+  std::vector<std::string> values; // one per swept key
+  fs::path folder;
+  pid_t pid = -1;
+  int status = -1;
+};
+
+// The environment without Open MPI's launch variables, so each child starts
+// as a fresh singleton MPI process.
+std::vector<std::string> child_environment() {
+  std::vector<std::string> env;
+  for (char** e = environ; *e; ++e) {
+    const std::string v(*e);
+    if (v.rfind("OMPI_", 0) == 0 || v.rfind("PMIX_", 0) == 0) {
+      if (v.rfind("OMPI_ALLOW_RUN_AS_ROOT", 0) != 0) continue;
+    }
+    env.push_back(v);
+  }
+  return env;
+}
+
+pid_t spawn(const std::vector<std::string>& args, const std::vector<std::string>& env,
+            const fs::path& log) {
+  std::vector<char*> argv, envp;
+  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  for (const auto& e : env) envp.push_back(const_cast<char*>(e.c_str()));
+  envp.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 2, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  pid_t pid = -1;
+  const int rc = posix_spawn(&pid, "/proc/self/exe", &actions, nullptr, argv.data(), envp.data());
+  posix_spawn_file_actions_destroy(&actions);
+  if (rc != 0) throw std::runtime_error(std::string("cannot start a sweep run: ") + strerror(rc));
+  return pid;
+}
+
+} // namespace
+
+int sweep_case(const RunOptions& options, int jobs) {
+  const Comm world;
+  if (world.size() > 1)
+    throw InputError("salto sweep runs its cases as separate processes: start it without mpirun");
+  const PreparedRun base = prepare(options);
+  const auto entries = base.scene.sweep_entries();
+  if (entries.empty())
+    throw InputError(options.case_path + ": no [sweep] table to expand");
+  // Every combination, the last key varying fastest.
+  std::vector<SweepRun> runs(1);
+  for (const auto& [key, values] : entries) {
+    std::vector<SweepRun> next;
+    for (const auto& r : runs)
+      for (const auto& v : values) {
+        SweepRun n = r;
+        n.values.push_back(v);
+        next.push_back(n);
+      }
+    runs = next;
+  }
+  // Check every combination before anything runs or is written.
+  for (const auto& r : runs) {
+    RunOptions o = options;
+    for (std::size_t k = 0; k < entries.size(); ++k)
+      o.overrides.push_back(entries[k].first + "=" + r.values[k]);
+    (void)prepare(o);
+  }
+  fs::create_directories(base.output);
+  const std::vector<std::string> env = child_environment();
+  std::size_t next = 0, running = 0, done = 0;
+  int failures = 0;
+  std::fprintf(stderr, "salto sweep: %zu runs, %d at a time, in %s\n", runs.size(), jobs,
+               base.output.string().c_str());
+  while (done < runs.size()) {
+    while (running < static_cast<std::size_t>(jobs) && next < runs.size()) {
+      SweepRun& r = runs[next];
+      char name[32];
+      std::snprintf(name, sizeof name, "run_%03zu", next);
+      r.folder = base.output / name;
+      std::vector<std::string> args = {"salto", "run", options.case_path, "-o", r.folder.string(),
+                                       "-q"};
+      for (const auto& o : options.overrides) args.insert(args.end(), {"--set", o});
+      for (std::size_t k = 0; k < entries.size(); ++k)
+        args.insert(args.end(), {"--set", entries[k].first + "=" + r.values[k]});
+      fs::create_directories(r.folder);
+      r.pid = spawn(args, env, r.folder / "stderr.log");
+      ++running;
+      ++next;
+    }
+    int status = 0;
+    const pid_t pid = wait(&status);
+    if (pid < 0) break;
+    for (auto& r : runs)
+      if (r.pid == pid) {
+        r.status = WIFEXITED(status) ? WEXITSTATUS(status) : 1;
+        --running;
+        ++done;
+        if (r.status != 0) ++failures;
+        std::fprintf(stderr, "salto sweep: %zu/%zu done (%s: exit %d)\n", done, runs.size(),
+                     r.folder.filename().c_str(), r.status);
+      }
+  }
+  std::ofstream csv(base.output / "results.csv");
+  for (const auto& [key, values] : entries) csv << key << ',';
+  csv << "folder";
+  for (const char* c : kResultColumns) csv << ',' << c;
+  csv << ",exit_code\n";
+  for (const auto& r : runs) {
+    for (const auto& v : r.values) {
+      std::istringstream in("v = " + v);
+      csv << short_text(toml::find(toml::parse(in, "sweep"), "v")) << ',';
+    }
+    csv << r.folder.filename().string();
+    std::map<std::string, std::string> results;
+    const fs::path res = r.folder / "results.toml";
+    if (r.status == 0 && fs::exists(res)) {
+      const toml::value t = toml::parse(res.string());
+      for (const char* c : kResultColumns)
+        if (t.contains(c)) results[c] = short_text(t.at(c));
+    }
+    for (const char* c : kResultColumns) csv << ',' << (results.count(c) ? results[c] : "");
+    csv << ',' << r.status << '\n';
+  }
+  std::fprintf(stderr, "salto sweep: results in %s\n", (base.output / "results.csv").c_str());
+  return failures == 0 ? 0 : 1;
+}
+
+} // namespace salto
