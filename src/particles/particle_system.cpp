@@ -269,10 +269,6 @@ void ParticleSystem::particle_collisions(const std::vector<Vec3>& start,
   const double h = setup_.dt;
   const std::size_t n_own = store_.size();
   // Candidates: own grains, then copies of the neighbours' grains near the slab faces.
-  struct Candidate {
-    Vec3 x0, xbar_velocity, u, spin;
-    std::uint64_t id;
-  };
   std::vector<Candidate> c(n_own);
   double max_disp = 0.0;
   for (std::size_t p = 0; p < n_own; ++p) {
@@ -388,6 +384,67 @@ void ParticleSystem::particle_collisions(const std::vector<Vec3>& start,
         basset_.reset(p, flow_.sample(x_end, time_ + h).u - u);
     }
   }
+  resolve_overlaps(c, n_own, cutoff);
+}
+
+void ParticleSystem::resolve_overlaps(std::vector<Candidate>& c, std::size_t n_own,
+                                      double cutoff) {
+  // A grain touching several others takes one collision per step; what is left
+  // overlapping at the end of the step is pushed apart here (each grain of a
+  // pair moves half the overlap along the line of centres, bed permitting), and
+  // pairs still approaching get the collision impulse. A few sweeps settle
+  // chains; copies of other ranks' grains stay where their owner puts them.
+  const ParticleParams& P = setup_.params;
+  const PeriodicBox box{setup_.lx, setup_.lz};
+  const double h = setup_.dt;
+  std::vector<Vec3> end(c.size());
+  for (int sweep = 0; sweep < 16; ++sweep) {
+    for (std::size_t q = 0; q < c.size(); ++q)
+      end[q] = q < n_own ? store_.position(q) : Vec3(c[q].x0 + c[q].xbar_velocity * h);
+    const auto pairs = neighbour_pairs(end, box, 1.0);
+    if (pairs.empty()) break;
+    for (const auto& [i, j] : pairs) {
+      Vec3 r = box.minimum_image(end[j] - end[i]);
+      const double dist = r.norm();
+      if (dist <= 1e-12) r = Vec3::UnitX() * 1e-12; // coincident: any direction will do
+      const Vec3 n = r / std::max(dist, 1e-12);
+      const double overlap = 1.0 - dist;
+      SphereState si{q_velocity(c, i, n_own), q_spin(c, i, n_own)};
+      SphereState sj{q_velocity(c, j, n_own), q_spin(c, j, n_own)};
+      const bool approaching = n.dot(si.velocity - sj.velocity) > 0.0;
+      if (approaching) binary_collision(si, sj, n, P.restitution, P.friction);
+      // Half the overlap each; all of it for one whose partner the bed stops.
+      const Vec3 push = (overlap + 1e-9) * n;
+      const bool i_blocked = end[i].y() - 0.5 * push.y() < kContactLevel;
+      const bool j_blocked = end[j].y() + 0.5 * push.y() < kContactLevel;
+      const double share_i = i_blocked ? 0.0 : (j_blocked ? 1.0 : 0.5);
+      const double share_j = j_blocked ? 0.0 : (i_blocked ? 1.0 : 0.5);
+      for (auto [q, st, move] :
+           {std::tuple{i, si, Vec3(-share_i * push)}, std::tuple{j, sj, Vec3(share_j * push)}}) {
+        if (q >= static_cast<int>(n_own)) continue;
+        const auto p = static_cast<std::size_t>(q);
+        Vec3 x = end[q] + move;
+        x.y() = std::max(x.y(), kContactLevel);
+        end[q] = x;
+        store_.set_position(p, x);
+        if (approaching) {
+          store_.set_velocity(p, st.velocity);
+          store_.set_spin(p, st.spin);
+          ++store_.collisions[p];
+          ++counters_.particle_collisions;
+        }
+      }
+    }
+  }
+  (void)cutoff;
+}
+
+Vec3 ParticleSystem::q_velocity(const std::vector<Candidate>& c, int q, std::size_t n_own) const {
+  return q < static_cast<int>(n_own) ? store_.velocity(static_cast<std::size_t>(q)) : c[q].u;
+}
+
+Vec3 ParticleSystem::q_spin(const std::vector<Candidate>& c, int q, std::size_t n_own) const {
+  return q < static_cast<int>(n_own) ? store_.spin(static_cast<std::size_t>(q)) : c[q].spin;
 }
 
 void ParticleSystem::migrate() {

@@ -72,6 +72,15 @@ private:
   void record_jump_end(std::size_t p, double t_impact);
   void come_to_rest(std::size_t p, Vec3& x, Vec3& u, Vec3& spin);
   void particle_collisions(const std::vector<Vec3>& start, const std::vector<Vec3>& end);
+  // A grain in the collision search: its start, mean velocity over the step,
+  // end-of-step velocity and spin (own grains first, then other ranks' copies).
+  struct Candidate {
+    Vec3 x0, xbar_velocity, u, spin;
+    std::uint64_t id;
+  };
+  void resolve_overlaps(std::vector<Candidate>& c, std::size_t n_own, double cutoff);
+  [[nodiscard]] Vec3 q_velocity(const std::vector<Candidate>& c, int q, std::size_t n_own) const;
+  [[nodiscard]] Vec3 q_spin(const std::vector<Candidate>& c, int q, std::size_t n_own) const;
   void migrate();
   [[nodiscard]] int owner_of(double z) const;
 

@@ -1,0 +1,202 @@
+// Bed and grain collisions: conservation laws, hand-worked rebounds, the
+// cell list against brute force, no persistent overlap, jump detection.
+#include <gtest/gtest.h>
+
+#include <map>
+#include <random>
+
+#include "core/mpi_comm.hpp"
+#include "coupling/analytic_samplers.hpp"
+#include "particles/cell_list.hpp"
+#include "particles/hard_sphere_collision.hpp"
+#include "particles/particle_system.hpp"
+#include "particles/rough_bed.hpp"
+
+using namespace salto;
+
+namespace {
+Vec3 random_vec(std::mt19937_64& g, double scale) {
+  std::uniform_real_distribution<double> d(-scale, scale);
+  return {d(g), d(g), d(g)};
+}
+// Kinetic energy of a solid sphere of unit mass and radius 1/2: I = m d^2 / 10.
+double energy(const SphereState& s) {
+  return 0.5 * s.velocity.squaredNorm() + 0.5 * 0.1 * s.spin.squaredNorm();
+}
+} // namespace
+
+TEST(BedCollision, ElasticFrictionlessFlatBedConservesEnergy) {
+  std::mt19937_64 g(1);
+  for (int n = 0; n < 1000; ++n) {
+    SphereState p{random_vec(g, 5.0), random_vec(g, 5.0)};
+    p.velocity.y() = -std::abs(p.velocity.y()) - 0.1;
+    const Vec3 before = p.velocity;
+    wall_rebound(p, Vec3(0, -1, 0), 1.0, 0.0);
+    EXPECT_NEAR(p.velocity.squaredNorm(), before.squaredNorm(), 1e-12);
+    EXPECT_NEAR(p.velocity.y(), -before.y(), 1e-14);
+    EXPECT_NEAR(p.velocity.x(), before.x(), 1e-14);
+  }
+}
+
+TEST(BedCollision, SlidingBranchByHand) {
+  // u = 2, v = -1, no spin, e = 0.5, f = 0.1: slip 2 > (7/2) f (1+e) |v| = 0.525, so
+  // sliding: u' = u + f (1+e) v = 2 - 0.15, v' = 0.5, omega_z' = (5/(2r)) f (1+e) v (-1)...
+  SphereState p{Vec3(2.0, -1.0, 0.0), Vec3::Zero()};
+  const auto out = wall_rebound(p, Vec3(0, -1, 0), 0.5, 0.1);
+  EXPECT_TRUE(out.sliding);
+  EXPECT_NEAR(p.velocity.x(), 2.0 - 0.15, 1e-14);
+  EXPECT_NEAR(p.velocity.y(), 0.5, 1e-14);
+  // omega_z' = omega_z + (5/(2r)) eps_x f (1+e) v with eps_x = 1, r = 1/2: -0.75.
+  EXPECT_NEAR(p.spin.z(), -0.75, 1e-14);
+  EXPECT_NEAR(p.spin.x(), 0.0, 1e-14);
+}
+
+TEST(BedCollision, StickingBranchByHand) {
+  // u = 0.1, v = -2: slip 0.1 < 0.525 f..., so non-sliding:
+  // u' = (5/7)(u - (2/5) r omega_z) = 5/70, v' = -e v = 1, omega_z' = -u'/r (rolling).
+  SphereState p{Vec3(0.1, -2.0, 0.0), Vec3::Zero()};
+  const auto out = wall_rebound(p, Vec3(0, -1, 0), 0.5, 0.1);
+  EXPECT_FALSE(out.sliding);
+  EXPECT_NEAR(p.velocity.x(), 5.0 / 70.0, 1e-14);
+  EXPECT_NEAR(p.velocity.y(), 1.0, 1e-14);
+  EXPECT_NEAR(p.spin.z(), -p.velocity.x() / 0.5, 1e-14);
+  // The contact point no longer slips.
+  const Vec3 contact_slip = p.velocity + 0.5 * p.spin.cross(Vec3(0, -1, 0));
+  EXPECT_NEAR(contact_slip.x(), 0.0, 1e-14);
+}
+
+TEST(BedCollision, RoughBedNeverSendsGrainsIntoTheBed) {
+  const CounterRng rng(7);
+  std::mt19937_64 g(3);
+  int double_collisions = 0;
+  for (int n = 0; n < 20000; ++n) {
+    SphereState p{Vec3(std::uniform_real_distribution<double>(0.5, 12)(g),
+                       -std::uniform_real_distribution<double>(0.05, 3)(g), 0.3),
+                  random_vec(g, 3.0)};
+    const double e0 = energy(p);
+    const BedImpact hit = rough_bed_rebound(p, 0.65, 0.1, M_PI / 6, rng, n, 1, 0);
+    if (hit.rebounds > 1) ++double_collisions;
+    EXPECT_GE(hit.normal.y(), std::cos(M_PI / 6) - 1e-12);
+    EXPECT_GT(p.velocity.y(), 0.0) << "impact " << n;
+    EXPECT_LE(energy(p), e0 * (1 + 1e-12));
+  }
+  std::printf("[ rough bed ] %d double collisions in 20000 impacts\n", double_collisions);
+}
+
+TEST(ParticleCollision, ConservationLaws) {
+  std::mt19937_64 g(11);
+  for (int n = 0; n < 10000; ++n) {
+    SphereState a{random_vec(g, 3), random_vec(g, 5)}, b{random_vec(g, 3), random_vec(g, 5)};
+    const Vec3 nrm = random_vec(g, 1).normalized();
+    if (nrm.dot(a.velocity - b.velocity) <= 0) continue; // only approaching pairs collide
+    const double e = std::uniform_real_distribution<double>(0, 1)(g);
+    const double f = std::uniform_real_distribution<double>(0, 0.8)(g);
+    const Vec3 p0 = a.velocity + b.velocity;
+    const double g0 = nrm.dot(a.velocity - b.velocity);
+    // Angular momentum about the contact point c = x1 + n/2 (x1 = 0, x2 = n):
+    // L = sum m (x - c) x u + I omega.
+    auto angular = [&](const SphereState& s1, const SphereState& s2) {
+      return Vec3((-0.5 * nrm).cross(s1.velocity) + (0.5 * nrm).cross(s2.velocity) +
+                  0.1 * (s1.spin + s2.spin));
+    };
+    const Vec3 l0 = angular(a, b);
+    const double e0 = energy(a) + energy(b);
+    binary_collision(a, b, nrm, e, f);
+    EXPECT_LT((a.velocity + b.velocity - p0).norm(), 1e-13);
+    EXPECT_LT((angular(a, b) - l0).norm(), 1e-13);
+    EXPECT_NEAR(nrm.dot(a.velocity - b.velocity), -e * g0, 1e-13);
+    EXPECT_LE(energy(a) + energy(b), e0 * (1 + 1e-13));
+  }
+}
+
+TEST(CellList, FindsExactlyTheBruteForcePairs) {
+  std::mt19937_64 g(5);
+  const PeriodicBox box{40.0, 25.0};
+  for (int trial = 0; trial < 20; ++trial) {
+    std::vector<Vec3> pos(800);
+    for (auto& p : pos)
+      p = Vec3(std::uniform_real_distribution<double>(-40, 80)(g), // unwrapped positions
+               std::uniform_real_distribution<double>(0.5, 6)(g),
+               std::uniform_real_distribution<double>(-25, 50)(g));
+    const double cutoff = 1.0 + 0.3 * trial / 20.0;
+    const auto fast = neighbour_pairs(pos, box, cutoff);
+    auto slow = neighbour_pairs_brute_force(pos, box, cutoff);
+    std::sort(slow.begin(), slow.end());
+    EXPECT_EQ(fast, slow) << "trial " << trial;
+    EXPECT_GT(slow.size(), 10u);
+  }
+}
+
+TEST(ParticleCollision, NoPersistentOverlapInADenseBox) {
+  const LogLawSampler flow(17.5, 0.25);
+  ParticleRunSetup s;
+  s.params.tau_star = 0.0573;
+  s.params.forces = ForceSet::from_names({"weight", "drag", "lift"});
+  s.lx = 20.0;
+  s.lz = 10.0;
+  s.collisions = true;
+  s.dt = 0.01;
+  ParticleSystem sys(s, flow, MPI_COMM_WORLD);
+  sys.seed_particles(300, 4.0); // about 0.6 grains per d^2 of bed
+  const PeriodicBox box{s.lx, s.lz};
+  int persistent = 0, worst_steps = 0;
+  std::map<std::pair<std::uint64_t, std::uint64_t>, int> overlapping;
+  for (int n = 0; n < 400; ++n) {
+    sys.step();
+    std::vector<std::uint64_t> ids;
+    std::vector<double> x, z;
+    sys.gather_positions(ids, x, z);
+    // Heights are not gathered; overlap is judged in 3-D on rank 0 from its own copy.
+    if (Comm().size() > 1) continue;
+    const auto& st = sys.store();
+    std::vector<Vec3> pos(st.size());
+    for (std::size_t p = 0; p < st.size(); ++p) pos[p] = st.position(p);
+    std::map<std::pair<std::uint64_t, std::uint64_t>, int> now;
+    // Overlap deeper than 1e-5 d: the push-apart sweeps settle dense clusters to
+    // about 1e-6 d, below which contact is taken as touching.
+    for (const auto& [i, j] : neighbour_pairs(pos, box, 1.0 - 1e-5)) {
+      const auto key = std::minmax(st.id[i], st.id[j]);
+      now[key] = overlapping.count(key) ? overlapping[key] + 1 : 1;
+      worst_steps = std::max(worst_steps, now[key]);
+      if (now[key] > 2) ++persistent;
+    }
+    overlapping = now;
+    for (std::size_t p = 0; p < st.size(); ++p) ASSERT_GE(st.y[p], 0.5 - 1e-12);
+  }
+  const auto c = sys.counters();
+  if (Comm().is_root())
+    std::printf("[ dense box ] %lld grain collisions, %lld bed impacts; longest overlap %d steps\n",
+                c.particle_collisions, c.bed_impacts, worst_steps);
+  EXPECT_GT(c.particle_collisions, 100);
+  EXPECT_EQ(persistent, 0);
+}
+
+TEST(Jumps, DetectedOnAnAnalyticTrajectory) {
+  // Weight only, e = 1, f = 0, flat bed (pocket angle 0): identical parabolic hops
+  // with H = v0^2 / (2 g), T = 2 v0 / g, L = u0 T, g = 1 / (tau* s).
+  const QuiescentSampler still;
+  ParticleRunSetup s;
+  s.params.tau_star = 0.05;
+  s.params.forces = ForceSet::from_names({"weight"});
+  s.params.restitution = 1.0;
+  s.params.friction = 0.0;
+  s.params.pocket_angle = 0.0;
+  s.params.spin = false;
+  s.dt = 0.001;
+  ParticleSystem sys(s, still, MPI_COMM_WORLD);
+  const double u0 = 3.0, v0 = 2.0, grav = 1.0 / (s.params.tau_star * s.params.s());
+  sys.add_particle(0, Vec3(0.0, 0.5, 0.5), Vec3(u0, v0, 0.0));
+  for (int n = 0; n < 20000; ++n) sys.step();
+  const auto jumps = sys.gather_jumps();
+  if (!Comm().is_root()) return;
+  ASSERT_GT(jumps.size(), 10u);
+  const double T = 2 * v0 / grav, H = v0 * v0 / (2 * grav), L = u0 * T;
+  for (const Jump& j : jumps) {
+    EXPECT_NEAR(j.duration, T, 1e-9);
+    EXPECT_NEAR(j.height, H, 2e-6); // the apex falls between steps
+    EXPECT_NEAR(j.length, L, 1e-8);
+    EXPECT_NEAR(j.mean_u, u0, 1e-9);
+  }
+  std::printf("[ jumps ] %zu hops: H = %.6f (exact %.6f), L = %.6f (%.6f), T = %.6f (%.6f)\n",
+              jumps.size(), jumps[3].height, H, jumps[3].length, L, jumps[3].duration, T);
+}
