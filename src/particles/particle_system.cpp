@@ -277,42 +277,10 @@ void ParticleSystem::particle_collisions(const std::vector<Vec3>& start,
   }
   max_disp = Comm(comm_).max(max_disp);
   const double cutoff = 1.0 + 2.0 * max_disp;
-  if (nranks_ > 1) {
-    // Exchange the grains within `cutoff` of a slab face with the neighbour across it.
-    const double slab = setup_.lz / nranks_;
-    const double z_lo = rank_ * slab, z_hi = z_lo + slab;
-    std::vector<double> to_down, to_up;
-    for (std::size_t p = 0; p < n_own; ++p) {
-      const double zw = c[p].x0.z() - setup_.lz * std::floor(c[p].x0.z() / setup_.lz);
-      const double rec[13] = {c[p].x0.x(), c[p].x0.y(), c[p].x0.z(), c[p].xbar_velocity.x(),
-                              c[p].xbar_velocity.y(), c[p].xbar_velocity.z(), c[p].u.x(),
-                              c[p].u.y(), c[p].u.z(), c[p].spin.x(), c[p].spin.y(), c[p].spin.z(),
-                              static_cast<double>(c[p].id)};
-      if (zw - z_lo < cutoff) to_down.insert(to_down.end(), rec, rec + 13);
-      if (z_hi - zw < cutoff) to_up.insert(to_up.end(), rec, rec + 13);
-    }
-    const int up = (rank_ + 1) % nranks_, down = (rank_ + nranks_ - 1) % nranks_;
-    auto exchange = [&](const std::vector<double>& send, int dest, int src) {
-      int ns = static_cast<int>(send.size()), nr = 0;
-      MPI_Sendrecv(&ns, 1, MPI_INT, dest, 21, &nr, 1, MPI_INT, src, 21, comm_, MPI_STATUS_IGNORE);
-      std::vector<double> recv(nr);
-      MPI_Sendrecv(send.data(), ns, MPI_DOUBLE, dest, 22, recv.data(), nr, MPI_DOUBLE, src, 22,
-                   comm_, MPI_STATUS_IGNORE);
-      return recv;
-    };
-    std::vector<double> from_up = exchange(to_down, down, up);
-    std::vector<double> from_down = exchange(to_up, up, down);
-    for (const auto* buf : {&from_up, &from_down})
-      for (std::size_t q = 0; q + 13 <= buf->size(); q += 13) {
-        const double* r = buf->data() + q;
-        const auto id = static_cast<std::uint64_t>(r[12]);
-        bool dup = false; // with two ranks the same neighbour sends twice
-        for (std::size_t k = n_own; k < c.size() && !dup; ++k) dup = c[k].id == id;
-        if (!dup)
-          c.push_back({Vec3(r[0], r[1], r[2]), Vec3(r[3], r[4], r[5]), Vec3(r[6], r[7], r[8]),
-                       Vec3(r[9], r[10], r[11]), id});
-      }
-  }
+  // Copies of the neighbours' grains near the slab faces; three cut-offs deep so
+  // a chain of earlier events decides the same way on both sides.
+  const std::vector<Candidate> ghosts = exchange_band(c, 3.0 * cutoff);
+  c.insert(c.end(), ghosts.begin(), ghosts.end());
   std::vector<Vec3> x0(c.size());
   for (std::size_t q = 0; q < c.size(); ++q) x0[q] = c[q].x0;
   const PeriodicBox box{setup_.lx, setup_.lz};
@@ -384,67 +352,114 @@ void ParticleSystem::particle_collisions(const std::vector<Vec3>& start,
         basset_.reset(p, flow_.sample(x_end, time_ + h).u - u);
     }
   }
-  resolve_overlaps(c, n_own, cutoff);
+  resolve_overlaps();
 }
 
-void ParticleSystem::resolve_overlaps(std::vector<Candidate>& c, std::size_t n_own,
-                                      double cutoff) {
+void ParticleSystem::resolve_overlaps() {
   // A grain touching several others takes one collision per step; what is left
-  // overlapping at the end of the step is pushed apart here (each grain of a
-  // pair moves half the overlap along the line of centres, bed permitting), and
-  // pairs still approaching get the collision impulse. A few sweeps settle
-  // chains; copies of other ranks' grains stay where their owner puts them.
+  // overlapping at the end of the step is pushed apart here: each grain of a
+  // pair moves half the overlap along the line of centres (all of it when the
+  // bed stops its partner), and pairs still approaching get the collision
+  // impulse. Each sweep works from the state at its start (Jacobi) with the
+  // pairs in id order, so every rank count gives the same sums.
   const ParticleParams& P = setup_.params;
   const PeriodicBox box{setup_.lx, setup_.lz};
-  const double h = setup_.dt;
-  std::vector<Vec3> end(c.size());
+  const std::size_t n_own = store_.size();
   for (int sweep = 0; sweep < 16; ++sweep) {
-    for (std::size_t q = 0; q < c.size(); ++q)
-      end[q] = q < n_own ? store_.position(q) : Vec3(c[q].x0 + c[q].xbar_velocity * h);
-    const auto pairs = neighbour_pairs(end, box, 1.0);
-    if (pairs.empty()) break;
-    for (const auto& [i, j] : pairs) {
-      Vec3 r = box.minimum_image(end[j] - end[i]);
+    std::vector<Candidate> c(n_own);
+    for (std::size_t p = 0; p < n_own; ++p)
+      c[p] = {store_.position(p), Vec3::Zero(), store_.velocity(p), store_.spin(p), store_.id[p]};
+    const std::vector<Candidate> ghosts = exchange_band(c, 1.0);
+    c.insert(c.end(), ghosts.begin(), ghosts.end());
+    std::vector<Vec3> pos(c.size());
+    for (std::size_t q = 0; q < c.size(); ++q) pos[q] = c[q].x0;
+    auto pairs = neighbour_pairs(pos, box, 1.0);
+    const long long found = Comm(comm_).sum(static_cast<long long>(pairs.size()));
+    if (found == 0) break;
+    std::sort(pairs.begin(), pairs.end(), [&](const auto& a, const auto& b) {
+      return std::minmax(c[a.first].id, c[a.second].id) < std::minmax(c[b.first].id, c[b.second].id);
+    });
+    std::vector<Vec3> dx(n_own, Vec3::Zero()), du(n_own, Vec3::Zero()), dw(n_own, Vec3::Zero());
+    std::vector<int> hits(n_own, 0);
+    for (const auto& [i0, j0] : pairs) {
+      // Orient each pair by id so both ranks compute it the same way.
+      const bool swap = c[i0].id > c[j0].id;
+      const int i = swap ? j0 : i0, j = swap ? i0 : j0;
+      Vec3 r = box.minimum_image(c[j].x0 - c[i].x0);
       const double dist = r.norm();
-      if (dist <= 1e-12) r = Vec3::UnitX() * 1e-12; // coincident: any direction will do
-      const Vec3 n = r / std::max(dist, 1e-12);
-      const double overlap = 1.0 - dist;
-      SphereState si{q_velocity(c, i, n_own), q_spin(c, i, n_own)};
-      SphereState sj{q_velocity(c, j, n_own), q_spin(c, j, n_own)};
-      const bool approaching = n.dot(si.velocity - sj.velocity) > 0.0;
-      if (approaching) binary_collision(si, sj, n, P.restitution, P.friction);
-      // Half the overlap each; all of it for one whose partner the bed stops.
-      const Vec3 push = (overlap + 1e-9) * n;
-      const bool i_blocked = end[i].y() - 0.5 * push.y() < kContactLevel;
-      const bool j_blocked = end[j].y() + 0.5 * push.y() < kContactLevel;
+      const Vec3 n = dist > 1e-12 ? Vec3(r / dist) : Vec3::UnitX();
+      const Vec3 push = (1.0 - dist + 1e-9) * n;
+      const bool i_blocked = c[i].x0.y() - 0.5 * push.y() < kContactLevel;
+      const bool j_blocked = c[j].x0.y() + 0.5 * push.y() < kContactLevel;
       const double share_i = i_blocked ? 0.0 : (j_blocked ? 1.0 : 0.5);
       const double share_j = j_blocked ? 0.0 : (i_blocked ? 1.0 : 0.5);
-      for (auto [q, st, move] :
-           {std::tuple{i, si, Vec3(-share_i * push)}, std::tuple{j, sj, Vec3(share_j * push)}}) {
-        if (q >= static_cast<int>(n_own)) continue;
-        const auto p = static_cast<std::size_t>(q);
-        Vec3 x = end[q] + move;
-        x.y() = std::max(x.y(), kContactLevel);
-        end[q] = x;
-        store_.set_position(p, x);
-        if (approaching) {
-          store_.set_velocity(p, st.velocity);
-          store_.set_spin(p, st.spin);
-          ++store_.collisions[p];
-          ++counters_.particle_collisions;
-        }
+      SphereState si{c[i].u, c[i].spin}, sj{c[j].u, c[j].spin};
+      const bool approaching = n.dot(si.velocity - sj.velocity) > 0.0;
+      if (approaching) binary_collision(si, sj, n, P.restitution, P.friction);
+      if (i < static_cast<int>(n_own)) {
+        dx[i] -= share_i * push;
+        du[i] += si.velocity - c[i].u;
+        dw[i] += si.spin - c[i].spin;
+        hits[i] += approaching;
+      }
+      if (j < static_cast<int>(n_own)) {
+        dx[j] += share_j * push;
+        du[j] += sj.velocity - c[j].u;
+        dw[j] += sj.spin - c[j].spin;
+        hits[j] += approaching;
       }
     }
+    for (std::size_t p = 0; p < n_own; ++p) {
+      if (dx[p].isZero(0.0) && hits[p] == 0) continue;
+      Vec3 x = store_.position(p) + dx[p];
+      x.y() = std::max(x.y(), kContactLevel);
+      store_.set_position(p, x);
+      store_.set_velocity(p, store_.velocity(p) + du[p]);
+      store_.set_spin(p, store_.spin(p) + dw[p]);
+      store_.collisions[p] += hits[p];
+      counters_.particle_collisions += hits[p];
+    }
   }
-  (void)cutoff;
 }
 
-Vec3 ParticleSystem::q_velocity(const std::vector<Candidate>& c, int q, std::size_t n_own) const {
-  return q < static_cast<int>(n_own) ? store_.velocity(static_cast<std::size_t>(q)) : c[q].u;
-}
-
-Vec3 ParticleSystem::q_spin(const std::vector<Candidate>& c, int q, std::size_t n_own) const {
-  return q < static_cast<int>(n_own) ? store_.spin(static_cast<std::size_t>(q)) : c[q].spin;
+std::vector<ParticleSystem::Candidate>
+ParticleSystem::exchange_band(const std::vector<Candidate>& own, double band) const {
+  std::vector<Candidate> ghosts;
+  if (nranks_ == 1) return ghosts;
+  const double slab = setup_.lz / nranks_;
+  const double z_lo = rank_ * slab, z_hi = z_lo + slab;
+  constexpr int kRec = 13;
+  std::vector<double> to_down, to_up;
+  for (const Candidate& q : own) {
+    const double zw = q.x0.z() - setup_.lz * std::floor(q.x0.z() / setup_.lz);
+    const double rec[kRec] = {q.x0.x(), q.x0.y(), q.x0.z(), q.xbar_velocity.x(),
+                              q.xbar_velocity.y(), q.xbar_velocity.z(), q.u.x(), q.u.y(), q.u.z(),
+                              q.spin.x(), q.spin.y(), q.spin.z(), static_cast<double>(q.id)};
+    if (zw - z_lo < band) to_down.insert(to_down.end(), rec, rec + kRec);
+    if (z_hi - zw < band) to_up.insert(to_up.end(), rec, rec + kRec);
+  }
+  const int up = (rank_ + 1) % nranks_, down = (rank_ + nranks_ - 1) % nranks_;
+  auto exchange = [&](const std::vector<double>& send, int dest, int src) {
+    int ns = static_cast<int>(send.size()), nr = 0;
+    MPI_Sendrecv(&ns, 1, MPI_INT, dest, 21, &nr, 1, MPI_INT, src, 21, comm_, MPI_STATUS_IGNORE);
+    std::vector<double> recv(nr);
+    MPI_Sendrecv(send.data(), ns, MPI_DOUBLE, dest, 22, recv.data(), nr, MPI_DOUBLE, src, 22,
+                 comm_, MPI_STATUS_IGNORE);
+    return recv;
+  };
+  const std::vector<double> from_up = exchange(to_down, down, up);
+  const std::vector<double> from_down = exchange(to_up, up, down);
+  for (const auto* buf : {&from_up, &from_down})
+    for (std::size_t q = 0; q + kRec <= buf->size(); q += kRec) {
+      const double* r = buf->data() + q;
+      const auto id = static_cast<std::uint64_t>(r[12]);
+      bool dup = false; // with two ranks the one neighbour sends both faces
+      for (const Candidate& g : ghosts) dup = dup || g.id == id;
+      if (!dup)
+        ghosts.push_back({Vec3(r[0], r[1], r[2]), Vec3(r[3], r[4], r[5]), Vec3(r[6], r[7], r[8]),
+                          Vec3(r[9], r[10], r[11]), id});
+    }
+  return ghosts;
 }
 
 void ParticleSystem::migrate() {
@@ -546,11 +561,15 @@ void ParticleSystem::gather_positions(std::vector<std::uint64_t>& ids, std::vect
   }
   MPI_Gatherv(mine.data(), n, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE, 0,
               comm_);
+  // Ordered by id, so sums over particles do not depend on the rank count.
+  std::vector<std::size_t> order(all.size() / 3);
+  for (std::size_t q = 0; q < order.size(); ++q) order[q] = q;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return all[3 * a] < all[3 * b]; });
   ids.clear(), x.clear(), z.clear();
-  for (std::size_t q = 0; q + 3 <= all.size(); q += 3) {
-    ids.push_back(static_cast<std::uint64_t>(all[q]));
-    x.push_back(all[q + 1]);
-    z.push_back(all[q + 2]);
+  for (const std::size_t q : order) {
+    ids.push_back(static_cast<std::uint64_t>(all[3 * q]));
+    x.push_back(all[3 * q + 1]);
+    z.push_back(all[3 * q + 2]);
   }
 }
 

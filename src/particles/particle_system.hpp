@@ -78,9 +78,11 @@ private:
     Vec3 x0, xbar_velocity, u, spin;
     std::uint64_t id;
   };
-  void resolve_overlaps(std::vector<Candidate>& c, std::size_t n_own, double cutoff);
-  [[nodiscard]] Vec3 q_velocity(const std::vector<Candidate>& c, int q, std::size_t n_own) const;
-  [[nodiscard]] Vec3 q_spin(const std::vector<Candidate>& c, int q, std::size_t n_own) const;
+  void resolve_overlaps();
+  // Copies of the other ranks' grains within `band` of this rank's slab faces.
+  [[nodiscard]] std::vector<Candidate> exchange_band(const std::vector<Candidate>& own,
+                                                     double band) const;
+
   void migrate();
   [[nodiscard]] int owner_of(double z) const;
 
