@@ -292,7 +292,8 @@ void ParticleSystem::particle_collisions(const std::vector<Vec3>& start,
     int a, b;
   };
   std::vector<Event> events;
-  for (const auto& [i, j] : pairs) {
+  for (const auto& [i0, j0] : pairs) {
+    const int i = c[i0].id < c[j0].id ? i0 : j0, j = c[i0].id < c[j0].id ? j0 : i0;
     const Vec3 r = box.minimum_image(c[j].x0 - c[i].x0);
     const Vec3 v = c[j].xbar_velocity - c[i].xbar_velocity;
     const double a = v.squaredNorm(), b = r.dot(v), cc = r.squaredNorm() - 1.0;
@@ -304,8 +305,8 @@ void ParticleSystem::particle_collisions(const std::vector<Vec3>& start,
       if (disc >= 0.0) tau = (-b - std::sqrt(disc)) / a;
     }
     if (tau < 0.0 || tau > h) continue;
-    const auto lo = std::min(c[i].id, c[j].id), hi = std::max(c[i].id, c[j].id);
-    events.push_back({tau, lo, hi, i, j});
+    // Oriented by id (i has the smaller), so every rank computes it the same way round.
+    events.push_back({tau, c[i].id, c[j].id, i, j});
   }
   // Time order, ties broken by ids, so every rank takes the same decisions.
   std::sort(events.begin(), events.end(), [](const Event& l, const Event& r) {

@@ -1,0 +1,23 @@
+# `salto sweep` expands the [sweep] table into runs and gathers results.csv;
+# a bad sweep value is rejected before anything runs.
+source "$(dirname "$0")/common.sh"
+"$SALTO" sweep "$SRC/cases/saltation_validation.toml" -o "$WORK/sw" -j 2 \
+  --set particles.end_time=300 2> "$WORK/sweep.log" || fail "sweep failed: $(cat "$WORK/sweep.log")"
+head -1 "$WORK/sw/results.csv" | grep -q '^particles.tau_ratio,folder,H_mean,H_std,L_mean,L_std,up_mean,up_std,jumps,collisions_per_particle,gamma_x_local,gamma_x_inter,gamma_z_local,gamma_z_inter,particle_ns_per_particle_step' ||
+  fail "results.csv header: $(head -1 "$WORK/sw/results.csv")"
+rows=$(($(wc -l < "$WORK/sw/results.csv") - 1))
+[ $rows -eq 5 ] || fail "$rows rows, expected 5"
+# H must grow with the stress, as in the experiments.
+/usr/bin/python3 - "$WORK/sw/results.csv" <<'PY' || fail "H_mean does not grow with tau*/tau*c"
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+h = [float(r["H_mean"]) for r in sorted(rows, key=lambda r: float(r["particles.tau_ratio"]))]
+print("H_mean:", h)
+sys.exit(0 if h[-1] > h[0] else 1)
+PY
+printf '[flow]\nmode = "loglaw"\n[particles]\ncount = 1\n[sweep]\n"particles.tau_ratio" = [1.5, -3.0]\n' > "$WORK/bad.toml"
+set +e; "$SALTO" sweep "$WORK/bad.toml" -o "$WORK/bad" 2> "$WORK/bad.log"; rc=$?; set -e
+[ $rc -eq 2 ] || fail "bad sweep value exited $rc"
+grep -q "particles.tau_ratio" "$WORK/bad.log" || fail "message does not name the key: $(cat "$WORK/bad.log")"
+[ ! -e "$WORK/bad" ] || fail "a rejected sweep wrote its folder"
+echo "1 passed, 0 failed"
