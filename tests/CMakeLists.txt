@@ -18,7 +18,7 @@ foreach(np 1 2)
   set_tests_properties(unit_np${np} PROPERTIES PROCESSORS ${np} TIMEOUT 600)
 endforeach()
 
-file(GLOB INTEGRATION_SCRIPTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/integration/*.sh)
+file(GLOB INTEGRATION_SCRIPTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/integration/test_*.sh)
 foreach(script ${INTEGRATION_SCRIPTS})
   get_filename_component(name ${script} NAME_WE)
   add_test(NAME ${name} COMMAND bash ${script} $<TARGET_FILE:salto>

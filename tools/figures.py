@@ -1,0 +1,154 @@
+#!/usr/bin/python3
+"""Turns a salto run or sweep folder into the figures of the thesis studies.
+
+Usage: /usr/bin/python3 tools/figures.py DIR [DIR ...]
+
+- sweep folder over particles.tau_ratio (results.csv): H/d, L/d, u_p/u* against
+  tau*/tau*c with the regression band (thesis Fig. 4-1) and a Markdown table;
+- sweep over particles.count (and tau_ratio): statistics against concentration
+  (Fig. 4-2) and collisions per particle with a fitted power law (Table 4-1, Fig. 4-4);
+- run folder with dispersion.csv: second moments against lag with the local and
+  intermediate fits (Figs. 4-5 to 4-20);
+- run folder with profiles.csv: flow profiles against MKM (tools/compare_mkm.py).
+PNGs are written into DIR.
+"""
+import csv
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from saltation_reference import band, regressions  # noqa: E402
+
+import matplotlib  # noqa: E402
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+LABELS = {"H": "$H/d$", "L": "$L/d$", "up": "$u_p/u_*$"}
+
+
+def read_results(d):
+    rows = list(csv.DictReader(open(d / "results.csv")))
+    return [r for r in rows if r.get("exit_code", "0") == "0" and r.get("H_mean")]
+
+
+def validation_figure(d, rows):
+    rows = sorted(rows, key=lambda r: float(r["particles.tau_ratio"]))
+    tr = np.array([float(r["particles.tau_ratio"]) for r in rows])
+    grid = np.linspace(tr.min() * 0.95, tr.max() * 1.05, 100)
+    vr, sd = regressions(grid)
+    fig, ax = plt.subplots(1, 3, figsize=(13, 4))
+    table = ["| tau*/tau*c | H/d | band | L/d | band | u_p/u* | band |", "|---|---|---|---|---|---|---|"]
+    inside = {}
+    for a, q in zip(ax, ("H", "L", "up")):
+        mean = np.array([float(r[f"{q}_mean"]) for r in rows])
+        std = np.array([float(r[f"{q}_std"]) for r in rows])
+        lo, hi = band(grid, q)
+        a.fill_between(grid, lo, hi, color="0.85", label="regression band (+-25 %)")
+        a.plot(grid, vr[q], "k--", lw=1, label="van Rijn (1984)")
+        a.plot(grid, sd[q], "k:", lw=1, label="Sklar & Dietrich (2004)")
+        a.errorbar(tr, mean, yerr=std, fmt="o", color="C0", capsize=3, label="salto (mean +- std)")
+        a.set_xlabel(r"$\tau_*/\tau_{*c}$")
+        a.set_ylabel(LABELS[q])
+        a.grid(alpha=0.3)
+        blo, bhi = band(tr, q)
+        inside[q] = [(m, l, h) for m, l, h in zip(mean, blo, bhi)]
+    ax[0].legend(fontsize=7)
+    fig.suptitle("salto saltation statistics, one grain over the rough bed (cf. thesis Fig. 4-1)")
+    fig.tight_layout()
+    fig.savefig(d / "saltation_vs_stress.png", dpi=120)
+    for k, t in enumerate(tr):
+        cells = [f"{t:.2f}"]
+        for q in ("H", "L", "up"):
+            m, l, h = inside[q][k]
+            cells += [f"{m:.2f} {'in' if l <= m <= h else 'OUT'}", f"[{l:.2f}, {h:.2f}]"]
+        table.append("| " + " | ".join(cells) + " |")
+    (d / "saltation_table.md").write_text("\n".join(table) + "\n")
+    print("\n".join(table))
+
+
+def concentration_figures(d, rows):
+    counts = sorted({int(float(r["particles.count"])) for r in rows})
+    stresses = sorted({float(r.get("particles.tau_ratio", "nan")) for r in rows})
+    fig, ax = plt.subplots(1, 3, figsize=(13, 4))
+    for s in stresses:
+        sel = sorted([r for r in rows if float(r.get("particles.tau_ratio", "nan")) == s or np.isnan(s)],
+                     key=lambda r: float(r["particles.count"]))
+        n = [float(r["particles.count"]) for r in sel]
+        for a, q in zip(ax, ("H", "L", "up")):
+            a.plot(n, [float(r[f"{q}_mean"]) for r in sel], "o-", label=f"{s:.2f}")
+    for a, q in zip(ax, ("H", "L", "up")):
+        a.set_xlabel("grains")
+        a.set_ylabel(LABELS[q])
+        a.grid(alpha=0.3)
+    ax[0].legend(title=r"$\tau_*/\tau_{*c}$", fontsize=7)
+    fig.suptitle("saltation statistics against concentration (cf. thesis Fig. 4-2)")
+    fig.tight_layout()
+    fig.savefig(d / "saltation_vs_concentration.png", dpi=120)
+    # Collisions per particle against the number of grains, power-law fit.
+    fig, a = plt.subplots(figsize=(5.5, 4))
+    lines = ["| tau*/tau*c | exponent of collisions per particle vs grains |", "|---|---|"]
+    for s in stresses:
+        sel = sorted([r for r in rows if float(r.get("particles.tau_ratio", "nan")) == s or np.isnan(s)],
+                     key=lambda r: float(r["particles.count"]))
+        n = np.array([float(r["particles.count"]) for r in sel])
+        c = np.array([float(r["collisions_per_particle"]) for r in sel])
+        a.loglog(n, c, "o", label=f"{s:.2f}")
+        ok = c > 0
+        if ok.sum() >= 2:
+            p = np.polyfit(np.log(n[ok]), np.log(c[ok]), 1)
+            a.loglog(n, np.exp(np.polyval(p, np.log(n))), "-", lw=0.8)
+            lines.append(f"| {s:.2f} | {p[0]:.2f} |")
+    a.set_xlabel("grains")
+    a.set_ylabel("collisions per grain")
+    a.grid(alpha=0.3, which="both")
+    a.legend(title=r"$\tau_*/\tau_{*c}$", fontsize=7)
+    fig.tight_layout()
+    fig.savefig(d / "collisions_vs_concentration.png", dpi=120)
+    (d / "collisions_table.md").write_text("\n".join(lines) + "\n")
+    print("\n".join(lines))
+
+
+def dispersion_figure(d):
+    data = np.genfromtxt(d / "dispersion.csv", delimiter=",", names=True)
+    summary = json.loads((d / "summary.json").read_text())["particles"]
+    fig, a = plt.subplots(figsize=(5.5, 4))
+    a.loglog(data["lag"], data["var_x"], "-", label=r"$\sigma_x^2$")
+    a.loglog(data["lag"], data["var_z"], "-", label=r"$\sigma_z^2$")
+    for name, (lo, hi) in (("local", summary["local_range"]), ("intermediate", summary["intermediate_range"])):
+        a.axvspan(max(lo, data["lag"][0]), hi, alpha=0.08)
+        a.text(max(lo, data["lag"][0]), a.get_ylim()[1] * 0.3,
+               f"{name}: $\\gamma_x$={summary['gamma_x_' + name[:5]]:.2f}, "
+               f"$\\gamma_z$={summary['gamma_z_' + name[:5]]:.2f}", fontsize=7)
+    a.set_xlabel(r"lag $t$ ($d/u_*$)")
+    a.set_ylabel(r"$\sigma^2$ ($d^2$)")
+    a.grid(alpha=0.3, which="both")
+    a.legend()
+    fig.tight_layout()
+    fig.savefig(d / "dispersion.png", dpi=120)
+
+
+def main():
+    if len(sys.argv) < 2:
+        sys.exit(__doc__)
+    for arg in sys.argv[1:]:
+        d = Path(arg)
+        if (d / "results.csv").exists():
+            rows = read_results(d)
+            keys = rows[0].keys() if rows else []
+            if "particles.count" in keys:
+                concentration_figures(d, rows)
+            elif "particles.tau_ratio" in keys:
+                validation_figure(d, rows)
+        if (d / "dispersion.csv").exists():
+            dispersion_figure(d)
+        if (d / "profiles.csv").exists():
+            subprocess.run([sys.executable, str(Path(__file__).parent / "compare_mkm.py"), str(d)], check=True)
+        print(f"figures in {d}")
+
+
+if __name__ == "__main__":
+    main()
