@@ -1,7 +1,7 @@
 # salto: the two commands a user types are `make run` and `make test`.
 BUILD_DIR ?= build
 JOBS ?= 2
-CASE ?= cases/channel180.toml
+CASE ?= cases/quickstart.toml
 APT_PACKAGES = cmake g++ make pkg-config petsc-dev libeigen3-dev libhdf5-openmpi-dev \
   libfftw3-dev libfftw3-mpi-dev libopenmpi-dev openmpi-bin libgtest-dev libbenchmark-dev \
   libtoml11-dev libcli11-dev libfmt-dev librandom123-dev python3-numpy python3-matplotlib \

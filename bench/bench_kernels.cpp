@@ -7,6 +7,10 @@
 #include "flow/initial_condition.hpp"
 #include "flow/poisson_fft.hpp"
 #include "flow/poisson_petsc.hpp"
+#include "coupling/analytic_samplers.hpp"
+#include "particles/particle_system.hpp"
+
+#include <memory>
 
 namespace {
 salto::GridSpec thesis_grid() {
@@ -46,6 +50,39 @@ void BM_Rk3Step(benchmark::State& state) {
                                           benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_Rk3Step)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+// Free flight only: 1000 grains in the log-law flow high above the bed, so no
+// impacts change the work; re-seeded every 50 steps outside the timing.
+void BM_FreeFlight(benchmark::State& state) {
+  static const std::vector<std::vector<std::string>> sets = {
+      {"weight", "drag"},
+      {"weight", "drag", "lift"},
+      {"weight", "drag", "lift", "magnus"},
+      {"weight", "drag", "lift", "magnus", "added_mass", "fluid_acceleration"},
+      {"weight", "drag", "lift", "basset", "magnus", "added_mass", "fluid_acceleration"}};
+  salto::ParticleRunSetup setup;
+  setup.params.forces = salto::ForceSet::from_names(sets[static_cast<std::size_t>(state.range(0))]);
+  const salto::LogLawSampler flow(setup.params.re_star(), 0.25);
+  std::unique_ptr<salto::ParticleSystem> sys;
+  long long steps = 0;
+  for (auto _ : state) {
+    if (steps % 50 == 0) {
+      state.PauseTiming();
+      sys = std::make_unique<salto::ParticleSystem>(setup, flow, MPI_COMM_WORLD);
+      for (int n = 0; n < 1000; ++n)
+        sys->add_particle(n, salto::Vec3(0.2 * n, 15.0 + 0.01 * n, 0.1 * n),
+                          salto::Vec3(8.0, 0.0, 0.0));
+      state.ResumeTiming();
+    }
+    sys->step();
+    ++steps;
+  }
+  std::string label;
+  for (const auto& f : sets[static_cast<std::size_t>(state.range(0))]) label += f + " ";
+  state.SetLabel(label);
+  state.counters["ns_per_particle_step"] = benchmark::Counter(
+      1000.0, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_FreeFlight)->DenseRange(0, 4)->Unit(benchmark::kMicrosecond);
 } // namespace
 
 int main(int argc, char** argv) {

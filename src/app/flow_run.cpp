@@ -128,14 +128,23 @@ int run_flow_case(const PreparedRun& run, const RunOptions& options) {
     write_json(out, summary);
     out << "\n";
     const FlowSummary s = stats.summary(flow);
-    if (!options.quiet)
+    if (!options.quiet) {
       std::fprintf(stderr,
-                   "salto: done: %lld steps to t = %.4f h/u_tau; Re_tau = %.2f, U_bulk+ = %.3f "
-                   "(%lld samples over %.2f h/u_tau); %.1f ns/cell/step; outputs in %s\n",
-                   flow.state().step, flow.state().time, s.re_tau, s.u_bulk_plus, s.samples,
-                   s.averaging_time,
-                   timed_steps ? flow_step_s * 1e9 / (double(grid.cells()) * double(timed_steps)) : 0.0,
+                   "\nsalto: done: %lld steps to t = %.3f h/u_tau in %s\n"
+                   "  flow:   Re_tau = %.2f (nominal %.0f), U_bulk+ = %.3f, U_centre+ = %.3f\n"
+                   "          averaged over %.2f h/u_tau (%lld samples)\n"
+                   "  cost:   %.1f ns/cell/step on %d rank(s); by phase:",
+                   flow.state().step, flow.state().time, format_duration(wall_s).c_str(), s.re_tau,
+                   flow.params().re_tau, s.u_bulk_plus, s.u_centre_plus, s.averaging_time,
+                   s.samples,
+                   timed_steps ? flow_step_s * 1e9 / (double(grid.cells()) * double(timed_steps))
+                               : 0.0,
+                   world.size());
+      for (const auto& [name, t] : flow.timers().phases())
+        std::fprintf(stderr, " %s %.0f%%,", name.c_str(), flow_step_s > 0 ? 100 * t / flow_step_s : 0);
+      std::fprintf(stderr, "\n  output: %s (summary.json, profiles.csv, fields.xdmf, checkpoint.h5)\n",
                    run.output.string().c_str());
+    }
   }
   return 0;
 }

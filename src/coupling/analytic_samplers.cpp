@@ -57,12 +57,14 @@ double LogLawSampler::shear(double y) const {
   return a + f * (b - a);
 }
 
-FluidSample LogLawSampler::sample(const Vec3& x, double) const {
+FluidSample LogLawSampler::sample(const Vec3& x, double, const SampleNeeds& needs) const {
   FluidSample s;
   s.u = Vec3(velocity(x.y()), 0.0, 0.0);
-  s.u_top = Vec3(velocity(x.y() + 0.5), 0.0, 0.0);
-  s.u_bottom = Vec3(velocity(x.y() - 0.5), 0.0, 0.0);
-  s.vorticity = Vec3(0.0, 0.0, -shear(x.y())); // omega_z = dv/dx - du/dy
+  if (needs.top_bottom) {
+    s.u_top = Vec3(velocity(x.y() + 0.5), 0.0, 0.0);
+    s.u_bottom = Vec3(velocity(x.y() - 0.5), 0.0, 0.0);
+  }
+  if (needs.vorticity) s.vorticity = Vec3(0.0, 0.0, -shear(x.y())); // omega_z = dv/dx - du/dy
   return s;
 }
 

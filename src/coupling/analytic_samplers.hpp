@@ -9,7 +9,10 @@ namespace salto {
 // Still water.
 class QuiescentSampler final : public FlowSampler {
 public:
-  [[nodiscard]] FluidSample sample(const Vec3&, double) const override { return {}; }
+  using FlowSampler::sample;
+  [[nodiscard]] FluidSample sample(const Vec3&, double, const SampleNeeds&) const override {
+    return {};
+  }
   [[nodiscard]] const char* name() const override { return "quiescent"; }
 };
 
@@ -20,8 +23,10 @@ public:
 // y+ = (y + y0) Re*, the virtual origin y0 below the grain crests.
 class LogLawSampler final : public FlowSampler {
 public:
+  using FlowSampler::sample;
   LogLawSampler(double re_star, double virtual_origin);
-  [[nodiscard]] FluidSample sample(const Vec3& x, double t) const override;
+  [[nodiscard]] FluidSample sample(const Vec3& x, double t,
+                                   const SampleNeeds& needs) const override;
   [[nodiscard]] const char* name() const override { return "loglaw"; }
   [[nodiscard]] double velocity(double y) const; // u/u* at height y (d) above the crests
   [[nodiscard]] double shear(double y) const;    // du/dy in u*/d

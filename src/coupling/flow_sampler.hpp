@@ -15,10 +15,19 @@ struct FluidSample {
   Vec3 dudt = Vec3::Zero();     // fluid material derivative Du/Dt
 };
 
+// Which parts of a sample the scene's forces use: the rest is not computed.
+struct SampleNeeds {
+  bool top_bottom = true; // lift
+  bool vorticity = true;  // Magnus, spin
+  bool dudt = true;       // fluid acceleration, added mass
+};
+
 class FlowSampler {
 public:
   virtual ~FlowSampler() = default;
-  [[nodiscard]] virtual FluidSample sample(const Vec3& x, double t) const = 0;
+  [[nodiscard]] virtual FluidSample sample(const Vec3& x, double t,
+                                           const SampleNeeds& needs) const = 0;
+  [[nodiscard]] FluidSample sample(const Vec3& x, double t) const { return sample(x, t, {}); }
   [[nodiscard]] virtual const char* name() const = 0;
 };
 

@@ -54,6 +54,10 @@ ParticleSystem::ParticleSystem(const ParticleRunSetup& setup, const FlowSampler&
       basset_coefficient_(9.0 / std::sqrt(M_PI * setup.params.re_star())) {
   MPI_Comm_rank(comm, &rank_);
   MPI_Comm_size(comm, &nranks_);
+  const ForceSet& f = setup.params.forces;
+  needs_.top_bottom = f.has(Force::Lift);
+  needs_.vorticity = f.has(Force::Magnus) || setup.params.spin;
+  needs_.dudt = f.has(Force::FluidAcceleration) || f.has(Force::AddedMass);
 }
 
 int ParticleSystem::owner_of(double z) const {
@@ -117,14 +121,14 @@ ParticleSystem::Flight ParticleSystem::free_flight(std::size_t p, const Vec3& x0
   };
   // Exponential Heun: predict with the rates at the start, correct with the
   // mean of the start and predicted rates (second order for smooth flow).
-  const FluidSample f0 = flow_.sample(x0, t);
+  const FluidSample f0 = flow_.sample(x0, t, needs_);
   double k0, r0;
   Vec3 a0;
   rates(f0, u0, spin0, k0, a0, r0);
   Flight out;
   relax(x0, u0, f0.u, k0, a0, h, out.x, out.u);
   out.spin = relax_spin(spin0, 0.5 * f0.vorticity, r0, h);
-  const FluidSample f1 = flow_.sample(out.x, t + h);
+  const FluidSample f1 = flow_.sample(out.x, t + h, needs_);
   double k1, r1;
   Vec3 a1;
   rates(f1, out.u, out.spin, k1, a1, r1);

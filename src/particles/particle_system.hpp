@@ -93,6 +93,7 @@ private:
   ParticleStore store_;
   BassetHistory basset_;
   CounterRng rng_;
+  SampleNeeds needs_; // what the scene's forces read from the flow
   double basset_coefficient_;
   double time_ = 0.0;
   long long step_ = 0;
