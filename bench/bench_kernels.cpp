@@ -3,11 +3,11 @@
 #include <mpi.h>
 
 #include "core/grid.hpp"
+#include "coupling/analytic_samplers.hpp"
 #include "flow/channel_flow.hpp"
 #include "flow/initial_condition.hpp"
 #include "flow/poisson_fft.hpp"
 #include "flow/poisson_petsc.hpp"
-#include "coupling/analytic_samplers.hpp"
 #include "particles/particle_system.hpp"
 
 #include <memory>
@@ -28,11 +28,13 @@ void BM_FftPoisson(benchmark::State& state) {
   salto::Field3 rhs(g.nx, g.ny, g.nz_local), phi(g.nx, g.ny, g.nz_local);
   for (int k = 0; k < g.nz; ++k)
     for (int j = 0; j < g.ny; ++j)
-      for (int i = 0; i < g.nx; ++i) rhs(i, j, k) = std::sin(0.1 * i + 0.2 * j + 0.3 * k);
-  for (auto _ : state) solver.solve(rhs, phi);
-  state.counters["ns_per_cell"] = benchmark::Counter(
-      static_cast<double>(g.cells()), benchmark::Counter::kIsIterationInvariantRate |
-                                          benchmark::Counter::kInvert);
+      for (int i = 0; i < g.nx; ++i)
+        rhs(i, j, k) = std::sin(0.1 * i + 0.2 * j + 0.3 * k);
+  for (auto _ : state)
+    solver.solve(rhs, phi);
+  state.counters["ns_per_cell"] = benchmark::Counter(static_cast<double>(g.cells()),
+                                                     benchmark::Counter::kIsIterationInvariantRate |
+                                                         benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_FftPoisson)->Unit(benchmark::kMillisecond);
 
@@ -44,10 +46,11 @@ void BM_Rk3Step(benchmark::State& state) {
   salto::ChannelFlow flow(g, p, MPI_COMM_WORLD);
   salto::set_initial_condition(flow, {});
   flow.step();
-  for (auto _ : state) flow.step();
-  state.counters["ns_per_cell"] = benchmark::Counter(
-      static_cast<double>(g.cells()), benchmark::Counter::kIsIterationInvariantRate |
-                                          benchmark::Counter::kInvert);
+  for (auto _ : state)
+    flow.step();
+  state.counters["ns_per_cell"] = benchmark::Counter(static_cast<double>(g.cells()),
+                                                     benchmark::Counter::kIsIterationInvariantRate |
+                                                         benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_Rk3Step)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 // Free flight only: 1000 grains in the log-law flow high above the bed, so no
@@ -77,7 +80,8 @@ void BM_FreeFlight(benchmark::State& state) {
     ++steps;
   }
   std::string label;
-  for (const auto& f : sets[static_cast<std::size_t>(state.range(0))]) label += f + " ";
+  for (const auto& f : sets[static_cast<std::size_t>(state.range(0))])
+    label += f + " ";
   state.SetLabel(label);
   state.counters["ns_per_particle_step"] = benchmark::Counter(
       1000.0, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);

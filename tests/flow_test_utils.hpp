@@ -11,7 +11,8 @@ namespace salto::test {
 
 inline void run_to(ChannelFlow& flow, double t_end, double dt) {
   const int n = static_cast<int>(std::lround(t_end / dt));
-  for (int s = 0; s < n; ++s) flow.step_with_dt(dt);
+  for (int s = 0; s < n; ++s)
+    flow.step_with_dt(dt);
 }
 
 // Max-norm error of one staggered component against f(x, y, z) at its points.

@@ -69,10 +69,10 @@ TEST(CaseFile, MissingFile) {
 }
 
 TEST(CaseFile, OverridesParseAsToml) {
-  const CaseFile c = CaseFile::from_string(
-      "[flow]\nre_tau = 180.0\n", "t",
-      {"flow.re_tau=395", "flow.pressure.solver=petsc", "flow.time.implicit_y_diffusion=false",
-       "case.name=\"quoted\""});
+  const CaseFile c =
+      CaseFile::from_string("[flow]\nre_tau = 180.0\n", "t",
+                            {"flow.re_tau=395", "flow.pressure.solver=petsc",
+                             "flow.time.implicit_y_diffusion=false", "case.name=\"quoted\""});
   EXPECT_DOUBLE_EQ(c.real("flow.re_tau"), 395.0);
   EXPECT_EQ(c.text("flow.pressure.solver"), "petsc"); // bare word taken as a string
   EXPECT_FALSE(c.boolean("flow.time.implicit_y_diffusion"));

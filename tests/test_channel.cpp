@@ -15,8 +15,8 @@ double kinetic_energy(const ChannelGrid& g, const FlowState& s) {
     for (int j = 0; j < g.ny; ++j)
       for (int i = 0; i < g.nx; ++i) {
         const double v2 = j > 0 ? s.v(i, j, k) * s.v(i, j, k) * g.dyf(j) : 0.0;
-        e += 0.5 * (s.u(i, j, k) * s.u(i, j, k) * g.dyc(j) + v2 +
-                    s.w(i, j, k) * s.w(i, j, k) * g.dyc(j));
+        e += 0.5 *
+             (s.u(i, j, k) * s.u(i, j, k) * g.dyc(j) + v2 + s.w(i, j, k) * s.w(i, j, k) * g.dyc(j));
       }
   return Comm().sum(e) * g.dx * g.dz;
 }
@@ -49,10 +49,12 @@ double energy_drift(double dt, int steps) {
       }
   vmax = c.max(vmax);
   for (Field3* f : {&st.u, &st.v, &st.w})
-    for (std::size_t q = 0; q < f->size(); ++q) f->data()[q] /= vmax;
+    for (std::size_t q = 0; q < f->size(); ++q)
+      f->data()[q] /= vmax;
   flow.project();
   const double e0 = kinetic_energy(g, flow.state());
-  for (int n = 0; n < steps; ++n) flow.step_with_dt(dt);
+  for (int n = 0; n < steps; ++n)
+    flow.step_with_dt(dt);
   return std::abs(kinetic_energy(g, flow.state()) - e0) / e0;
 }
 } // namespace
@@ -83,7 +85,8 @@ TEST(Channel, SmagorinskyViscosityOfUniformShear) {
   const double shear = 3.0;
   for (int k = 0; k < g.nz_local; ++k)
     for (int j = 0; j < g.ny; ++j)
-      for (int i = 0; i < g.nx; ++i) flow.state().u(i, j, k) = shear * g.yc(j);
+      for (int i = 0; i < g.nx; ++i)
+        flow.state().u(i, j, k) = shear * g.yc(j);
   flow.apply_boundary_conditions();
   Smagorinsky sgs(g, p.smagorinsky);
   const double u_tau = 1.0;

@@ -150,7 +150,8 @@ TEST(ParticleCollision, NoPersistentOverlapInADenseBox) {
     if (Comm().size() > 1) continue;
     const auto& st = sys.store();
     std::vector<Vec3> pos(st.size());
-    for (std::size_t p = 0; p < st.size(); ++p) pos[p] = st.position(p);
+    for (std::size_t p = 0; p < st.size(); ++p)
+      pos[p] = st.position(p);
     std::map<std::pair<std::uint64_t, std::uint64_t>, int> now;
     // Overlap deeper than 1e-5 d: the push-apart sweeps settle dense clusters to
     // about 1e-6 d, below which contact is taken as touching.
@@ -161,7 +162,8 @@ TEST(ParticleCollision, NoPersistentOverlapInADenseBox) {
       if (now[key] > 2) ++persistent;
     }
     overlapping = now;
-    for (std::size_t p = 0; p < st.size(); ++p) ASSERT_GE(st.y[p], 0.5 - 1e-12);
+    for (std::size_t p = 0; p < st.size(); ++p)
+      ASSERT_GE(st.y[p], 0.5 - 1e-12);
   }
   const auto c = sys.counters();
   if (Comm().is_root())
@@ -186,7 +188,8 @@ TEST(Jumps, DetectedOnAnAnalyticTrajectory) {
   ParticleSystem sys(s, still, MPI_COMM_WORLD);
   const double u0 = 3.0, v0 = 2.0, grav = 1.0 / (s.params.tau_star * s.params.s());
   sys.add_particle(0, Vec3(0.0, 0.5, 0.5), Vec3(u0, v0, 0.0));
-  for (int n = 0; n < 20000; ++n) sys.step();
+  for (int n = 0; n < 20000; ++n)
+    sys.step();
   const auto jumps = sys.gather_jumps();
   if (!Comm().is_root()) return;
   ASSERT_GT(jumps.size(), 10u);

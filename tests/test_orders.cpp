@@ -10,8 +10,8 @@
 using namespace salto;
 
 namespace {
-constexpr double kU0 = 1.0;   // advection speed of the vortex
-constexpr double kNu = 0.05;  // viscosity of the vortex test
+constexpr double kU0 = 1.0;  // advection speed of the vortex
+constexpr double kNu = 0.05; // viscosity of the vortex test
 constexpr double kTEnd = 0.5;
 
 struct VortexErrors {
@@ -76,7 +76,8 @@ double wall_mode_error(int ny, double dt, bool implicit) {
   };
   for (int k = 0; k < g.nz_local; ++k)
     for (int j = 0; j < g.ny; ++j)
-      for (int i = 0; i < g.nx; ++i) flow.state().u(i, j, k) = exact(0)(0, g.yc(j), 0);
+      for (int i = 0; i < g.nx; ++i)
+        flow.state().u(i, j, k) = exact(0)(0, g.yc(j), 0);
   flow.apply_boundary_conditions();
   test::run_to(flow, 0.4, dt);
   return test::max_error(g, flow.state().u, test::At::UFace, exact(0.4));

@@ -28,12 +28,12 @@ TEST(RotationalDrag, StokesLimit) {
   // Re_r < 1: C_t = 16 pi / Re_r, so C_t |w| = 64 pi / Re*.
   const double re_star = 20.0, spin = 0.01;
   EXPECT_NEAR(rotational_drag_coefficient(re_star * spin / 4) * spin, 64 * M_PI / re_star, 1e-12);
-  EXPECT_NEAR(spin_relaxation_rate(spin, re_star, 2.65), 15.0 / (16 * M_PI * 2.65) * 64 * M_PI / re_star,
-              1e-12);
+  EXPECT_NEAR(spin_relaxation_rate(spin, re_star, 2.65),
+              15.0 / (16 * M_PI * 2.65) * 64 * M_PI / re_star, 1e-12);
   // The table is nearly continuous at its range boundaries (physics-reference.md 2.4).
   for (double re : {1.0, 10.0, 20.0, 50.0})
-    EXPECT_NEAR(rotational_drag_coefficient(re * (1 - 1e-9)) / rotational_drag_coefficient(re),
-                1.0, 0.01);
+    EXPECT_NEAR(rotational_drag_coefficient(re * (1 - 1e-9)) / rotational_drag_coefficient(re), 1.0,
+                0.01);
 }
 
 namespace {
@@ -64,7 +64,8 @@ TEST(Settling, TerminalVelocityFromTheDragLaw) {
   s.dt = 0.01;
   ParticleSystem sys(s, still, MPI_COMM_WORLD);
   sys.add_particle(0, Vec3(1.0, 1e6, 1.0), Vec3::Zero());
-  for (int n = 0; n < 20000; ++n) sys.step(); // 200 d/u*: many response times
+  for (int n = 0; n < 20000; ++n)
+    sys.step(); // 200 d/u*: many response times
   const double expected = terminal_velocity(s.params.re_star(), s.params.tau_star);
   if (sys.store().size() == 1) {
     const double got = -sys.store().v[0];
@@ -88,8 +89,7 @@ TEST(Settling, StiffGrainStaysBoundedAndRelaxes) {
   double worst = 0.0;
   for (int n = 0; n < 50; ++n) {
     sys.step();
-    if (sys.store().size() == 1)
-      worst = std::max(worst, sys.store().velocity(0).norm());
+    if (sys.store().size() == 1) worst = std::max(worst, sys.store().velocity(0).norm());
   }
   if (sys.store().size() == 1) {
     const double ws = terminal_velocity(s.params.re_star(), s.params.tau_star);
@@ -133,7 +133,8 @@ TEST(Basset, QuadratureOrderOnAnExactIntegral) {
     full.resize(1);
     full.reset(0, Vec3::Zero());
     const int n = static_cast<int>(std::lround(1.0 / h));
-    for (int k = 1; k <= n; ++k) full.push(0, Vec3(k * h * k * h, 0, 0));
+    for (int k = 1; k <= n; ++k)
+      full.push(0, Vec3(k * h * k * h, 0, 0));
     return std::abs(full.integral(0).x() - 8.0 / 3.0);
   };
   const double e1 = error(0.01), e2 = error(0.005), e3 = error(0.0025);
@@ -165,8 +166,8 @@ TEST(Basset, StokesSettlingFromRestMatchesTheAnalyticSolution) {
   const QuiescentSampler still;
   const double re = 1e-5, tau_star = re / 0.018, scale = re / 1e-3;
   auto run = [&](double dt, BassetMethod method, double& analytic) {
-    ParticleRunSetup s = quiescent_setup(re / std::sqrt(tau_star), tau_star,
-                                         {"weight", "drag", "basset"});
+    ParticleRunSetup s =
+        quiescent_setup(re / std::sqrt(tau_star), tau_star, {"weight", "drag", "basset"});
     s.params.r = 0.1;
     s.params.basset_window = 32;
     s.basset_method = method;
@@ -175,7 +176,8 @@ TEST(Basset, StokesSettlingFromRestMatchesTheAnalyticSolution) {
     sys.add_particle(0, Vec3(1.0, 1e6, 1.0), Vec3::Zero());
     const double t_end = 2e-3 * scale;
     const int n = static_cast<int>(std::lround(t_end / dt));
-    for (int k = 0; k < n; ++k) sys.step();
+    for (int k = 0; k < n; ++k)
+      sys.step();
     analytic = stokes_basset_velocity(t_end, s.params.inertia(), 1.0 / s.params.tau_star,
                                       18.0 / s.params.re_star(),
                                       9.0 / std::sqrt(M_PI * s.params.re_star()));
@@ -189,8 +191,10 @@ TEST(Basset, StokesSettlingFromRestMatchesTheAnalyticSolution) {
   // O(1) window + tail at the same steps: adds the kernel-fit error.
   const double vw = run(4e-6 * scale, BassetMethod::WindowTail, exact);
   if (Comm().is_root()) {
-    const double e1 = std::abs(v1 - exact) / std::abs(exact), e2 = std::abs(v2 - exact) / std::abs(exact),
-                 e3 = std::abs(v3 - exact) / std::abs(exact), ew = std::abs(vw - exact) / std::abs(exact);
+    const double e1 = std::abs(v1 - exact) / std::abs(exact),
+                 e2 = std::abs(v2 - exact) / std::abs(exact),
+                 e3 = std::abs(v3 - exact) / std::abs(exact),
+                 ew = std::abs(vw - exact) / std::abs(exact);
     const double no_basset = -(1.0 / tau_star) / (18.0 / re); // terminal without history
     std::printf("[ basset stokes ] v(2e-3) exact %.6e; full quadrature rel. errors dt=h,h/2,h/4: "
                 "%.2e %.2e %.2e (order %.2f); window+tail at h/2: %.2e; drag-only terminal %.3e\n",

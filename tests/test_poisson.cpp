@@ -8,8 +8,8 @@
 #include "core/mpi_comm.hpp"
 #include "flow/channel_flow.hpp"
 #include "flow/initial_condition.hpp"
-#include "flow/projection.hpp"
 #include "flow/pressure_solver.hpp"
+#include "flow/projection.hpp"
 
 using namespace salto;
 
@@ -41,7 +41,8 @@ void fill_rhs(const ChannelGrid& g, Field3& rhs) {
   const double mean = c.sum(sum) / c.sum(vol);
   for (int k = 0; k < g.nz_local; ++k)
     for (int j = 0; j < g.ny; ++j)
-      for (int i = 0; i < g.nx; ++i) rhs(i, j, k) -= mean;
+      for (int i = 0; i < g.nx; ++i)
+        rhs(i, j, k) -= mean;
 }
 
 // max |L phi - rhs| relative to the size of the terms summed in L phi, the
@@ -84,8 +85,8 @@ TEST(Poisson, PetscAgreesWithFft) {
   Field3 rhs(g.nx, g.ny, g.nz_local), a(g.nx, g.ny, g.nz_local), b(g.nx, g.ny, g.nz_local);
   fill_rhs(g, rhs);
   make_pressure_solver("fft", g, MPI_COMM_WORLD, "")->solve(rhs, a);
-  auto petsc =
-      make_pressure_solver("petsc", g, MPI_COMM_WORLD, "-ksp_type cg -pc_type gamg -ksp_rtol 1e-12");
+  auto petsc = make_pressure_solver("petsc", g, MPI_COMM_WORLD,
+                                    "-ksp_type cg -pc_type gamg -ksp_rtol 1e-12");
   petsc->solve(rhs, b);
   EXPECT_GT(petsc->last_iterations(), 0);
   EXPECT_LT(max_residual(g, b, rhs), 1e-11);
@@ -110,7 +111,7 @@ TEST(Poisson, PetscAgreesWithFft) {
   const double rel = c.max(diff) / c.max(scale);
   if (c.is_root())
     std::printf("[ petsc    ] %d CG+GAMG iterations, max|phi_fft - phi_petsc| / max|phi| = %.2e\n",
-              petsc->last_iterations(), rel);
+                petsc->last_iterations(), rel);
   EXPECT_LT(rel, 1e-9);
 }
 
@@ -134,7 +135,7 @@ TEST_P(ProjectionTest, DivergenceAtRoundOff) {
   const double scale = 20.0 / g.dyc(0);
   if (c.is_root())
     std::printf("[ %-8s ] max|div u| / (U/dy_min) after projection: %.2e, after 2 steps: %.2e\n",
-              GetParam().c_str(), before / scale, after / scale);
+                GetParam().c_str(), before / scale, after / scale);
   const double tol = GetParam() == "fft" ? 1e-13 : 1e-10;
   EXPECT_LT(before / scale, tol);
   EXPECT_LT(after / scale, tol);

@@ -20,9 +20,9 @@ int check_case(const RunOptions& options) {
   const PreparedRun r = prepare(options);
   if (Comm().is_root())
     std::printf("%s: ok (case '%s', %lld x %lld x %lld cells, solver %s)\n",
-                options.case_path.c_str(), r.scene.name().c_str(),
-                r.scene.integer("flow.grid.nx"), r.scene.integer("flow.grid.ny"),
-                r.scene.integer("flow.grid.nz"), r.scene.text("flow.pressure.solver").c_str());
+                options.case_path.c_str(), r.scene.name().c_str(), r.scene.integer("flow.grid.nx"),
+                r.scene.integer("flow.grid.ny"), r.scene.integer("flow.grid.nz"),
+                r.scene.text("flow.pressure.solver").c_str());
   return 0;
 }
 

@@ -45,9 +45,12 @@ toml::value summary_table(const PreparedRun& run, const ChannelFlow& flow,
   timing["timed_steps"] = static_cast<std::int64_t>(timed_steps);
   timing["mpi_ranks"] = Comm().size();
   timing["flow_ns_per_cell_step"] =
-      timed_steps > 0 ? flow_step_s * 1e9 / (static_cast<double>(g.cells()) * static_cast<double>(timed_steps)) : 0.0;
+      timed_steps > 0
+          ? flow_step_s * 1e9 / (static_cast<double>(g.cells()) * static_cast<double>(timed_steps))
+          : 0.0;
   toml::table phases;
-  for (const auto& [name, t] : const_cast<ChannelFlow&>(flow).timers().phases()) phases[name] = t;
+  for (const auto& [name, t] : flow.timers().phases())
+    phases[name] = t;
   timing["phases_s"] = phases;
   toml::table root;
   root["case"] = run.scene.resolved();
@@ -85,10 +88,11 @@ int run_flow_case(const PreparedRun& run, const RunOptions& options) {
   const long long stats_every = scene.integer("flow.stats.interval");
   const long long checkpoint_every = scene.integer("run.checkpoint_interval");
   ProgressReporter progress(world.is_root() && !options.quiet,
-                            scene.real("run.progress_interval_s"),
-                            flow.state().step + max_steps, end_time);
+                            scene.real("run.progress_interval_s"), flow.state().step + max_steps,
+                            end_time);
   if (world.is_root() && !options.quiet)
-    std::fprintf(stderr, "salto: case '%s', %d x %d x %d cells on %d rank(s), %s pressure, out %s\n",
+    std::fprintf(stderr,
+                 "salto: case '%s', %d x %d x %d cells on %d rank(s), %s pressure, out %s\n",
                  scene.name().c_str(), grid.nx, grid.ny, grid.nz, world.size(),
                  flow.pressure_solver().name().c_str(), run.output.string().c_str());
 
@@ -110,7 +114,8 @@ int run_flow_case(const PreparedRun& run, const RunOptions& options) {
       ++timed_steps;
     }
     ++done;
-    if (flow.state().time >= stats_start && flow.state().step % stats_every == 0) stats.sample(flow);
+    if (flow.state().time >= stats_start && flow.state().step % stats_every == 0)
+      stats.sample(flow);
     if (checkpoint_every > 0 && flow.state().step % checkpoint_every == 0)
       write_checkpoint(checkpoint, flow, stats);
     progress.update(flow.state().step, flow.state().time, flow.last_dt(), flow.last_cfl());
@@ -129,20 +134,21 @@ int run_flow_case(const PreparedRun& run, const RunOptions& options) {
     out << "\n";
     const FlowSummary s = stats.summary(flow);
     if (!options.quiet) {
-      std::fprintf(stderr,
-                   "\nsalto: done: %lld steps to t = %.3f h/u_tau in %s\n"
-                   "  flow:   Re_tau = %.2f (nominal %.0f), U_bulk+ = %.3f, U_centre+ = %.3f\n"
-                   "          averaged over %.2f h/u_tau (%lld samples)\n"
-                   "  cost:   %.1f ns/cell/step on %d rank(s); by phase:",
-                   flow.state().step, flow.state().time, format_duration(wall_s).c_str(), s.re_tau,
-                   flow.params().re_tau, s.u_bulk_plus, s.u_centre_plus, s.averaging_time,
-                   s.samples,
-                   timed_steps ? flow_step_s * 1e9 / (double(grid.cells()) * double(timed_steps))
-                               : 0.0,
-                   world.size());
+      std::fprintf(
+          stderr,
+          "\nsalto: done: %lld steps to t = %.3f h/u_tau in %s\n"
+          "  flow:   Re_tau = %.2f (nominal %.0f), U_bulk+ = %.3f, U_centre+ = %.3f\n"
+          "          averaged over %.2f h/u_tau (%lld samples)\n"
+          "  cost:   %.1f ns/cell/step on %d rank(s); by phase:",
+          flow.state().step, flow.state().time, format_duration(wall_s).c_str(), s.re_tau,
+          flow.params().re_tau, s.u_bulk_plus, s.u_centre_plus, s.averaging_time, s.samples,
+          timed_steps ? flow_step_s * 1e9 / (double(grid.cells()) * double(timed_steps)) : 0.0,
+          world.size());
       for (const auto& [name, t] : flow.timers().phases())
-        std::fprintf(stderr, " %s %.0f%%,", name.c_str(), flow_step_s > 0 ? 100 * t / flow_step_s : 0);
-      std::fprintf(stderr, "\n  output: %s (summary.json, profiles.csv, fields.xdmf, checkpoint.h5)\n",
+        std::fprintf(stderr, " %s %.0f%%,", name.c_str(),
+                     flow_step_s > 0 ? 100 * t / flow_step_s : 0);
+      std::fprintf(stderr,
+                   "\n  output: %s (summary.json, profiles.csv, fields.xdmf, checkpoint.h5)\n",
                    run.output.string().c_str());
     }
   }

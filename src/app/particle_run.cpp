@@ -48,12 +48,10 @@ int run_particle_case(const PreparedRun& run, const RunOptions& options) {
   world.barrier();
 
   const double end_time = scene.real("particles.end_time");
-  const long long max_steps =
-      std::min<long long>(scene.integer("run.steps"),
-                          static_cast<long long>(std::llround(end_time / setup.dt)));
+  const long long max_steps = std::min<long long>(
+      scene.integer("run.steps"), static_cast<long long>(std::llround(end_time / setup.dt)));
   const double sample_interval = scene.real("particles.stats.sample_interval");
-  const long long sample_every =
-      std::max<long long>(1, std::llround(sample_interval / setup.dt));
+  const long long sample_every = std::max<long long>(1, std::llround(sample_interval / setup.dt));
   DispersionStats dispersion(static_cast<double>(sample_every) * setup.dt,
                              static_cast<int>(scene.integer("particles.stats.origin_every")),
                              static_cast<int>(scene.integer("particles.stats.max_lag")));
@@ -109,7 +107,8 @@ int run_particle_case(const PreparedRun& run, const RunOptions& options) {
   pt["steps"] = system.steps();
   pt["forces"] = [&] {
     toml::array a;
-    for (const auto& f : setup.params.forces.names()) a.push_back(f);
+    for (const auto& f : setup.params.forces.names())
+      a.push_back(f);
     return a;
   }();
   pt["jumps"] = js.jumps;
@@ -126,8 +125,9 @@ int run_particle_case(const PreparedRun& run, const RunOptions& options) {
   pt["rest_events"] = counters.rest_events;
   pt["particle_collisions"] = counters.particle_collisions;
   pt["collisions_per_particle"] =
-      count > 0 ? 2.0 * static_cast<double>(counters.particle_collisions) / static_cast<double>(count)
-                : 0.0;
+      count > 0
+          ? 2.0 * static_cast<double>(counters.particle_collisions) / static_cast<double>(count)
+          : 0.0;
   pt["gamma_x_local"] = fx_l.gamma;
   pt["gamma_z_local"] = fz_l.gamma;
   pt["gamma_x_inter"] = fx_i.gamma;
@@ -138,9 +138,11 @@ int run_particle_case(const PreparedRun& run, const RunOptions& options) {
   timing["wall_s"] = wall_s;
   timing["particle_step_s"] = step_s;
   timing["mpi_ranks"] = world.size();
-  timing["particle_ns_per_particle_step"] = particle_steps > 0 ? step_s * 1e9 / particle_steps : 0.0;
+  timing["particle_ns_per_particle_step"] =
+      particle_steps > 0 ? step_s * 1e9 / particle_steps : 0.0;
   toml::table phases;
-  for (const auto& [name, t] : system.timers().phases()) phases[name] = t;
+  for (const auto& [name, t] : system.timers().phases())
+    phases[name] = t;
   timing["phases_s"] = phases;
   toml::table root;
   root["case"] = scene.resolved();
@@ -160,13 +162,13 @@ int run_particle_case(const PreparedRun& run, const RunOptions& options) {
   std::ofstream res(run.output / "results.toml");
   res << toml::value(flat);
   if (!options.quiet)
-    std::fprintf(stderr,
-                 "salto: done: %lld jumps kept (of %zu); H/d = %.2f +- %.2f, L/d = %.2f +- %.2f, "
-                 "u_p/u* = %.2f +- %.2f; %lld grain collisions; %.0f ns/particle/step; outputs in %s\n",
-                 js.jumps, jumps.size(), js.height.mean, js.height.std, js.length.mean,
-                 js.length.std, js.mean_u.mean, js.mean_u.std, counters.particle_collisions,
-                 particle_steps > 0 ? step_s * 1e9 / particle_steps : 0.0,
-                 run.output.string().c_str());
+    std::fprintf(
+        stderr,
+        "salto: done: %lld jumps kept (of %zu); H/d = %.2f +- %.2f, L/d = %.2f +- %.2f, "
+        "u_p/u* = %.2f +- %.2f; %lld grain collisions; %.0f ns/particle/step; outputs in %s\n",
+        js.jumps, jumps.size(), js.height.mean, js.height.std, js.length.mean, js.length.std,
+        js.mean_u.mean, js.mean_u.std, counters.particle_collisions,
+        particle_steps > 0 ? step_s * 1e9 / particle_steps : 0.0, run.output.string().c_str());
   return 0;
 }
 

@@ -38,10 +38,19 @@ std::string short_text(const toml::value& v) {
   return toml::format(v);
 }
 
-const char* const kResultColumns[] = {
-    "H_mean", "H_std", "L_mean", "L_std", "up_mean", "up_std", "jumps",
-    "collisions_per_particle", "gamma_x_local", "gamma_x_inter", "gamma_z_local",
-    "gamma_z_inter", "particle_ns_per_particle_step"};
+const char* const kResultColumns[] = {"H_mean",
+                                      "H_std",
+                                      "L_mean",
+                                      "L_std",
+                                      "up_mean",
+                                      "up_std",
+                                      "jumps",
+                                      "collisions_per_particle",
+                                      "gamma_x_local",
+                                      "gamma_x_inter",
+                                      "gamma_z_local",
+                                      "gamma_z_inter",
+                                      "particle_ns_per_particle_step"};
 
 struct SweepRun {
   std::vector<std::string> values; // one per swept key
@@ -67,9 +76,11 @@ std::vector<std::string> child_environment() {
 pid_t spawn(const std::vector<std::string>& args, const std::vector<std::string>& env,
             const fs::path& log) {
   std::vector<char*> argv, envp;
-  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  for (const auto& a : args)
+    argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
-  for (const auto& e : env) envp.push_back(const_cast<char*>(e.c_str()));
+  for (const auto& e : env)
+    envp.push_back(const_cast<char*>(e.c_str()));
   envp.push_back(nullptr);
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
@@ -89,8 +100,7 @@ int sweep_case(const RunOptions& options, int jobs) {
     throw InputError("salto sweep runs its cases as separate processes: start it without mpirun");
   const PreparedRun base = prepare(options);
   const auto entries = base.scene.sweep_entries();
-  if (entries.empty())
-    throw InputError(options.case_path + ": no [sweep] table to expand");
+  if (entries.empty()) throw InputError(options.case_path + ": no [sweep] table to expand");
   // Every combination, the last key varying fastest.
   std::vector<SweepRun> runs(1);
   for (const auto& [key, values] : entries) {
@@ -122,9 +132,10 @@ int sweep_case(const RunOptions& options, int jobs) {
       char name[32];
       std::snprintf(name, sizeof name, "run_%03zu", next);
       r.folder = base.output / name;
-      std::vector<std::string> args = {"salto", "run", options.case_path, "-o", r.folder.string(),
-                                       "-q"};
-      for (const auto& o : options.overrides) args.insert(args.end(), {"--set", o});
+      std::vector<std::string> args = {"salto",           "run", options.case_path, "-o",
+                                       r.folder.string(), "-q"};
+      for (const auto& o : options.overrides)
+        args.insert(args.end(), {"--set", o});
       for (std::size_t k = 0; k < entries.size(); ++k)
         args.insert(args.end(), {"--set", entries[k].first + "=" + r.values[k]});
       fs::create_directories(r.folder);
@@ -146,9 +157,11 @@ int sweep_case(const RunOptions& options, int jobs) {
       }
   }
   std::ofstream csv(base.output / "results.csv");
-  for (const auto& [key, values] : entries) csv << key << ',';
+  for (const auto& [key, values] : entries)
+    csv << key << ',';
   csv << "folder";
-  for (const char* c : kResultColumns) csv << ',' << c;
+  for (const char* c : kResultColumns)
+    csv << ',' << c;
   csv << ",exit_code\n";
   for (const auto& r : runs) {
     for (const auto& v : r.values) {
@@ -163,7 +176,8 @@ int sweep_case(const RunOptions& options, int jobs) {
       for (const char* c : kResultColumns)
         if (t.contains(c)) results[c] = short_text(t.at(c));
     }
-    for (const char* c : kResultColumns) csv << ',' << (results.count(c) ? results[c] : "");
+    for (const char* c : kResultColumns)
+      csv << ',' << (results.count(c) ? results[c] : "");
     csv << ',' << r.status << '\n';
   }
   std::fprintf(stderr, "salto sweep: results in %s\n", (base.output / "results.csv").c_str());

@@ -16,7 +16,8 @@ namespace {
 std::vector<std::string> split_dots(const std::string& key) {
   std::vector<std::string> parts;
   std::stringstream ss(key);
-  for (std::string part; std::getline(ss, part, '.');) parts.push_back(part);
+  for (std::string part; std::getline(ss, part, '.');)
+    parts.push_back(part);
   return parts;
 }
 
@@ -161,7 +162,8 @@ void CaseFile::validate_and_fill_defaults() {
     }
   }
   for (const auto& spec : case_schema())
-    if (!find_or_null(root_, spec.key)) find_or_create(root_, spec.key, origin_) = spec.default_value;
+    if (!find_or_null(root_, spec.key))
+      find_or_create(root_, spec.key, origin_) = spec.default_value;
 }
 
 std::vector<std::pair<std::string, std::vector<std::string>>> CaseFile::sweep_entries() const {
@@ -173,7 +175,7 @@ std::vector<std::pair<std::string, std::vector<std::string>>> CaseFile::sweep_en
   // Keys may be written quoted ("flow.re_tau" = [...]) or as nested tables.
   std::vector<std::pair<std::string, const toml::value*>> leaves;
   std::function<void(const toml::value&, const std::string&)> walk = [&](const toml::value& t,
-                                                                          const std::string& pre) {
+                                                                         const std::string& pre) {
     for (const auto& [k, child] : t.as_table()) {
       const std::string dotted = pre.empty() ? k : pre + "." + k;
       if (child.is_table())
@@ -190,7 +192,8 @@ std::vector<std::pair<std::string, std::vector<std::string>>> CaseFile::sweep_en
     if (!v->is_array() || v->as_array().empty())
       throw InputError(origin_ + ": sweep key '" + key + "' must be a non-empty array");
     std::vector<std::string> values;
-    for (const auto& item : v->as_array()) values.push_back(toml::format(item));
+    for (const auto& item : v->as_array())
+      values.push_back(toml::format(item));
     out.emplace_back(key, values);
   }
   return out;
@@ -202,13 +205,22 @@ const toml::value& CaseFile::lookup(const std::string& key) const {
   return *v;
 }
 
-long long CaseFile::integer(const std::string& key) const { return lookup(key).as_integer(); }
-double CaseFile::real(const std::string& key) const { return lookup(key).as_floating(); }
-bool CaseFile::boolean(const std::string& key) const { return lookup(key).as_boolean(); }
-std::string CaseFile::text(const std::string& key) const { return lookup(key).as_string().str; }
+long long CaseFile::integer(const std::string& key) const {
+  return lookup(key).as_integer();
+}
+double CaseFile::real(const std::string& key) const {
+  return lookup(key).as_floating();
+}
+bool CaseFile::boolean(const std::string& key) const {
+  return lookup(key).as_boolean();
+}
+std::string CaseFile::text(const std::string& key) const {
+  return lookup(key).as_string().str;
+}
 std::vector<std::string> CaseFile::text_list(const std::string& key) const {
   std::vector<std::string> out;
-  for (const auto& item : lookup(key).as_array()) out.push_back(item.as_string().str);
+  for (const auto& item : lookup(key).as_array())
+    out.push_back(item.as_string().str);
   return out;
 }
 

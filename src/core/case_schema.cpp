@@ -17,9 +17,8 @@ KeySpec real(std::string key, double def, double lo, double hi, std::string doc)
 KeySpec boolean(std::string key, bool def, std::string doc) {
   return {std::move(key), KeyKind::Boolean, toml::value(def), -inf, inf, {}, std::move(doc)};
 }
-KeySpec text(std::string key, std::string def, std::vector<std::string> choices,
-             std::string doc) {
-  return {std::move(key), KeyKind::String, toml::value(std::move(def)), -inf, inf,
+KeySpec text(std::string key, std::string def, std::vector<std::string> choices, std::string doc) {
+  return {std::move(key),     KeyKind::String, toml::value(std::move(def)), -inf, inf,
           std::move(choices), std::move(doc)};
 }
 } // namespace
@@ -72,10 +71,12 @@ const std::vector<KeySpec>& case_schema() {
       integer("flow.stats.interval", 5, 1, inf, "steps between statistics samples"),
       // Particles (units: d, u*, d/u*).
       integer("particles.count", 0, 0, 1e8, "number of grains (0: no particles)"),
-      {"particles.forces", KeyKind::StringList,
+      {"particles.forces",
+       KeyKind::StringList,
        toml::value(toml::array{"weight", "drag", "lift", "basset", "magnus", "added_mass",
                                "fluid_acceleration"}),
-       -inf, inf,
+       -inf,
+       inf,
        {"weight", "drag", "lift", "basset", "magnus", "added_mass", "fluid_acceleration"},
        "forces on the grains; those left out are not computed"},
       boolean("particles.spin", true, "integrate the grain spin (Yamamoto rotational drag)"),
@@ -135,11 +136,21 @@ const KeySpec* find_key_spec(const std::string& dotted_key) {
 std::string describe_expected(const KeySpec& spec) {
   std::string what;
   switch (spec.kind) {
-  case KeyKind::Integer: what = "an integer"; break;
-  case KeyKind::Float: what = "a number"; break;
-  case KeyKind::Boolean: what = "true or false"; break;
-  case KeyKind::String: what = "a string"; break;
-  case KeyKind::StringList: what = "a list of strings"; break;
+  case KeyKind::Integer:
+    what = "an integer";
+    break;
+  case KeyKind::Float:
+    what = "a number";
+    break;
+  case KeyKind::Boolean:
+    what = "true or false";
+    break;
+  case KeyKind::String:
+    what = "a string";
+    break;
+  case KeyKind::StringList:
+    what = "a list of strings";
+    break;
   }
   auto number = [&](double x) {
     if (spec.kind == KeyKind::Integer) return std::to_string(static_cast<long long>(x));

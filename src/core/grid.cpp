@@ -39,7 +39,8 @@ ChannelGrid::ChannelGrid(const GridSpec& spec, int rank_in, int nranks_in)
     throw InputError("flow.grid.nz = " + std::to_string(nz) + " is smaller than the " +
                      std::to_string(nranks) + " MPI ranks (each rank needs a z-plane)");
   y_face.resize(ny + 1);
-  for (int j = 0; j <= ny; ++j) y_face[j] = tanh_face(j, ny, stretching);
+  for (int j = 0; j <= ny; ++j)
+    y_face[j] = tanh_face(j, ny, stretching);
   y_face[0] = 0.0;
   y_face[ny] = 2.0;
   y_centre_.resize(ny + 2);
@@ -54,7 +55,8 @@ ChannelGrid::ChannelGrid(const GridSpec& spec, int rank_in, int nranks_in)
   dy_c_[0] = dy_c_[1];
   dy_c_[ny + 1] = dy_c_[ny];
   dy_f.resize(ny + 1);
-  for (int j = 0; j <= ny; ++j) dy_f[j] = y_centre_[j + 1] - y_centre_[j];
+  for (int j = 0; j <= ny; ++j)
+    dy_f[j] = y_centre_[j + 1] - y_centre_[j];
 
   slab_sizes.resize(nranks);
   slab_starts.resize(nranks);

@@ -16,7 +16,8 @@ inline void exchange_halo(Field3& f, MPI_Comm comm) {
   exchange_z_planes(f, comm);
 }
 inline void exchange_halo(std::initializer_list<Field3*> fields, MPI_Comm comm) {
-  for (Field3* f : fields) exchange_halo(*f, comm);
+  for (Field3* f : fields)
+    exchange_halo(*f, comm);
 }
 
 } // namespace salto

@@ -56,11 +56,12 @@ void H5File::write_field(const std::string& name, const Field3& f, int ny_extent
   std::size_t n = 0;
   for (int k = 0; k < g.nz_local; ++k)
     for (int j = 0; j < ny_extent; ++j)
-      for (int i = 0; i < g.nx; ++i) buffer[n++] = f(i, j, k);
+      for (int i = 0; i < g.nx; ++i)
+        buffer[n++] = f(i, j, k);
   SlabSelection sel = select_slab(g, ny_extent, H5Dget_space(dset.get()));
   H5Handle dxpl = collective_transfer();
-  if (H5Dwrite(dset.get(), H5T_NATIVE_DOUBLE, sel.mem_space.get(), sel.file_space.get(),
-               dxpl.get(), buffer.data()) < 0)
+  if (H5Dwrite(dset.get(), H5T_NATIVE_DOUBLE, sel.mem_space.get(), sel.file_space.get(), dxpl.get(),
+               buffer.data()) < 0)
     throw std::runtime_error(path_ + ": cannot write dataset " + name);
 }
 
@@ -83,7 +84,8 @@ void H5File::read_field(const std::string& name, Field3& f, int ny_extent, const
   std::size_t n = 0;
   for (int k = 0; k < g.nz_local; ++k)
     for (int j = 0; j < ny_extent; ++j)
-      for (int i = 0; i < g.nx; ++i) f(i, j, k) = buffer[n++];
+      for (int i = 0; i < g.nx; ++i)
+        f(i, j, k) = buffer[n++];
 }
 
 void H5File::write_array(const std::string& name, const std::vector<double>& values) {

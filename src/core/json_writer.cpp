@@ -13,10 +13,18 @@ void write_string(std::ostream& out, const std::string& s) {
   out << '"';
   for (char c : s) {
     switch (c) {
-    case '"': out << "\\\""; break;
-    case '\\': out << "\\\\"; break;
-    case '\n': out << "\\n"; break;
-    case '\t': out << "\\t"; break;
+    case '"':
+      out << "\\\"";
+      break;
+    case '\\':
+      out << "\\\\";
+      break;
+    case '\n':
+      out << "\\n";
+      break;
+    case '\t':
+      out << "\\t";
+      break;
     default:
       if (static_cast<unsigned char>(c) < 0x20)
         out << "\\u" << std::hex << std::setw(4) << std::setfill('0') << int(c) << std::dec;
@@ -33,7 +41,8 @@ void write_json(std::ostream& out, const toml::value& v, int indent) {
   const std::string end_pad(static_cast<std::size_t>(indent), ' ');
   if (v.is_table()) {
     std::vector<std::string> keys;
-    for (const auto& kv : v.as_table()) keys.push_back(kv.first);
+    for (const auto& kv : v.as_table())
+      keys.push_back(kv.first);
     std::sort(keys.begin(), keys.end());
     out << "{";
     for (std::size_t n = 0; n < keys.size(); ++n) {

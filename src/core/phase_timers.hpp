@@ -19,7 +19,8 @@ public:
     return phases_;
   }
   void reset() {
-    for (auto& p : phases_) p.second = 0.0;
+    for (auto& p : phases_)
+      p.second = 0.0;
   }
 
 private:

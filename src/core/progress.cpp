@@ -40,8 +40,8 @@ void ProgressReporter::update(long long step, double time, double dt, double cfl
     left = std::min(left, wall * double(max_steps_ - step) / double(step - first_step_));
   if (end_time_ < 1e29 && time > first_time_)
     left = std::min(left, wall * (end_time_ - time) / (time - first_time_));
-  std::fprintf(stderr, "step %8lld  t %10.4f  dt %9.3e  CFL %5.3f  wall %9s  ETA %9s\n", step,
-               time, dt, cfl, format_duration(wall).c_str(), format_duration(left).c_str());
+  std::fprintf(stderr, "step %8lld  t %10.4f  dt %9.3e  CFL %5.3f  wall %9s  ETA %9s\n", step, time,
+               dt, cfl, format_duration(wall).c_str(), format_duration(left).c_str());
 }
 
 } // namespace salto

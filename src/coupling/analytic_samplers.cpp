@@ -19,7 +19,8 @@ LogLawSampler::LogLawSampler(double re_star, double virtual_origin)
   const auto n = static_cast<std::size_t>((kTableTop + y0_) / kTableStep) + 2;
   u_table_.resize(n);
   shear_table_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) u_table_[i] = analytic_velocity(-y0_ + static_cast<double>(i) * kTableStep);
+  for (std::size_t i = 0; i < n; ++i)
+    u_table_[i] = analytic_velocity(-y0_ + static_cast<double>(i) * kTableStep);
   for (std::size_t i = 0; i + 1 < n; ++i)
     shear_table_[i] = (u_table_[i + 1] - u_table_[i]) / kTableStep;
   shear_table_[n - 1] = shear_table_[n - 2];

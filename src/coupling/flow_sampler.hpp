@@ -8,11 +8,11 @@
 namespace salto {
 
 struct FluidSample {
-  Vec3 u = Vec3::Zero();        // fluid velocity at the particle centre
-  Vec3 u_top = Vec3::Zero();    // at the particle top (y + 1/2), for lift
-  Vec3 u_bottom = Vec3::Zero(); // at the particle bottom (y - 1/2)
+  Vec3 u = Vec3::Zero();         // fluid velocity at the particle centre
+  Vec3 u_top = Vec3::Zero();     // at the particle top (y + 1/2), for lift
+  Vec3 u_bottom = Vec3::Zero();  // at the particle bottom (y - 1/2)
   Vec3 vorticity = Vec3::Zero(); // curl u
-  Vec3 dudt = Vec3::Zero();     // fluid material derivative Du/Dt
+  Vec3 dudt = Vec3::Zero();      // fluid material derivative Du/Dt
 };
 
 // Which parts of a sample the scene's forces use: the rest is not computed.

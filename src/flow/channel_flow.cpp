@@ -34,8 +34,8 @@ FlowParams flow_params_from_case(const CaseFile& c) {
   p.dt_max = c.real("flow.time.dt_max");
   p.fixed_dt = c.real("flow.time.fixed_dt");
   p.implicit_y_diffusion = c.boolean("flow.time.implicit_y_diffusion");
-  p.driving = c.text("flow.driving.mode") == "flow_rate" ? Driving::FlowRate
-                                                         : Driving::PressureGradient;
+  p.driving =
+      c.text("flow.driving.mode") == "flow_rate" ? Driving::FlowRate : Driving::PressureGradient;
   p.u_bulk_target = c.real("flow.driving.u_bulk");
   if (p.driving == Driving::FlowRate && p.u_bulk_target <= 0.0)
     p.u_bulk_target = dean_bulk_velocity(p.re_tau);
@@ -55,14 +55,14 @@ GridSpec grid_spec_from_case(const CaseFile& c) {
   s.lx = c.real("flow.grid.lx");
   s.lz = c.real("flow.grid.lz");
   const double dy_plus = c.real("flow.grid.first_cell_dy_plus");
-  s.stretching = dy_plus > 0.0 ? stretching_for_first_cell(s.ny, dy_plus / c.real("flow.re_tau"))
-                               : 0.0;
+  s.stretching =
+      dy_plus > 0.0 ? stretching_for_first_cell(s.ny, dy_plus / c.real("flow.re_tau")) : 0.0;
   return s;
 }
 
 ChannelFlow::ChannelFlow(const ChannelGrid& g, const FlowParams& p, MPI_Comm comm)
-    : g_(g), p_(p), comm_(comm), state_(g), n_cur_(g), n_prev_(g),
-      div_(g.nx, g.ny, g.nz_local), phi_(g.nx, g.ny, g.nz_local),
+    : g_(g), p_(p), comm_(comm), state_(g), n_cur_(g), n_prev_(g), div_(g.nx, g.ny, g.nz_local),
+      phi_(g.nx, g.ny, g.nz_local),
       pressure_(make_pressure_solver(p.pressure_solver, g, comm, p.petsc_options)),
       wall_diffusion_(g, p.bottom, p.top) {
   if (p.sgs) sgs_.emplace(g, p.smagorinsky);
@@ -81,8 +81,7 @@ double ChannelFlow::cfl_number(double dt) const {
     for (int j = 0; j < g_.ny; ++j) {
       const double idy = 1.0 / g_.dyc(j);
       for (int i = 0; i < g_.nx; ++i) {
-        const double c = std::abs(state_.u(i, j, k)) * idx +
-                         std::abs(state_.v(i, j, k)) * idy +
+        const double c = std::abs(state_.u(i, j, k)) * idx + std::abs(state_.v(i, j, k)) * idy +
                          std::abs(state_.w(i, j, k)) * idz;
         m = std::max(m, c);
         if (std::isnan(c)) m = c;
@@ -112,7 +111,8 @@ double ChannelFlow::bulk_velocity() const {
   for (int k = 0; k < g_.nz_local; ++k)
     for (int j = 0; j < g_.ny; ++j) {
       double line = 0.0;
-      for (int i = 0; i < g_.nx; ++i) line += state_.u(i, j, k);
+      for (int i = 0; i < g_.nx; ++i)
+        line += state_.u(i, j, k);
       sum += line * g_.dyc(j);
     }
   return Comm(comm_).sum(sum) / (2.0 * g_.nx * g_.nz);
@@ -164,7 +164,8 @@ void ChannelFlow::hold_flow_rate() {
   const double shift = p_.u_bulk_target - bulk_velocity();
   for (int k = 0; k < g_.nz_local; ++k)
     for (int j = 0; j < g_.ny; ++j)
-      for (int i = 0; i < g_.nx; ++i) state_.u(i, j, k) += shift;
+      for (int i = 0; i < g_.nx; ++i)
+        state_.u(i, j, k) += shift;
   flow_rate_shift_ += shift;
 }
 
@@ -203,7 +204,8 @@ void ChannelFlow::step_with_dt(double dt) {
     throw NumericalError("time step " + std::to_string(dt) + " at step " +
                          std::to_string(state_.step) + " (flow has blown up)");
   flow_rate_shift_ = 0.0;
-  for (int k = 0; k < 3; ++k) substep(k, dt);
+  for (int k = 0; k < 3; ++k)
+    substep(k, dt);
   // The mean -dP/dx that held the flow rate over this step.
   if (p_.driving == Driving::FlowRate) state_.dpdx_drive += flow_rate_shift_ / dt;
   state_.time += dt;
@@ -216,6 +218,8 @@ void ChannelFlow::step_with_dt(double dt) {
                          ": the flow has blown up");
 }
 
-void ChannelFlow::step() { step_with_dt(stable_dt()); }
+void ChannelFlow::step() {
+  step_with_dt(stable_dt());
+}
 
 } // namespace salto

@@ -44,9 +44,9 @@ class ChannelFlow {
 public:
   ChannelFlow(const ChannelGrid& g, const FlowParams& p, MPI_Comm comm);
 
-  void step();                 // one RK3 step with the adaptive (or fixed) dt
+  void step(); // one RK3 step with the adaptive (or fixed) dt
   void step_with_dt(double dt);
-  void project();              // makes the current velocity divergence-free
+  void project(); // makes the current velocity divergence-free
   void apply_boundary_conditions();
 
   [[nodiscard]] double stable_dt() const;
@@ -63,6 +63,7 @@ public:
   [[nodiscard]] const Field3* nu_t() const { return sgs_ ? &sgs_->nu_t() : nullptr; }
   [[nodiscard]] const PressureSolver& pressure_solver() const { return *pressure_; }
   PhaseTimers& timers() { return timers_; }
+  [[nodiscard]] const PhaseTimers& timers() const { return timers_; }
   [[nodiscard]] MPI_Comm comm() const { return comm_; }
 
 private:

@@ -85,9 +85,12 @@ void write_fields(const std::string& h5_path, const std::string& xdmf_path,
     f.write_field("p", s.p, g.ny, g);
     if (flow.nu_t()) f.write_field("nu_t", *flow.nu_t(), g.ny, g);
     std::vector<double> x(g.nx), y(g.ny), z(g.nz);
-    for (int i = 0; i < g.nx; ++i) x[i] = g.x_centre(i);
-    for (int j = 0; j < g.ny; ++j) y[j] = g.yc(j);
-    for (int k = 0; k < g.nz; ++k) z[k] = (k + 0.5) * g.dz;
+    for (int i = 0; i < g.nx; ++i)
+      x[i] = g.x_centre(i);
+    for (int j = 0; j < g.ny; ++j)
+      y[j] = g.yc(j);
+    for (int k = 0; k < g.nz; ++k)
+      z[k] = (k + 0.5) * g.dz;
     f.write_array("x", x);
     f.write_array("y", y);
     f.write_array("z", z);
@@ -97,8 +100,8 @@ void write_fields(const std::string& h5_path, const std::string& xdmf_path,
   if (rank != 0) return;
   const std::string h5_name = std::filesystem::path(h5_path).filename().string();
   std::ofstream x(xdmf_path);
-  const std::string dims = std::to_string(g.nz) + " " + std::to_string(g.ny) + " " +
-                           std::to_string(g.nx);
+  const std::string dims =
+      std::to_string(g.nz) + " " + std::to_string(g.ny) + " " + std::to_string(g.nx);
   x << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
     << "  <Grid Name=\"channel\" GridType=\"Uniform\">\n"
     << "   <Time Value=\"" << s.time << "\"/>\n"

@@ -8,8 +8,7 @@
 
 namespace salto {
 
-void write_checkpoint(const std::string& path, const ChannelFlow& flow,
-                      FlowStatistics& stats);
+void write_checkpoint(const std::string& path, const ChannelFlow& flow, FlowStatistics& stats);
 // Throws InputError if the file is missing, unreadable or for another grid.
 void read_checkpoint(const std::string& path, ChannelFlow& flow, FlowStatistics& stats);
 

@@ -16,7 +16,7 @@ struct FlowState {
       : u(g.nx, g.ny, g.nz_local), v(g.nx, g.ny, g.nz_local), w(g.nx, g.ny, g.nz_local),
         p(g.nx, g.ny, g.nz_local) {}
   Field3 u, v, w, p;
-  double time = 0.0;     // h/u_tau
+  double time = 0.0; // h/u_tau
   long long step = 0;
   double dpdx_drive = 1.0; // -dP/dx of the mean driving, u_tau^2/h
 };

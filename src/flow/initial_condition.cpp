@@ -52,8 +52,8 @@ void set_initial_condition(ChannelFlow& flow, const InitialCondition& ic) {
   if (ic.type != "turbulent") throw InputError("flow.init.type: unknown '" + ic.type + "'");
   const double u_centre = reichardt_u_plus(re_tau);
   // Near-wall streaks: spanwise wavelength near 100 wall units, >= 4 cells a wave.
-  const int streaks = std::max(1, std::min(static_cast<int>(std::lround(g.lz * re_tau / 100.0)),
-                                           g.nz / 4));
+  const int streaks =
+      std::max(1, std::min(static_cast<int>(std::lround(g.lz * re_tau / 100.0)), g.nz / 4));
   const double beta_s = 2.0 * M_PI * streaks / g.lz;
   // Channel-filling streamwise vortex pairs and oblique waves at the largest
   // scales: these lift low-speed fluid and trigger the transition quickly.
@@ -76,11 +76,11 @@ void set_initial_condition(ChannelFlow& flow, const InitialCondition& ic) {
         const double eta_c = both_walls ? y - 1.0 : 0.5 * y - 1.0;
         const double dgv = -4.0 * eta_c * (1.0 - eta_c * eta_c) * (both_walls ? 1.0 : 0.5);
         const double modulation_c = 1.0 + 0.5 * std::sin(alpha * xc + phase);
-        s.u(i, j, k) = reichardt_u_plus(yp) +
-                       a * (streak_shape * std::sin(beta_s * zc + upper) *
-                                (1.0 + 0.5 * std::sin(alpha * xu)) +
-                            0.5 * bump * std::cos(alpha * xu + beta * zc + phase) +
-                            0.1 * bump * hash_uniform(ic.seed, 3 * id));
+        s.u(i, j, k) =
+            reichardt_u_plus(yp) +
+            a * (streak_shape * std::sin(beta_s * zc + upper) * (1.0 + 0.5 * std::sin(alpha * xu)) +
+                 0.5 * bump * std::cos(alpha * xu + beta * zc + phase) +
+                 0.1 * bump * hash_uniform(ic.seed, 3 * id));
         // Vortex pairs: v = g(y) cos(beta z), w = -g'(y) sin(beta z) / beta (divergence-free).
         s.v(i, j, k) = j > 0 ? a * (0.5 * gv * std::cos(beta * zc) * modulation_c +
                                     0.05 * hash_uniform(ic.seed, 3 * id + 1) * gv)

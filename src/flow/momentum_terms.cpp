@@ -52,14 +52,16 @@ void convection_and_diffusion(const ChannelGrid& g, const FlowState& s, double n
         rw[i] = diff_w - conv_w;
       }
       if (j == 0) {
-        for (int i = 0; i < nx; ++i) rv[i] = 0.0; // v on the bottom wall is not an unknown
+        for (int i = 0; i < nx; ++i)
+          rv[i] = 0.0; // v on the bottom wall is not an unknown
         if (sgs) sgs->add_stress_divergence_row(s, j, k, out);
         continue;
       }
       // v momentum at the face y_f(j), between cells j-1 and j.
       const double idyf = 1.0 / g.dyf(j);
       const double a_lo = g.dyc(j - 1) * 0.5 * idyf, a_hi = g.dyc(j) * 0.5 * idyf;
-      const double vnorth = ydiff / (g.dyc(j) * g.dyf(j)), vsouth = ydiff / (g.dyc(j - 1) * g.dyf(j));
+      const double vnorth = ydiff / (g.dyc(j) * g.dyf(j)),
+                   vsouth = ydiff / (g.dyc(j - 1) * g.dyf(j));
       for (int i = 0; i < nx; ++i) {
         const double fe = (a_lo * u[i + 1 - sy] + a_hi * u[i + 1]) * 0.5 * (v[i + 1] + v[i]);
         const double fw = (a_lo * u[i - sy] + a_hi * u[i]) * 0.5 * (v[i] + v[i - 1]);
@@ -100,7 +102,8 @@ void add_wall_normal_diffusion(const ChannelGrid& g, const FlowState& s, double 
       if (j == 0) continue;
       const double vn = nu_factor / (g.dyc(j) * g.dyf(j));
       const double vs = nu_factor / (g.dyc(j - 1) * g.dyf(j));
-      for (int i = 0; i < nx; ++i) rv[i] += vn * (v[i + sy] - v[i]) - vs * (v[i] - v[i - sy]);
+      for (int i = 0; i < nx; ++i)
+        rv[i] += vn * (v[i + sy] - v[i]) - vs * (v[i] - v[i - sy]);
     }
 }
 
@@ -132,8 +135,8 @@ void rk_explicit_update(const ChannelGrid& g, const RkUpdate& c, const MomentumR
       const double yn = a / (g.dyf(j + 1) * g.dyc(j)), ys = a / (g.dyf(j) * g.dyc(j));
       for (int i = 0; i < nx; ++i) {
         const double uo = u[i], wo = w[i];
-        const double du = c.gamma * nu_[i] + c.zeta * pu[i] + c.drive +
-                          yn * (au[i] - uo) - ys * (uo - u[i - sy]);
+        const double du =
+            c.gamma * nu_[i] + c.zeta * pu[i] + c.drive + yn * (au[i] - uo) - ys * (uo - u[i - sy]);
         const double dw =
             c.gamma * nw[i] + c.zeta * pw[i] + yn * (aw[i] - wo) - ys * (wo - w[i - sy]);
         old_u[i] = uo;

@@ -94,7 +94,8 @@ void FftPoissonSolver::transpose_to_z_lines() {
     for (int k = 0; k < nzl; ++k)
       for (int j = 0; j < ny; ++j) {
         const auto* row = slab_modes_.data() + (static_cast<std::size_t>(k) * ny + j) * nkx_;
-        for (int a = 0; a < kx_sizes_[r]; ++a) *out++ = row[kx_starts_[r] + a];
+        for (int a = 0; a < kx_sizes_[r]; ++a)
+          *out++ = row[kx_starts_[r] + a];
       }
   }
   MPI_Alltoallv(send_.data(), send_counts_.data(), send_displs_.data(), MPI_C_DOUBLE_COMPLEX,
@@ -117,7 +118,8 @@ void FftPoissonSolver::transpose_to_slabs() {
     for (int k = 0; k < grid_.slab_sizes[r]; ++k)
       for (int j = 0; j < ny; ++j)
         for (int a = 0; a < nkxl_; ++a)
-          *out++ = z_lines_[(static_cast<std::size_t>(grid_.slab_starts[r] + k) * ny + j) * nkxl_ + a];
+          *out++ =
+              z_lines_[(static_cast<std::size_t>(grid_.slab_starts[r] + k) * ny + j) * nkxl_ + a];
   }
   MPI_Alltoallv(recv_.data(), recv_counts_.data(), recv_displs_.data(), MPI_C_DOUBLE_COMPLEX,
                 send_.data(), send_counts_.data(), send_displs_.data(), MPI_C_DOUBLE_COMPLEX,
@@ -127,7 +129,8 @@ void FftPoissonSolver::transpose_to_slabs() {
     for (int k = 0; k < nzl; ++k)
       for (int j = 0; j < ny; ++j) {
         auto* row = slab_modes_.data() + (static_cast<std::size_t>(k) * ny + j) * nkx_;
-        for (int a = 0; a < kx_sizes_[r]; ++a) row[kx_starts_[r] + a] = *in++;
+        for (int a = 0; a < kx_sizes_[r]; ++a)
+          row[kx_starts_[r] + a] = *in++;
       }
   }
 }
@@ -143,19 +146,22 @@ void FftPoissonSolver::solve_tridiagonal_lines() {
     const bool has_mean = (m == 0 && kx0_ == 0);
     // Pinned row of the mean mode: phi = 0 there, so row 1 sees no coupling to it.
     if (has_mean) base[0] = 0.0;
-    for (int a = 0; a < na; ++a) base[a] *= ip[a];
+    for (int a = 0; a < na; ++a)
+      base[a] *= ip[a];
     for (int j = 1; j < ny; ++j) {
       auto* row = base + static_cast<std::size_t>(j) * na;
       const auto* prev = row - na;
       const double* ipj = ip + static_cast<std::size_t>(j) * na;
       const double l = lower_[j];
-      for (int a = 0; a < na; ++a) row[a] = (row[a] - l * prev[a]) * ipj[a];
+      for (int a = 0; a < na; ++a)
+        row[a] = (row[a] - l * prev[a]) * ipj[a];
     }
     for (int j = ny - 2; j >= 0; --j) {
       auto* row = base + static_cast<std::size_t>(j) * na;
       const auto* next = row + na;
       const double* upj = up + static_cast<std::size_t>(j) * na;
-      for (int a = 0; a < na; ++a) row[a] -= upj[a] * next[a];
+      for (int a = 0; a < na; ++a)
+        row[a] -= upj[a] * next[a];
     }
   }
 }
@@ -179,7 +185,8 @@ void FftPoissonSolver::solve(const Field3& rhs, Field3& phi) {
     for (int j = 0; j < ny; ++j) {
       const double* src = real_lines_.data() + (static_cast<std::size_t>(k) * ny + j) * nx;
       double* dst = phi.data() + phi.index(0, j, k);
-      for (int i = 0; i < nx; ++i) dst[i] = src[i] * norm;
+      for (int i = 0; i < nx; ++i)
+        dst[i] = src[i] * norm;
     }
 }
 

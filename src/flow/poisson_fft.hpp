@@ -34,12 +34,12 @@ private:
 
   const ChannelGrid& grid_;
   MPI_Comm comm_;
-  int nkx_;              // x wavenumbers of the real FFT: nx/2 + 1
+  int nkx_;                // x wavenumbers of the real FFT: nx/2 + 1
   int kx0_ = 0, nkxl_ = 0; // this rank's x-wavenumber range in the z-line layout
   std::vector<int> kx_starts_, kx_sizes_;
-  std::vector<double> real_lines_;                 // [k][j][i]
-  std::vector<std::complex<double>> slab_modes_;   // [k][j][kx]
-  std::vector<std::complex<double>> z_lines_;      // [kz][j][kx_local], several ranks only
+  std::vector<double> real_lines_;               // [k][j][i]
+  std::vector<std::complex<double>> slab_modes_; // [k][j][kx]
+  std::vector<std::complex<double>> z_lines_;    // [kz][j][kx_local], several ranks only
   std::vector<std::complex<double>> send_, recv_;
   std::vector<int> send_counts_, send_displs_, recv_counts_, recv_displs_;
   // LU factors of the y operator for every (kz, kx_local): [kz][j][kx_local].

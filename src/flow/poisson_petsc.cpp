@@ -135,7 +135,8 @@ void PetscPoissonSolver::solve(const Field3& rhs, Field3& phi) {
   n = 0;
   for (int k = 0; k < grid_.nz_local; ++k)
     for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i) phi(i, j, k) = xs[n++];
+      for (int i = 0; i < nx; ++i)
+        phi(i, j, k) = xs[n++];
   check(VecRestoreArrayRead(solution_.get(), &xs), "VecRestoreArrayRead");
 }
 

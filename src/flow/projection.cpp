@@ -39,7 +39,8 @@ void subtract_gradient(const ChannelGrid& g, const Field3& phi, double dt, FlowS
       }
       if (j == 0) continue;
       const double cy = dt / g.dyf(j);
-      for (int i = 0; i < g.nx; ++i) v[i] -= cy * (p[i] - p[i - sy]);
+      for (int i = 0; i < g.nx; ++i)
+        v[i] -= cy * (p[i] - p[i - sy]);
     }
 }
 
@@ -49,7 +50,8 @@ double max_abs_divergence(const ChannelGrid& g, const FlowState& s, MPI_Comm com
   double m = 0.0;
   for (int k = 0; k < g.nz_local; ++k)
     for (int j = 0; j < g.ny; ++j)
-      for (int i = 0; i < g.nx; ++i) m = std::max(m, std::abs(d(i, j, k)));
+      for (int i = 0; i < g.nx; ++i)
+        m = std::max(m, std::abs(d(i, j, k)));
   return Comm(comm).max(m);
 }
 

@@ -28,10 +28,13 @@ void Smagorinsky::update(const FlowState& s, double nu, double u_tau, MPI_Comm c
       double* e13 = s13_.data() + o;
       double* e23 = s23_.data() + o;
       if (k < nzl)
-        for (int i = 0; i <= nx; ++i) e12[i] = (u[i] - u[i - sy]) * idyf + (v[i] - v[i - 1]) * hx;
+        for (int i = 0; i <= nx; ++i)
+          e12[i] = (u[i] - u[i - sy]) * idyf + (v[i] - v[i - 1]) * hx;
       if (j < ny)
-        for (int i = 0; i <= nx; ++i) e13[i] = (u[i] - u[i - sz]) * hz + (w[i] - w[i - 1]) * hx;
-      for (int i = 0; i <= nx; ++i) e23[i] = (v[i] - v[i - sz]) * hz + (w[i] - w[i - sy]) * idyf;
+        for (int i = 0; i <= nx; ++i)
+          e13[i] = (u[i] - u[i - sz]) * hz + (w[i] - w[i - 1]) * hx;
+      for (int i = 0; i <= nx; ++i)
+        e23[i] = (v[i] - v[i - sz]) * hz + (w[i] - w[i - sy]) * idyf;
     }
   double max_rate = 0.0;
   for (int k = 0; k < nzl; ++k)
@@ -80,22 +83,26 @@ void Smagorinsky::update(const FlowState& s, double nu, double u_tau, MPI_Comm c
       // 2 nu_t at the edge: the average of the four cells around it, times two.
       if (k < nzl) {
         if (wall)
-          for (int i = 0; i <= nx; ++i) e12[i] = 0.0;
+          for (int i = 0; i <= nx; ++i)
+            e12[i] = 0.0;
         else
           for (int i = 0; i <= nx; ++i)
             e12[i] *= 0.5 * (n[i] + n[i - 1] + n[i - sy] + n[i - 1 - sy]);
       }
       if (j < ny)
-        for (int i = 0; i <= nx; ++i) e13[i] *= 0.5 * (n[i] + n[i - 1] + n[i - sz] + n[i - 1 - sz]);
+        for (int i = 0; i <= nx; ++i)
+          e13[i] *= 0.5 * (n[i] + n[i - 1] + n[i - sz] + n[i - 1 - sz]);
       if (wall)
-        for (int i = 0; i <= nx; ++i) e23[i] = 0.0;
+        for (int i = 0; i <= nx; ++i)
+          e23[i] = 0.0;
       else
-        for (int i = 0; i <= nx; ++i) e23[i] *= 0.5 * (n[i] + n[i - sy] + n[i - sz] + n[i - sy - sz]);
+        for (int i = 0; i <= nx; ++i)
+          e23[i] *= 0.5 * (n[i] + n[i - sy] + n[i - sz] + n[i - sy - sz]);
     }
 }
 
 void Smagorinsky::add_stress_divergence_row(const FlowState& s, int j, int k,
-                                           MomentumRhs& rhs) const {
+                                            MomentumRhs& rhs) const {
   const int nx = g_.nx;
   const double idx = 1.0 / g_.dx, idz = 1.0 / g_.dz;
   const std::ptrdiff_t sy = s.u.stride_y(), sz = s.u.stride_z();
@@ -116,10 +123,8 @@ void Smagorinsky::add_stress_divergence_row(const FlowState& s, int j, int k,
   for (int i = 0; i < nx; ++i) {
     const double t11 = n[i] * (u[i + 1] - u[i]), t11w = n[i - 1] * (u[i] - u[i - 1]);
     const double t33 = n[i] * (w[i + sz] - w[i]), t33b = n[i - sz] * (w[i] - w[i - sz]);
-    ru[i] +=
-        (t11 - t11w) * two_idx2 + (e12[i + sy] - e12[i]) * idyc + (e13[i + sz] - e13[i]) * idz;
-    rw[i] +=
-        (e13[i + 1] - e13[i]) * idx + (e23[i + sy] - e23[i]) * idyc + (t33 - t33b) * two_idz2;
+    ru[i] += (t11 - t11w) * two_idx2 + (e12[i + sy] - e12[i]) * idyc + (e13[i + sz] - e13[i]) * idz;
+    rw[i] += (e13[i + 1] - e13[i]) * idx + (e23[i + sy] - e23[i]) * idyc + (t33 - t33b) * two_idz2;
   }
   if (j == 0) return;
   const double idyf = 1.0 / g_.dyf(j);
@@ -133,7 +138,8 @@ void Smagorinsky::add_stress_divergence_row(const FlowState& s, int j, int k,
 
 void Smagorinsky::add_stress_divergence(const FlowState& s, MomentumRhs& rhs) const {
   for (int k = 0; k < g_.nz_local; ++k)
-    for (int j = 0; j < g_.ny; ++j) add_stress_divergence_row(s, j, k, rhs);
+    for (int j = 0; j < g_.ny; ++j)
+      add_stress_divergence_row(s, j, k, rhs);
 }
 
 } // namespace salto

@@ -34,7 +34,8 @@ void FlowStatistics::sample(const ChannelFlow& flow) {
       }
   Comm(flow.comm()).sum_in_place(plane);
   const double inv = 1.0 / (static_cast<double>(g_.nx) * g_.nz);
-  for (std::size_t q = 0; q < plane.size(); ++q) sums_[q] += plane[q] * inv;
+  for (std::size_t q = 0; q < plane.size(); ++q)
+    sums_[q] += plane[q] * inv;
   tau_sum_ += flow.wall_shear();
   if (last_time_ >= 0.0) window_ += s.time - last_time_;
   last_time_ = s.time;
@@ -83,12 +84,14 @@ FlowSummary FlowStatistics::summary(const ChannelFlow& flow) const {
   out.u_tau = std::sqrt(std::max(tau_sum_ / static_cast<double>(samples_), 0.0));
   out.re_tau = out.u_tau / nu;
   double bulk = 0.0;
-  for (int j = 0; j < ny_; ++j) bulk += mean(U, j) * g_.dyc(j);
+  for (int j = 0; j < ny_; ++j)
+    bulk += mean(U, j) * g_.dyc(j);
   const bool both = flow.params().top == WallCondition::NoSlip;
   out.u_bulk_plus = bulk / 2.0 / out.u_tau;
   // Centreline: average of the two cells around y = 1 (or the top cell).
-  const double uc = both ? (ny_ % 2 ? mean(U, ny_ / 2) : 0.5 * (mean(U, ny_ / 2 - 1) + mean(U, ny_ / 2)))
-                         : mean(U, ny_ - 1);
+  const double uc =
+      both ? (ny_ % 2 ? mean(U, ny_ / 2) : 0.5 * (mean(U, ny_ / 2 - 1) + mean(U, ny_ / 2)))
+           : mean(U, ny_ - 1);
   out.u_centre_plus = uc / out.u_tau;
   return out;
 }

@@ -13,8 +13,8 @@ struct ProfileRow {
 };
 
 struct FlowSummary {
-  double re_tau = 0.0;       // from the averaged wall shear
-  double u_tau = 0.0;        // in units of the nominal u_tau
+  double re_tau = 0.0; // from the averaged wall shear
+  double u_tau = 0.0;  // in units of the nominal u_tau
   double u_bulk_plus = 0.0;
   double u_centre_plus = 0.0;
   long long samples = 0;
@@ -39,10 +39,13 @@ public:
 
 private:
   enum Q { U, V, W, P, UU, VV, WW, UV, NUT, Count };
-  [[nodiscard]] double mean(Q q, int j) const { return sums_[q * ny_ + j] / static_cast<double>(samples_); }
+  [[nodiscard]] double mean(Q q, int j) const {
+    return sums_[q * ny_ + j] / static_cast<double>(samples_);
+  }
   const ChannelGrid& g_;
   int ny_;
-  std::vector<double> sums_; // Count * ny plane sums (already divided by nx nz), summed over samples
+  std::vector<double>
+      sums_; // Count * ny plane sums (already divided by nx nz), summed over samples
   double tau_sum_ = 0.0;
   long long samples_ = 0;
   double window_ = 0.0, last_time_ = -1.0;

@@ -29,18 +29,21 @@ public:
   // x[s + j * row_stride]).
   void solve(double* x, std::ptrdiff_t row_stride, int count) const {
     const std::size_t n = inv_pivot_.size();
-    for (int s = 0; s < count; ++s) x[s] *= inv_pivot_[0];
+    for (int s = 0; s < count; ++s)
+      x[s] *= inv_pivot_[0];
     for (std::size_t j = 1; j < n; ++j) {
       double* row = x + static_cast<std::ptrdiff_t>(j) * row_stride;
       const double* prev = row - row_stride;
       const double l = lower_[j], m = inv_pivot_[j];
-      for (int s = 0; s < count; ++s) row[s] = (row[s] - l * prev[s]) * m;
+      for (int s = 0; s < count; ++s)
+        row[s] = (row[s] - l * prev[s]) * m;
     }
     for (std::size_t j = n - 1; j-- > 0;) {
       double* row = x + static_cast<std::ptrdiff_t>(j) * row_stride;
       const double* next = row + row_stride;
       const double c = upper_prime_[j];
-      for (int s = 0; s < count; ++s) row[s] -= c * next[s];
+      for (int s = 0; s < count; ++s)
+        row[s] -= c * next[s];
     }
   }
 

@@ -9,10 +9,9 @@ namespace {
 // Kratos' SwimmingDEMApplication): t^(-1/2) ~ sum a_i sqrt(e/T_i) exp(-t/(2 T_i)),
 // T_i = t_i t_win.
 constexpr double kTilde[10] = {0.1, 0.3, 1, 3, 10, 40, 190, 1000, 6500, 50000};
-constexpr double kA[10] = {0.23477481312586, 0.28549576238194, 0.28479416718255,
-                           0.26149775537574, 0.32056200511938, 0.35354490689146,
-                           0.39635904496921, 0.42253908596514, 0.48317384225265,
-                           0.63661146557001};
+constexpr double kA[10] = {0.23477481312586, 0.28549576238194, 0.28479416718255, 0.26149775537574,
+                           0.32056200511938, 0.35354490689146, 0.39635904496921, 0.42253908596514,
+                           0.48317384225265, 0.63661146557001};
 constexpr std::size_t kHeader = 7; // steps, w_last, w0
 } // namespace
 
@@ -21,7 +20,8 @@ BassetHistory::BassetHistory(BassetMethod method, int window, double h, bool ini
       stride_(kHeader + 3 * kTerms + 3 * static_cast<std::size_t>(window)) {
   const double sh = std::sqrt(h);
   window_weight_.resize(window);
-  for (int m = 0; m < window; ++m) window_weight_[m] = 2.0 * sh * (std::sqrt(m + 1.0) - std::sqrt(m));
+  for (int m = 0; m < window; ++m)
+    window_weight_[m] = 2.0 * sh * (std::sqrt(m + 1.0) - std::sqrt(m));
   const double t_win = window * h;
   for (int i = 0; i < kTerms; ++i) {
     const double T = kTilde[i] * t_win;
@@ -41,7 +41,8 @@ void BassetHistory::resize(std::size_t n) {
 void BassetHistory::reset(std::size_t p, const Vec3& w0) {
   double* s = state(p);
   std::fill(s, s + stride_, 0.0);
-  for (int c = 0; c < 3; ++c) s[1 + c] = s[4 + c] = w0[c];
+  for (int c = 0; c < 3; ++c)
+    s[1 + c] = s[4 + c] = w0[c];
   if (method_ == BassetMethod::Full) full_[p].clear();
 }
 
@@ -56,7 +57,8 @@ Vec3 BassetHistory::integral(std::size_t p) const {
     for (std::size_t j = 0; j < n; ++j) {
       const double m = static_cast<double>(n - 1 - j);
       const double wgt = 2.0 * sh * (std::sqrt(m + 1.0) - std::sqrt(m));
-      for (int c = 0; c < 3; ++c) b[c] += wgt * g[3 * j + c];
+      for (int c = 0; c < 3; ++c)
+        b[c] += wgt * g[3 * j + c];
     }
   } else {
     const double* tail = s + kHeader;
@@ -73,13 +75,15 @@ Vec3 BassetHistory::integral(std::size_t p) const {
     }
     b = Vec3(bx, by, bz);
     for (int i = 0; i < kTerms; ++i)
-      for (int c = 0; c < 3; ++c) b[c] += tail_coefficient_[i] * tail[3 * i + c];
+      for (int c = 0; c < 3; ++c)
+        b[c] += tail_coefficient_[i] * tail[3 * i + c];
   }
   if (initial_slip_) {
     // w0 / sqrt(t - t0) averaged over [t_n, t_n + h].
     const double tn = static_cast<double>(steps);
     const double avg = 2.0 * (std::sqrt(tn + 1.0) - std::sqrt(tn)) / std::sqrt(h_);
-    for (int c = 0; c < 3; ++c) b[c] += s[4 + c] * avg;
+    for (int c = 0; c < 3; ++c)
+      b[c] += s[4 + c] * avg;
   }
   return b;
 }
@@ -104,7 +108,8 @@ void BassetHistory::push(std::size_t p, const Vec3& w_new) {
         tail[3 * i + c] *= tail_decay_[i];
         if (steps >= window_) tail[3 * i + c] += tail_entry_[i] * ring[3 * slot + c];
       }
-    for (int c = 0; c < 3; ++c) ring[3 * slot + c] = g[c];
+    for (int c = 0; c < 3; ++c)
+      ring[3 * slot + c] = g[c];
   }
   s[0] = static_cast<double>(steps + 1);
 }

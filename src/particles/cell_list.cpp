@@ -11,7 +11,8 @@ std::vector<std::pair<int, int>> neighbour_pairs(const std::vector<Vec3>& positi
   const int n = static_cast<int>(positions.size());
   if (n < 2) return pairs;
   double y_min = positions[0].y(), y_max = y_min;
-  for (const auto& p : positions) y_min = std::min(y_min, p.y()), y_max = std::max(y_max, p.y());
+  for (const auto& p : positions)
+    y_min = std::min(y_min, p.y()), y_max = std::max(y_max, p.y());
   // At least 3 cells per periodic direction so the 27 neighbours are distinct.
   const int ncx = std::max(1, static_cast<int>(box.lx / cutoff));
   const int ncz = std::max(1, static_cast<int>(box.lz / cutoff));

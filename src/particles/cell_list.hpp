@@ -23,7 +23,6 @@ std::vector<std::pair<int, int>> neighbour_pairs(const std::vector<Vec3>& positi
                                                  const PeriodicBox& box, double cutoff);
 // The same by checking every pair, for tests.
 std::vector<std::pair<int, int>> neighbour_pairs_brute_force(const std::vector<Vec3>& positions,
-                                                             const PeriodicBox& box,
-                                                             double cutoff);
+                                                             const PeriodicBox& box, double cutoff);
 
 } // namespace salto

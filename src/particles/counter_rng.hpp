@@ -20,7 +20,8 @@ public:
     const r123::Philox4x64::key_type key = {{seed_, 0x243F6A8885A308D3ULL}};
     const auto r = gen(ctr, key);
     std::array<double, 4> out{};
-    for (int i = 0; i < 4; ++i) out[i] = static_cast<double>(r[i] >> 11) * 0x1.0p-53;
+    for (int i = 0; i < 4; ++i)
+      out[i] = static_cast<double>(r[i] >> 11) * 0x1.0p-53;
     return out;
   }
 

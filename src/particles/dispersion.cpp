@@ -7,16 +7,17 @@
 namespace salto {
 
 DispersionStats::DispersionStats(double interval, int origin_every, int max_lag)
-    : interval_(interval), origin_every_(origin_every), max_lag_(max_lag),
-      count_(max_lag + 1, 0.0), sx_(max_lag + 1, 0.0), sxx_(max_lag + 1, 0.0),
-      sz_(max_lag + 1, 0.0), szz_(max_lag + 1, 0.0) {}
+    : interval_(interval), origin_every_(origin_every), max_lag_(max_lag), count_(max_lag + 1, 0.0),
+      sx_(max_lag + 1, 0.0), sxx_(max_lag + 1, 0.0), sz_(max_lag + 1, 0.0), szz_(max_lag + 1, 0.0) {
+}
 
 void DispersionStats::sample(const std::vector<std::uint64_t>& ids, const std::vector<double>& x,
                              const std::vector<double>& z) {
   if (samples_ % origin_every_ == 0) origins_.push_back({samples_, ids, x, z});
   std::unordered_map<std::uint64_t, std::size_t> where;
   where.reserve(ids.size());
-  for (std::size_t p = 0; p < ids.size(); ++p) where[ids[p]] = p;
+  for (std::size_t p = 0; p < ids.size(); ++p)
+    where[ids[p]] = p;
   for (const Origin& o : origins_) {
     const long long lag = samples_ - o.sample;
     for (std::size_t q = 0; q < o.ids.size(); ++q) {

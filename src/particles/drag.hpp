@@ -18,8 +18,8 @@ inline double drag_factor(double slip_speed, double re_star) {
   const double re = re_star * slip_speed;
   if (re < 1e-8) return 0.75 * 24.0 / re_star;
   const double sr = std::sqrt(re);
-  const double cd_times_speed = 24.0 / re_star * (1.0 + 0.15 * sr + 0.017 * re) -
-                                0.208 * slip_speed / (1.0 + 1e4 / sr);
+  const double cd_times_speed =
+      24.0 / re_star * (1.0 + 0.15 * sr + 0.017 * re) - 0.208 * slip_speed / (1.0 + 1e4 / sr);
   return 0.75 * cd_times_speed;
 }
 

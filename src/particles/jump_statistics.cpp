@@ -11,10 +11,12 @@ MeanStd mean_std(const std::vector<double>& v) {
   out.count = static_cast<long long>(v.size());
   if (v.empty()) return out;
   double s = 0.0;
-  for (double x : v) s += x;
+  for (double x : v)
+    s += x;
   out.mean = s / static_cast<double>(v.size());
   double q = 0.0;
-  for (double x : v) q += (x - out.mean) * (x - out.mean);
+  for (double x : v)
+    q += (x - out.mean) * (x - out.mean);
   out.std = v.size() > 1 ? std::sqrt(q / static_cast<double>(v.size() - 1)) : 0.0;
   return out;
 }

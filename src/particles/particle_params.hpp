@@ -38,22 +38,20 @@ struct ParticleParams {
   double tau_star = 0.0573; // Shields number u*^2 / (R g d)
   double restitution = 0.65;
   double friction = 0.10;
-  double c_m = 0.5;         // added-mass coefficient
-  double c_l = 0.2;         // lift coefficient
+  double c_m = 0.5; // added-mass coefficient
+  double c_l = 0.2; // lift coefficient
   ForceSet forces;
-  bool spin = true;         // integrate the spin (rotational drag)
-  int basset_window = 32;   // steps in the exact window of the history integral
+  bool spin = true;       // integrate the spin (rotational drag)
+  int basset_window = 32; // steps in the exact window of the history integral
   BassetReset basset_reset = BassetReset::AtCollision;
-  bool basset_initial_slip = true; // include w(t0)/sqrt(t - t0) after a (re)start
+  bool basset_initial_slip = true;  // include w(t0)/sqrt(t - t0) after a (re)start
   double pocket_angle = M_PI / 6.0; // largest bed-normal tilt of the rough bed (rad)
-  double rest_speed = 0.05;  // below this rebound normal speed (u*) a grain rests
+  double rest_speed = 0.05;         // below this rebound normal speed (u*) a grain rests
 
   [[nodiscard]] double s() const { return r + 1.0; }
   [[nodiscard]] double re_star() const { return rp * std::sqrt(tau_star); } // u* d / nu = d+
   // Mass coefficient on the left-hand side: s + C_m when added mass is on.
-  [[nodiscard]] double inertia() const {
-    return s() + (forces.has(Force::AddedMass) ? c_m : 0.0);
-  }
+  [[nodiscard]] double inertia() const { return s() + (forces.has(Force::AddedMass) ? c_m : 0.0); }
 };
 
 } // namespace salto

@@ -26,7 +26,7 @@ ParticleRunSetup particle_setup_from_case(const CaseFile& c) {
   p.spin = c.boolean("particles.spin");
   p.basset_window = static_cast<int>(c.integer("particles.basset.window"));
   p.basset_reset = c.text("particles.basset.on_collision") == "keep" ? BassetReset::Keep
-                                                                    : BassetReset::AtCollision;
+                                                                     : BassetReset::AtCollision;
   p.basset_initial_slip = c.boolean("particles.basset.initial_slip");
   p.pocket_angle = c.real("particles.bed.pocket_angle") * M_PI / 180.0;
   p.rest_speed = c.real("particles.rest_speed");

@@ -10,7 +10,8 @@ void ParticleStore::resize(std::size_t n) {
     a->resize(n, 0.0);
   id.resize(n, 0);
   resting.resize(n, 0);
-  for (auto* a : {&jump_steps, &jumps_done, &collisions, &rest_events, &bed_impacts}) a->resize(n, 0);
+  for (auto* a : {&jump_steps, &jumps_done, &collisions, &rest_events, &bed_impacts})
+    a->resize(n, 0);
 }
 
 void ParticleStore::copy(std::size_t from, std::size_t to) {
@@ -20,7 +21,8 @@ void ParticleStore::copy(std::size_t from, std::size_t to) {
     (*a)[to] = (*a)[from];
   id[to] = id[from];
   resting[to] = resting[from];
-  for (auto* a : {&jump_steps, &jumps_done, &collisions, &rest_events, &bed_impacts}) (*a)[to] = (*a)[from];
+  for (auto* a : {&jump_steps, &jumps_done, &collisions, &rest_events, &bed_impacts})
+    (*a)[to] = (*a)[from];
 }
 
 namespace {
@@ -37,12 +39,27 @@ std::int64_t int_of(double d) {
 } // namespace
 
 void ParticleStore::pack(std::size_t p, std::vector<double>& out) const {
-  const double rec[kRecord] = {x[p], y[p], z[p], u[p], v[p], w[p], ox[p], oy[p], oz[p],
+  const double rec[kRecord] = {x[p],
+                               y[p],
+                               z[p],
+                               u[p],
+                               v[p],
+                               w[p],
+                               ox[p],
+                               oy[p],
+                               oz[p],
                                bits_of(static_cast<std::int64_t>(id[p])),
-                               static_cast<double>(resting[p]), jump_t0[p], jump_x0[p],
-                               jump_max_y[p], jump_u_sum[p], bits_of(jump_steps[p]),
-                               bits_of(jumps_done[p]), bits_of(collisions[p]),
-                               bits_of(rest_events[p]), rest_until[p], bits_of(bed_impacts[p])};
+                               static_cast<double>(resting[p]),
+                               jump_t0[p],
+                               jump_x0[p],
+                               jump_max_y[p],
+                               jump_u_sum[p],
+                               bits_of(jump_steps[p]),
+                               bits_of(jumps_done[p]),
+                               bits_of(collisions[p]),
+                               bits_of(rest_events[p]),
+                               rest_until[p],
+                               bits_of(bed_impacts[p])};
   out.insert(out.end(), rec, rec + kRecord);
 }
 

@@ -50,8 +50,7 @@ ParticleSystem::ParticleSystem(const ParticleRunSetup& setup, const FlowSampler&
     : setup_(setup), flow_(flow), comm_(comm),
       basset_(setup.basset_method, setup.params.basset_window, setup.dt,
               setup.params.basset_initial_slip),
-      rng_(setup.seed),
-      basset_coefficient_(9.0 / std::sqrt(M_PI * setup.params.re_star())) {
+      rng_(setup.seed), basset_coefficient_(9.0 / std::sqrt(M_PI * setup.params.re_star())) {
   MPI_Comm_rank(comm, &rank_);
   MPI_Comm_size(comm, &nranks_);
   const ForceSet& f = setup.params.forces;
@@ -104,9 +103,8 @@ ParticleSystem::Flight ParticleSystem::free_flight(std::size_t p, const Vec3& x0
              fluid_inertia =
                  P.forces.has(Force::FluidAcceleration) || P.forces.has(Force::AddedMass);
   // The history force is held at its value at the start of the step.
-  const Vec3 basset = P.forces.has(Force::Basset)
-                          ? Vec3(basset_coefficient_ * basset_.integral(p))
-                          : Vec3::Zero();
+  const Vec3 basset =
+      P.forces.has(Force::Basset) ? Vec3(basset_coefficient_ * basset_.integral(p)) : Vec3::Zero();
   const double re_star = P.re_star();
   auto rates = [&](const FluidSample& f, const Vec3& u, const Vec3& spin, double& k, Vec3& a,
                    double& spin_rate) {
@@ -169,10 +167,9 @@ void ParticleSystem::bed_impact(std::size_t p, Vec3& x, Vec3& u, Vec3& spin, dou
   store_.set_position(p, x);
   record_jump_end(p, t_impact);
   SphereState grain{u, spin};
-  const BedImpact impact =
-      rough_bed_rebound(grain, P.restitution, P.friction, P.pocket_angle, rng_, store_.id[p],
-                        static_cast<std::uint64_t>(step_),
-                        static_cast<std::uint64_t>(store_.bed_impacts[p]));
+  const BedImpact impact = rough_bed_rebound(grain, P.restitution, P.friction, P.pocket_angle, rng_,
+                                             store_.id[p], static_cast<std::uint64_t>(step_),
+                                             static_cast<std::uint64_t>(store_.bed_impacts[p]));
   ++store_.bed_impacts[p];
   ++counters_.bed_impacts;
   if (impact.rebounds > 1) ++counters_.double_collisions;
@@ -243,20 +240,22 @@ void ParticleSystem::step() {
   std::vector<Vec3> start, end;
   if (setup_.collisions) {
     start.resize(n);
-    for (std::size_t p = 0; p < n; ++p) start[p] = store_.position(p);
+    for (std::size_t p = 0; p < n; ++p)
+      start[p] = store_.position(p);
   }
   {
     // Free flight is the advance loop less the bed collisions timed inside it.
     const double bed_before = timers_.slot("bed_collision");
     const auto t0 = std::chrono::steady_clock::now();
-    for (std::size_t p = 0; p < n; ++p) advance_particle(p);
-    timers_.slot("free_flight") +=
-        seconds_since(t0) - (timers_.slot("bed_collision") - bed_before);
+    for (std::size_t p = 0; p < n; ++p)
+      advance_particle(p);
+    timers_.slot("free_flight") += seconds_since(t0) - (timers_.slot("bed_collision") - bed_before);
   }
   if (setup_.collisions) {
     ScopedTimer timer(timers_.slot("particle_collision"));
     end.resize(n);
-    for (std::size_t p = 0; p < n; ++p) end[p] = store_.position(p);
+    for (std::size_t p = 0; p < n; ++p)
+      end[p] = store_.position(p);
     particle_collisions(start, end);
   }
   time_ += setup_.dt;
@@ -286,7 +285,8 @@ void ParticleSystem::particle_collisions(const std::vector<Vec3>& start,
   const std::vector<Candidate> ghosts = exchange_band(c, 3.0 * cutoff);
   c.insert(c.end(), ghosts.begin(), ghosts.end());
   std::vector<Vec3> x0(c.size());
-  for (std::size_t q = 0; q < c.size(); ++q) x0[q] = c[q].x0;
+  for (std::size_t q = 0; q < c.size(); ++q)
+    x0[q] = c[q].x0;
   const PeriodicBox box{setup_.lx, setup_.lz};
   const auto pairs = neighbour_pairs(x0, box, cutoff);
   // Contact times of the straight-line paths over the step.
@@ -377,12 +377,14 @@ void ParticleSystem::resolve_overlaps() {
     const std::vector<Candidate> ghosts = exchange_band(c, 1.0);
     c.insert(c.end(), ghosts.begin(), ghosts.end());
     std::vector<Vec3> pos(c.size());
-    for (std::size_t q = 0; q < c.size(); ++q) pos[q] = c[q].x0;
+    for (std::size_t q = 0; q < c.size(); ++q)
+      pos[q] = c[q].x0;
     auto pairs = neighbour_pairs(pos, box, 1.0);
     const long long found = Comm(comm_).sum(static_cast<long long>(pairs.size()));
     if (found == 0) break;
     std::sort(pairs.begin(), pairs.end(), [&](const auto& a, const auto& b) {
-      return std::minmax(c[a.first].id, c[a.second].id) < std::minmax(c[b.first].id, c[b.second].id);
+      return std::minmax(c[a.first].id, c[a.second].id) <
+             std::minmax(c[b.first].id, c[b.second].id);
     });
     std::vector<Vec3> dx(n_own, Vec3::Zero()), du(n_own, Vec3::Zero()), dw(n_own, Vec3::Zero());
     std::vector<int> hits(n_own, 0);
@@ -437,9 +439,19 @@ ParticleSystem::exchange_band(const std::vector<Candidate>& own, double band) co
   std::vector<double> to_down, to_up;
   for (const Candidate& q : own) {
     const double zw = q.x0.z() - setup_.lz * std::floor(q.x0.z() / setup_.lz);
-    const double rec[kRec] = {q.x0.x(), q.x0.y(), q.x0.z(), q.xbar_velocity.x(),
-                              q.xbar_velocity.y(), q.xbar_velocity.z(), q.u.x(), q.u.y(), q.u.z(),
-                              q.spin.x(), q.spin.y(), q.spin.z(), static_cast<double>(q.id)};
+    const double rec[kRec] = {q.x0.x(),
+                              q.x0.y(),
+                              q.x0.z(),
+                              q.xbar_velocity.x(),
+                              q.xbar_velocity.y(),
+                              q.xbar_velocity.z(),
+                              q.u.x(),
+                              q.u.y(),
+                              q.u.z(),
+                              q.spin.x(),
+                              q.spin.y(),
+                              q.spin.z(),
+                              static_cast<double>(q.id)};
     if (zw - z_lo < band) to_down.insert(to_down.end(), rec, rec + kRec);
     if (z_hi - zw < band) to_up.insert(to_up.end(), rec, rec + kRec);
   }
@@ -448,8 +460,8 @@ ParticleSystem::exchange_band(const std::vector<Candidate>& own, double band) co
     int ns = static_cast<int>(send.size()), nr = 0;
     MPI_Sendrecv(&ns, 1, MPI_INT, dest, 21, &nr, 1, MPI_INT, src, 21, comm_, MPI_STATUS_IGNORE);
     std::vector<double> recv(nr);
-    MPI_Sendrecv(send.data(), ns, MPI_DOUBLE, dest, 22, recv.data(), nr, MPI_DOUBLE, src, 22,
-                 comm_, MPI_STATUS_IGNORE);
+    MPI_Sendrecv(send.data(), ns, MPI_DOUBLE, dest, 22, recv.data(), nr, MPI_DOUBLE, src, 22, comm_,
+                 MPI_STATUS_IGNORE);
     return recv;
   };
   const std::vector<double> from_up = exchange(to_down, down, up);
@@ -459,7 +471,8 @@ ParticleSystem::exchange_band(const std::vector<Candidate>& own, double band) co
       const double* r = buf->data() + q;
       const auto id = static_cast<std::uint64_t>(r[12]);
       bool dup = false; // with two ranks the one neighbour sends both faces
-      for (const Candidate& g : ghosts) dup = dup || g.id == id;
+      for (const Candidate& g : ghosts)
+        dup = dup || g.id == id;
       if (!dup)
         ghosts.push_back({Vec3(r[0], r[1], r[2]), Vec3(r[3], r[4], r[5]), Vec3(r[6], r[7], r[8]),
                           Vec3(r[9], r[10], r[11]), id});
@@ -479,7 +492,8 @@ void ParticleSystem::migrate() {
     basset_.pack(p, out[owner]);
   }
   std::vector<int> send_counts(nranks_), recv_counts(nranks_), sdispl(nranks_), rdispl(nranks_);
-  for (int r = 0; r < nranks_; ++r) send_counts[r] = static_cast<int>(out[r].size());
+  for (int r = 0; r < nranks_; ++r)
+    send_counts[r] = static_cast<int>(out[r].size());
   MPI_Alltoall(send_counts.data(), 1, MPI_INT, recv_counts.data(), 1, MPI_INT, comm_);
   std::vector<double> send, recv;
   for (int r = 0, s = 0, q = 0; r < nranks_; ++r) {
@@ -518,24 +532,31 @@ ParticleSystem::Counters ParticleSystem::counters() const {
           c.sum(counters_.rest_events), c.sum(counters_.double_collisions)};
 }
 
-std::vector<Jump> ParticleSystem::gather_jumps() const {
-  std::vector<double> mine;
-  for (const Jump& j : jumps_) {
-    const double rec[7] = {static_cast<double>(j.id), j.start_time, j.height, j.length,
-                           j.mean_u, j.duration, static_cast<double>(j.index)};
-    mine.insert(mine.end(), rec, rec + 7);
-  }
+std::vector<double> ParticleSystem::gather_to_root(const std::vector<double>& mine) const {
   int n = static_cast<int>(mine.size());
   std::vector<int> counts(nranks_), displs(nranks_);
   MPI_Gather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm_);
   std::vector<double> all;
   if (rank_ == 0) {
     int total = 0;
-    for (int r = 0; r < nranks_; ++r) displs[r] = total, total += counts[r];
+    for (int r = 0; r < nranks_; ++r)
+      displs[r] = total, total += counts[r];
     all.resize(total);
   }
   MPI_Gatherv(mine.data(), n, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE, 0,
               comm_);
+  return all;
+}
+
+std::vector<Jump> ParticleSystem::gather_jumps() const {
+  std::vector<double> mine;
+  for (const Jump& j : jumps_) {
+    const double rec[7] = {
+        static_cast<double>(j.id),   j.start_time, j.height, j.length, j.mean_u, j.duration,
+        static_cast<double>(j.index)};
+    mine.insert(mine.end(), rec, rec + 7);
+  }
+  const std::vector<double> all = gather_to_root(mine);
   std::vector<Jump> out;
   for (std::size_t q = 0; q + 7 <= all.size(); q += 7)
     out.push_back({static_cast<std::uint64_t>(all[q]), all[q + 1], all[q + 2], all[q + 3],
@@ -555,21 +576,13 @@ void ParticleSystem::gather_positions(std::vector<std::uint64_t>& ids, std::vect
     mine.push_back(store_.x[p]);
     mine.push_back(store_.z[p]);
   }
-  int n = static_cast<int>(mine.size());
-  std::vector<int> counts(nranks_), displs(nranks_);
-  MPI_Gather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm_);
-  std::vector<double> all;
-  if (rank_ == 0) {
-    int total = 0;
-    for (int r = 0; r < nranks_; ++r) displs[r] = total, total += counts[r];
-    all.resize(total);
-  }
-  MPI_Gatherv(mine.data(), n, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE, 0,
-              comm_);
+  const std::vector<double> all = gather_to_root(mine);
   // Ordered by id, so sums over particles do not depend on the rank count.
   std::vector<std::size_t> order(all.size() / 3);
-  for (std::size_t q = 0; q < order.size(); ++q) order[q] = q;
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return all[3 * a] < all[3 * b]; });
+  for (std::size_t q = 0; q < order.size(); ++q)
+    order[q] = q;
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return all[3 * a] < all[3 * b]; });
   ids.clear(), x.clear(), z.clear();
   for (const std::size_t q : order) {
     ids.push_back(static_cast<std::uint64_t>(all[3 * q]));

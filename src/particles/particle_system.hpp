@@ -22,11 +22,11 @@ namespace salto {
 
 struct ParticleRunSetup {
   ParticleParams params;
-  double dt = 0.02;                 // d/u*
-  double lx = 255.0, lz = 127.5;    // periodic footprint of the bed (d)
-  bool collisions = false;          // particle-particle
+  double dt = 0.02;              // d/u*
+  double lx = 255.0, lz = 127.5; // periodic footprint of the bed (d)
+  bool collisions = false;       // particle-particle
   BassetMethod basset_method = BassetMethod::WindowTail;
-  double rest_time = 0.0;           // d/u* a resting grain waits before relaunch
+  double rest_time = 0.0;              // d/u* a resting grain waits before relaunch
   Vec3 launch_velocity{4.5, 1.5, 0.0}; // u*, at start and at relaunch
   std::uint64_t seed = 1;
 };
@@ -38,7 +38,8 @@ public:
   // Places `count` grains over the footprint (ids 0..count-1), just above the bed.
   void seed_particles(long long count, double max_height);
   // Adds one particle (on the rank that owns its z); for tests.
-  void add_particle(std::uint64_t id, const Vec3& x, const Vec3& u, const Vec3& spin = Vec3::Zero());
+  void add_particle(std::uint64_t id, const Vec3& x, const Vec3& u,
+                    const Vec3& spin = Vec3::Zero());
 
   void step(); // one particle step of dt
   [[nodiscard]] double time() const { return time_; }
@@ -65,8 +66,8 @@ private:
   struct Flight {
     Vec3 x, u, spin, slip_end;
   };
-  [[nodiscard]] Flight free_flight(std::size_t p, const Vec3& x0, const Vec3& u0,
-                                   const Vec3& spin0, double h, double t) const;
+  [[nodiscard]] Flight free_flight(std::size_t p, const Vec3& x0, const Vec3& u0, const Vec3& spin0,
+                                   double h, double t) const;
   void advance_particle(std::size_t p);
   void bed_impact(std::size_t p, Vec3& x, Vec3& u, Vec3& spin, double t_impact);
   void record_jump_end(std::size_t p, double t_impact);
@@ -84,6 +85,8 @@ private:
                                                      double band) const;
 
   void migrate();
+  // Concatenation of every rank's `mine` on rank 0 (empty elsewhere).
+  [[nodiscard]] std::vector<double> gather_to_root(const std::vector<double>& mine) const;
   [[nodiscard]] int owner_of(double z) const;
 
   ParticleRunSetup setup_;

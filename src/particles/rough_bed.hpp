@@ -14,9 +14,9 @@
 namespace salto {
 
 struct BedImpact {
-  Vec3 normal;       // unit normal from the bed sphere to the grain
-  int draws = 0;     // bed spheres drawn (pocket rejections included)
-  int rebounds = 0;  // rebounds: more than one is a double collision
+  Vec3 normal;      // unit normal from the bed sphere to the grain
+  int draws = 0;    // bed spheres drawn (pocket rejections included)
+  int rebounds = 0; // rebounds: more than one is a double collision
   bool sliding = false;
 };
 
