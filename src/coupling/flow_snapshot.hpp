@@ -1,0 +1,26 @@
+#pragma once
+// One time level of the LES as the particles see it: the staggered velocity
+// plus the fields derived from it at cell centres (vorticity, convective
+// acceleration (u.grad)u), with their ghosts filled. Channel units.
+#include <mpi.h>
+
+#include "core/field.hpp"
+#include "core/grid.hpp"
+#include "coupling/flow_sampler.hpp"
+#include "flow/flow_state.hpp"
+
+namespace salto {
+
+struct FlowSnapshot {
+  explicit FlowSnapshot(const ChannelGrid& g);
+  Field3 u, v, w;
+  Field3 wx, wy, wz;  // vorticity at centres (only when needed)
+  Field3 cx, cy, cz;  // (u . grad) u at centres (only when needed)
+  double time = 0.0;  // h/u_tau
+
+  // Copies the velocity (ghosts included) and computes what `needs` asks for.
+  void capture(const FlowState& s, const ChannelGrid& g, const SampleNeeds& needs, MPI_Comm comm);
+  void compute_derived(const ChannelGrid& g, const SampleNeeds& needs, MPI_Comm comm);
+};
+
+} // namespace salto

@@ -1,0 +1,40 @@
+#pragma once
+// The LES seen by the particles: fluid velocity, velocity at the grain top and
+// bottom, vorticity and Du/Dt, interpolated (trilinear) from two time levels
+// of the staggered fields and linearly in time between them; the two levels
+// are the live flow before and after its step, or two stored snapshots
+// (replay). Maps particle units (d, u*, d/u*) to channel units (h, u_tau,
+// h/u_tau) with d/h = Re* / Re_tau; the bed crests are the bottom wall.
+#include "coupling/flow_sampler.hpp"
+#include "coupling/flow_snapshot.hpp"
+#include "coupling/staggered_interpolation.hpp"
+
+namespace salto {
+
+class SnapshotSampler final : public FlowSampler {
+public:
+  using FlowSampler::sample;
+  // d_over_h: grain diameter in channel half-heights; time_origin: channel
+  // time (h/u_tau) at particle time 0.
+  SnapshotSampler(const ChannelGrid& g, double d_over_h, double time_origin);
+  // The two levels to interpolate between (not owned; `later` may equal `earlier`).
+  void set_levels(const FlowSnapshot* earlier, const FlowSnapshot* later);
+  [[nodiscard]] FluidSample sample(const Vec3& x, double t, const SampleNeeds& needs) const override;
+  [[nodiscard]] const char* name() const override { return "les"; }
+  [[nodiscard]] double d_over_h() const { return scale_; }
+  [[nodiscard]] Vec3 to_channel(const Vec3& x) const { return x * scale_; }
+  [[nodiscard]] double to_particle_time(double t_channel) const {
+    return (t_channel - t0_) / scale_;
+  }
+
+private:
+  [[nodiscard]] Vec3 velocity(const FlowSnapshot& s, const Vec3& r) const;
+  [[nodiscard]] Vec3 centred(const Field3& a, const Field3& b, const Field3& c, const Vec3& r) const;
+  const ChannelGrid& g_;
+  StaggeredInterpolator interp_;
+  double scale_, t0_;
+  const FlowSnapshot* a_ = nullptr;
+  const FlowSnapshot* b_ = nullptr;
+};
+
+} // namespace salto

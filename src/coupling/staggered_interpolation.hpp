@@ -1,0 +1,34 @@
+#pragma once
+// Trilinear interpolation of the staggered channel fields at a point, in
+// channel units (h = 1): each velocity component on its own faces, cell-centred
+// fields at the centres, x periodic, z within the local slab and its ghost
+// planes, y on the stretched grid (the wall ghosts carry the no-slip values, so
+// u and w go linearly to zero at the wall).
+#include <array>
+
+#include "core/field.hpp"
+#include "core/grid.hpp"
+#include "particles/vec3.hpp"
+
+namespace salto {
+
+enum class Staggering { UFace, VFace, WFace, Centre };
+
+class StaggeredInterpolator {
+public:
+  explicit StaggeredInterpolator(const ChannelGrid& g) : g_(g) {}
+  // Value of field f (staggered as `where`) at the channel point r; r.z must lie
+  // in this rank's slab [k0 dz, (k0 + nz_local) dz).
+  [[nodiscard]] double value(const Field3& f, Staggering where, const Vec3& r) const;
+  [[nodiscard]] bool owns(double z) const;
+
+private:
+  struct Stencil {
+    int i, j, k;
+    double fx, fy, fz;
+  };
+  [[nodiscard]] Stencil locate(Staggering where, const Vec3& r) const;
+  const ChannelGrid& g_;
+};
+
+} // namespace salto

@@ -1,0 +1,92 @@
+// Interpolation of the staggered fields at particle positions: exact for
+// trilinear fields (across slab faces), second order for smooth periodic
+// fields everywhere (across the periodic seams too), on 1 and 2 ranks.
+#include <gtest/gtest.h>
+
+#include <functional>
+#include <random>
+
+#include "core/halo.hpp"
+#include "core/mpi_comm.hpp"
+#include "coupling/staggered_interpolation.hpp"
+
+using namespace salto;
+
+namespace {
+using Fn = std::function<double(double, double, double)>;
+
+void fill(const ChannelGrid& g, Field3& f, Staggering where, const Fn& fn) {
+  for (int k = 0; k < g.nz_local; ++k)
+    for (int j = -1; j <= g.ny; ++j)
+      for (int i = 0; i < g.nx; ++i) {
+        const double x = where == Staggering::UFace ? g.x_face(i) : g.x_centre(i);
+        const double z = where == Staggering::WFace ? g.z_face(k) : g.z_centre(k);
+        const double y = where == Staggering::VFace ? (j >= 0 ? g.y_face[j] : 0.0) : g.yc(j);
+        f(i, j, k) = fn(x, y, z);
+      }
+  exchange_halo(f, MPI_COMM_WORLD);
+}
+
+GridSpec spec(int n) {
+  GridSpec s;
+  s.nx = 2 * n;
+  s.ny = n;
+  s.nz = n;
+  s.lx = 4.0;
+  s.lz = 2.0;
+  s.stretching = 1.4;
+  return s;
+}
+
+// Max error over random points of this rank's slab (x and z restricted when `interior`).
+double max_error(int n, Staggering where, const Fn& fn, bool interior) {
+  const Comm c;
+  const ChannelGrid g(spec(n), c.rank(), c.size());
+  Field3 f(g.nx, g.ny, g.nz_local);
+  fill(g, f, where, fn);
+  const StaggeredInterpolator interp(g);
+  std::mt19937_64 rng(42 + c.rank());
+  const double z0 = g.k0 * g.dz, z1 = (g.k0 + g.nz_local) * g.dz;
+  std::uniform_real_distribution<double> ux(interior ? 1.01 * g.dx : 0.0, interior ? g.lx - 1.01 * g.dx : g.lx);
+  std::uniform_real_distribution<double> uy(0.01, 1.99);
+  std::uniform_real_distribution<double> uz(interior ? std::max(z0, 1.01 * g.dz) : z0,
+                                            interior ? std::min(z1, g.lz - 1.01 * g.dz) : z1);
+  double e = 0.0;
+  for (int q = 0; q < 2000; ++q) {
+    const Vec3 r(ux(rng), uy(rng), uz(rng));
+    EXPECT_TRUE(interp.owns(r.z()));
+    e = std::max(e, std::abs(interp.value(f, where, r) - fn(r.x(), r.y(), r.z())));
+  }
+  // The slab faces: points just either side of this rank's lower face.
+  for (double dzf : {-1e-9, 1e-9}) {
+    const double z = z0 + dzf;
+    if (!interp.owns(z) || (interior && (z < 1.01 * g.dz || z > g.lz - 1.01 * g.dz))) continue;
+    const Vec3 r(0.37 * g.lx, 0.7, z);
+    e = std::max(e, std::abs(interp.value(f, where, r) - fn(r.x(), r.y(), r.z())));
+  }
+  return c.max(e);
+}
+} // namespace
+
+TEST(Interpolation, ExactForTrilinearFields) {
+  const Fn tri = [](double x, double y, double z) {
+    return (1 + 0.3 * x) * (2 - 0.7 * y) * (1 + 0.5 * z) + 0.1 * x * y;
+  };
+  for (auto where : {Staggering::UFace, Staggering::VFace, Staggering::WFace, Staggering::Centre})
+    EXPECT_LT(max_error(8, where, tri, true), 1e-13) << static_cast<int>(where);
+}
+
+TEST(Interpolation, SecondOrderForSmoothPeriodicFieldsAcrossSeams) {
+  const Fn smooth = [](double x, double y, double z) {
+    return std::sin(2 * M_PI * x / 4.0 + 0.3) * std::cos(2 * M_PI * z / 2.0) * (1 + std::sin(y));
+  };
+  for (auto where : {Staggering::UFace, Staggering::VFace, Staggering::WFace, Staggering::Centre}) {
+    const double e1 = max_error(8, where, smooth, false), e2 = max_error(16, where, smooth, false),
+                 e3 = max_error(32, where, smooth, false);
+    const double order = std::log(e2 / e3) / std::log(2.0);
+    if (Comm().is_root())
+      std::printf("[ interpolation %d ] errors %.3e %.3e %.3e, order %.2f\n",
+                  static_cast<int>(where), e1, e2, e3, order);
+    EXPECT_GT(order, 1.8);
+  }
+}
