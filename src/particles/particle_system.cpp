@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <stdexcept>
 #include <tuple>
 
 #include "core/mpi_comm.hpp"
@@ -53,6 +54,8 @@ ParticleSystem::ParticleSystem(const ParticleRunSetup& setup, const FlowSampler&
       rng_(setup.seed), basset_coefficient_(9.0 / std::sqrt(M_PI * setup.params.re_star())) {
   MPI_Comm_rank(comm, &rank_);
   MPI_Comm_size(comm, &nranks_);
+  if (!setup.slab_bounds.empty() && setup.slab_bounds.size() != static_cast<std::size_t>(nranks_) + 1)
+    throw std::logic_error("ParticleRunSetup::slab_bounds needs nranks + 1 entries");
   const ForceSet& f = setup.params.forces;
   needs_.top_bottom = f.has(Force::Lift);
   needs_.vorticity = f.has(Force::Magnus) || setup.params.spin;
@@ -61,7 +64,10 @@ ParticleSystem::ParticleSystem(const ParticleRunSetup& setup, const FlowSampler&
 
 int ParticleSystem::owner_of(double z) const {
   const double zw = z - setup_.lz * std::floor(z / setup_.lz);
-  return std::min(nranks_ - 1, static_cast<int>(zw / setup_.lz * nranks_));
+  if (setup_.slab_bounds.empty())
+    return std::min(nranks_ - 1, static_cast<int>(zw / setup_.lz * nranks_));
+  const auto it = std::upper_bound(setup_.slab_bounds.begin(), setup_.slab_bounds.end(), zw);
+  return std::clamp(static_cast<int>(it - setup_.slab_bounds.begin()) - 1, 0, nranks_ - 1);
 }
 
 void ParticleSystem::add_particle(std::uint64_t id, const Vec3& x, const Vec3& u,
@@ -434,7 +440,9 @@ ParticleSystem::exchange_band(const std::vector<Candidate>& own, double band) co
   std::vector<Candidate> ghosts;
   if (nranks_ == 1) return ghosts;
   const double slab = setup_.lz / nranks_;
-  const double z_lo = rank_ * slab, z_hi = z_lo + slab;
+  const bool given = !setup_.slab_bounds.empty();
+  const double z_lo = given ? setup_.slab_bounds[rank_] : rank_ * slab;
+  const double z_hi = given ? setup_.slab_bounds[rank_ + 1] : z_lo + slab;
   constexpr int kRec = 13;
   std::vector<double> to_down, to_up;
   for (const Candidate& q : own) {

@@ -29,6 +29,9 @@ struct ParticleRunSetup {
   double rest_time = 0.0;              // d/u* a resting grain waits before relaunch
   Vec3 launch_velocity{4.5, 1.5, 0.0}; // u*, at start and at relaunch
   std::uint64_t seed = 1;
+  // z-bounds of the ranks' slabs (size nranks + 1, in d) when they must match
+  // a flow decomposition; empty: equal slabs.
+  std::vector<double> slab_bounds;
 };
 
 class ParticleSystem {
@@ -49,6 +52,7 @@ public:
   [[nodiscard]] const std::vector<Jump>& local_jumps() const { return jumps_; }
   [[nodiscard]] long long global_count() const;
   PhaseTimers& timers() { return timers_; }
+  [[nodiscard]] const PhaseTimers& timers() const { return timers_; }
   [[nodiscard]] const ParticleRunSetup& setup() const { return setup_; }
 
   // Counters summed over ranks.
