@@ -29,17 +29,8 @@ int check_case(const RunOptions& options) {
 int run_case(const RunOptions& options) {
   const PreparedRun run = prepare(options);
   const std::string mode = run.scene.text("flow.mode");
-  if (mode == "les") {
-    if (run.scene.integer("particles.count") > 0)
-      throw InputError(run.scene.origin() +
-                       ": key 'particles.count': grains in a live LES need the flow-particle "
-                       "coupling, which this version does not have yet; use flow.mode = "
-                       "\"loglaw\" or \"quiescent\"");
-    return run_flow_case(run, options);
-  }
-  if (mode == "replay")
-    throw InputError(run.scene.origin() +
-                     ": key 'flow.mode': \"replay\" (stored LES snapshots) is not available yet");
+  if (mode == "les") return run_flow_case(run, options);
+  if (mode == "replay") return run_replay_case(run, options);
   return run_particle_case(run, options);
 }
 

@@ -3,7 +3,11 @@
 #include <filesystem>
 #include <fstream>
 
+#include "app/grains_in_flow.hpp"
 #include "app/run_support.hpp"
+#include "coupling/snapshot_file.hpp"
+
+#include <optional>
 #include "core/json_writer.hpp"
 #include "core/mpi_comm.hpp"
 #include "core/progress.hpp"
@@ -81,6 +85,17 @@ int run_flow_case(const PreparedRun& run, const RunOptions& options) {
   if (world.is_root()) fs::create_directories(run.output);
   world.barrier();
   const std::string checkpoint = (run.output / "checkpoint.h5").string();
+  // Grains in the live flow, and snapshots for a later replay, when asked for.
+  std::optional<GrainsInFlow> grains;
+  if (scene.integer("particles.count") > 0)
+    grains.emplace(scene, grid, flow.params().re_tau, world.get());
+  const long long snapshot_every = scene.integer("run.snapshot_interval");
+  std::optional<SnapshotWriter> snapshots;
+  if (snapshot_every > 0) {
+    snapshots.emplace((run.output / "snapshots.h5").string(), grid, world.get());
+    snapshots->write(flow.state());
+  }
+  if (grains) grains->after_flow_step(flow.state());
 
   const long long max_steps = scene.integer("run.steps");
   const double end_time = scene.real("run.end_time");
@@ -96,7 +111,7 @@ int run_flow_case(const PreparedRun& run, const RunOptions& options) {
                  scene.name().c_str(), grid.nx, grid.ny, grid.nz, world.size(),
                  flow.pressure_solver().name().c_str(), run.output.string().c_str());
 
-  double flow_step_s = 0.0;
+  double flow_step_s = 0.0, particle_wall_s = 0.0;
   long long timed_steps = 0, done = 0;
   flow.timers().reset();
   while (done < max_steps && flow.state().time < end_time * (1.0 - 1e-12)) {
@@ -118,6 +133,11 @@ int run_flow_case(const PreparedRun& run, const RunOptions& options) {
       stats.sample(flow);
     if (checkpoint_every > 0 && flow.state().step % checkpoint_every == 0)
       write_checkpoint(checkpoint, flow, stats);
+    if (snapshots && flow.state().step % snapshot_every == 0) snapshots->write(flow.state());
+    if (grains) {
+      ScopedTimer t(particle_wall_s);
+      grains->after_flow_step(flow.state());
+    }
     progress.update(flow.state().step, flow.state().time, flow.last_dt(), flow.last_cfl());
   }
   progress.update(flow.state().step, flow.state().time, flow.last_dt(), flow.last_cfl(), true);
@@ -126,7 +146,18 @@ int run_flow_case(const PreparedRun& run, const RunOptions& options) {
   if (scene.boolean("run.write_fields"))
     write_fields((run.output / "fields.h5").string(), (run.output / "fields.xdmf").string(), flow);
   const double wall_s = seconds_since(t_start);
-  const toml::value summary = summary_table(run, flow, stats, wall_s, flow_step_s, timed_steps);
+  toml::value summary = summary_table(run, flow, stats, wall_s, flow_step_s, timed_steps);
+  std::optional<ParticleRecorder::Result> grain_result;
+  if (grains && grains->released()) {
+    grain_result = grains->recorder().finish(*grains->system(), run.output, grains->step_seconds(),
+                                             grains->particle_steps());
+    summary.as_table()["particles"] = grain_result->particles;
+    auto& timing = summary.as_table()["timing"].as_table();
+    for (const auto& [k, v] : grain_result->timing) timing[k] = v;
+    timing["particles_with_sampling_s"] = particle_wall_s;
+    summary.as_table()["particles"].as_table()["d_over_h"] =
+        grains->setup().params.re_star() / flow.params().re_tau;
+  }
   if (world.is_root()) {
     stats.write_csv((run.output / "profiles.csv").string(), flow);
     std::ofstream out(run.output / "summary.json");
@@ -148,8 +179,10 @@ int run_flow_case(const PreparedRun& run, const RunOptions& options) {
         std::fprintf(stderr, " %s %.0f%%,", name.c_str(),
                      flow_step_s > 0 ? 100 * t / flow_step_s : 0);
       std::fprintf(stderr,
-                   "\n  output: %s (summary.json, profiles.csv, fields.xdmf, checkpoint.h5)\n",
-                   run.output.string().c_str());
+                   "\n");
+      if (grain_result) print_particle_result(*grain_result, run.output);
+      std::fprintf(stderr, "  output: %s (summary.json, profiles.csv, fields.xdmf, checkpoint.h5%s)\n",
+                   run.output.string().c_str(), grain_result ? ", jumps.csv, dispersion.csv" : "");
     }
   }
   return 0;

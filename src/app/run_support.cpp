@@ -13,7 +13,17 @@ PreparedRun prepare(const RunOptions& options) {
   PreparedRun r{CaseFile::load(options.case_path, options.overrides), {}};
   r.output = options.output_dir.empty() ? fs::path("output") / r.scene.name()
                                         : fs::path(options.output_dir);
-  if (r.scene.text("flow.mode") == "les") {
+  const std::string mode = r.scene.text("flow.mode");
+  if (mode == "replay" && r.scene.text("flow.replay.file").empty())
+    throw InputError(r.scene.origin() + ": key 'flow.replay.file' must name the snapshots.h5 "
+                                        "of an earlier run for flow.mode = \"replay\"");
+  if ((mode == "replay" || mode == "les") && r.scene.integer("particles.count") > 0) {
+    (void)particle_setup_from_case(r.scene);
+    if (r.scene.integer("flow.grid.nz") < 2 * Comm().size())
+      throw InputError(r.scene.origin() + ": key 'flow.grid.nz' must give every rank at least 2 "
+                                          "z-planes when grains are in the flow");
+  }
+  if (mode == "les" || mode == "replay") {
     const GridSpec spec = grid_spec_from_case(r.scene);
     const Comm world;
     ChannelGrid grid(spec, world.rank(), world.size()); // checks nz against the rank count

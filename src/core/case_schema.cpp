@@ -69,8 +69,13 @@ const std::vector<KeySpec>& case_schema() {
       real("flow.stats.start_time", 0.0, 0, inf,
            "simulated time (h/u_tau) after which statistics are averaged"),
       integer("flow.stats.interval", 5, 1, inf, "steps between statistics samples"),
+      integer("run.snapshot_interval", 0, 0, inf,
+              "flow steps between velocity snapshots in snapshots.h5, for replay (0: none)"),
+      text("flow.replay.file", "", {}, "snapshots.h5 of an earlier LES, for flow.mode = \"replay\""),
       // Particles (units: d, u*, d/u*).
       integer("particles.count", 0, 0, 1e8, "number of grains (0: no particles)"),
+      real("particles.release_time", 0.0, 0, inf,
+           "flow time (h/u_tau) at which grains are released into a live LES"),
       {"particles.forces",
        KeyKind::StringList,
        toml::value(toml::array{"weight", "drag", "lift", "basset", "magnus", "added_mass",

@@ -12,7 +12,8 @@ H5File::H5File(const std::string& path, Mode mode, MPI_Comm comm) : comm_(comm),
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); // errors become exceptions below
   const hid_t id = mode == Mode::Create
                        ? H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get())
-                       : H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl.get());
+                       : H5Fopen(path.c_str(), mode == Mode::Append ? H5F_ACC_RDWR : H5F_ACC_RDONLY,
+                                 fapl.get());
   if (id < 0) {
     if (mode == Mode::Read) throw InputError(path + ": cannot open as an HDF5 file");
     throw std::runtime_error(path + ": cannot create the HDF5 file");
@@ -36,6 +37,12 @@ SlabSelection select_slab(const ChannelGrid& g, int ny_extent, hid_t file_space_
   return s;
 }
 
+H5Handle intermediate_groups() {
+  H5Handle lcpl(H5Pcreate(H5P_LINK_CREATE), H5Pclose);
+  H5Pset_create_intermediate_group(lcpl.get(), 1);
+  return lcpl;
+}
+
 H5Handle collective_transfer() {
   H5Handle dxpl(H5Pcreate(H5P_DATASET_XFER), H5Pclose);
   H5Pset_dxpl_mpio(dxpl.get(), H5FD_MPIO_COLLECTIVE);
@@ -48,7 +55,8 @@ void H5File::write_field(const std::string& name, const Field3& f, int ny_extent
   const hsize_t dims[3] = {static_cast<hsize_t>(g.nz), static_cast<hsize_t>(ny_extent),
                            static_cast<hsize_t>(g.nx)};
   H5Handle space(H5Screate_simple(3, dims, nullptr), H5Sclose);
-  H5Handle dset(H5Dcreate2(file_.get(), name.c_str(), H5T_NATIVE_DOUBLE, space.get(), H5P_DEFAULT,
+  const H5Handle lcpl = intermediate_groups();
+  H5Handle dset(H5Dcreate2(file_.get(), name.c_str(), H5T_NATIVE_DOUBLE, space.get(), lcpl.get(),
                            H5P_DEFAULT, H5P_DEFAULT),
                 H5Dclose);
   if (!dset.valid()) throw std::runtime_error(path_ + ": cannot create dataset " + name);
@@ -91,7 +99,8 @@ void H5File::read_field(const std::string& name, Field3& f, int ny_extent, const
 void H5File::write_array(const std::string& name, const std::vector<double>& values) {
   const hsize_t dims[1] = {values.size()};
   H5Handle space(H5Screate_simple(1, dims, nullptr), H5Sclose);
-  H5Handle dset(H5Dcreate2(file_.get(), name.c_str(), H5T_NATIVE_DOUBLE, space.get(), H5P_DEFAULT,
+  const H5Handle lcpl = intermediate_groups();
+  H5Handle dset(H5Dcreate2(file_.get(), name.c_str(), H5T_NATIVE_DOUBLE, space.get(), lcpl.get(),
                            H5P_DEFAULT, H5P_DEFAULT),
                 H5Dclose);
   if (!dset.valid()) throw std::runtime_error(path_ + ": cannot create dataset " + name);

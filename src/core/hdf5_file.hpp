@@ -43,9 +43,10 @@ private:
 
 class H5File {
 public:
-  enum class Mode { Create, Read };
+  enum class Mode { Create, Read, Append };
   H5File(const std::string& path, Mode mode, MPI_Comm comm);
 
+  // Dataset names may contain '/': the groups are created as needed.
   // Writes rows j in [0, ny_extent) of the slab (ny_extent = ny for centred
   // and x/z-face fields, ny + 1 for v).
   void write_field(const std::string& name, const Field3& f, int ny_extent, const ChannelGrid& g);

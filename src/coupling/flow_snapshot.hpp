@@ -13,6 +13,10 @@ namespace salto {
 
 struct FlowSnapshot {
   explicit FlowSnapshot(const ChannelGrid& g);
+  // Velocity with two ghost planes in z (plane k stored at k + 1), so a grain
+  // whose predicted position leaves the slab by less than a cell is still
+  // interpolated exactly as on one rank.
+  static constexpr int kExtraPlanes = 1;
   Field3 u, v, w;
   Field3 wx, wy, wz;  // vorticity at centres (only when needed)
   Field3 cx, cy, cz;  // (u . grad) u at centres (only when needed)

@@ -13,8 +13,9 @@ void SnapshotSampler::set_levels(const FlowSnapshot* earlier, const FlowSnapshot
 }
 
 Vec3 SnapshotSampler::velocity(const FlowSnapshot& s, const Vec3& r) const {
-  return {interp_.value(s.u, Staggering::UFace, r), interp_.value(s.v, Staggering::VFace, r),
-          interp_.value(s.w, Staggering::WFace, r)};
+  constexpr int e = FlowSnapshot::kExtraPlanes;
+  return {interp_.value(s.u, Staggering::UFace, r, e), interp_.value(s.v, Staggering::VFace, r, e),
+          interp_.value(s.w, Staggering::WFace, r, e)};
 }
 
 Vec3 SnapshotSampler::centred(const Field3& a, const Field3& b, const Field3& c,

@@ -10,19 +10,24 @@ bool StaggeredInterpolator::owns(double z) const {
   return zw >= g_.k0 * g_.dz && zw < (g_.k0 + g_.nz_local) * g_.dz;
 }
 
-StaggeredInterpolator::Stencil StaggeredInterpolator::locate(Staggering where,
-                                                             const Vec3& r) const {
+StaggeredInterpolator::Stencil StaggeredInterpolator::locate(Staggering where, const Vec3& r,
+                                                             int extra_planes) const {
   Stencil s{};
   const double x = r.x() - g_.lx * std::floor(r.x() / g_.lx);
-  const double z = r.z() - g_.lz * std::floor(r.z() / g_.lz);
+  // The periodic image of z nearest this rank's slab (a predicted position may
+  // sit just across the periodic seam).
+  const double z_mid = (g_.k0 + 0.5 * g_.nz_local) * g_.dz;
+  const double z = r.z() - g_.lz * std::floor((r.z() - z_mid) / g_.lz + 0.5);
   // x: faces at i dx, centres at (i + 1/2) dx; the ghost i = -1 and i = nx are periodic copies.
   const double xs = (where == Staggering::UFace) ? x / g_.dx : x / g_.dx - 0.5;
   s.i = std::clamp(static_cast<int>(std::floor(xs)), -1, g_.nx - 1);
   s.fx = xs - s.i;
   // z: local index relative to the slab start k0.
   const double zs = ((where == Staggering::WFace) ? z / g_.dz : z / g_.dz - 0.5) - g_.k0;
-  s.k = std::clamp(static_cast<int>(std::floor(zs)), -1, g_.nz_local - 1);
+  s.k = std::clamp(static_cast<int>(std::floor(zs)), -1 - extra_planes,
+                   g_.nz_local - 1 + extra_planes);
   s.fz = zs - s.k;
+  s.k += extra_planes; // storage index
   // y: faces y_face[0..ny] for v, centres with their mirrored ghosts otherwise.
   const double y = std::clamp(r.y(), 0.0, 2.0);
   if (where == Staggering::VFace) {
@@ -38,8 +43,9 @@ StaggeredInterpolator::Stencil StaggeredInterpolator::locate(Staggering where,
   return s;
 }
 
-double StaggeredInterpolator::value(const Field3& f, Staggering where, const Vec3& r) const {
-  const Stencil s = locate(where, r);
+double StaggeredInterpolator::value(const Field3& f, Staggering where, const Vec3& r,
+                                    int extra_planes) const {
+  const Stencil s = locate(where, r, extra_planes);
   const double* p = f.data() + f.index(s.i, s.j, s.k);
   const std::ptrdiff_t sy = f.stride_y(), sz = f.stride_z();
   auto lerp = [](double a, double b, double t) { return a + t * (b - a); };

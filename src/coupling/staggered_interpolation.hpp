@@ -19,7 +19,10 @@ public:
   explicit StaggeredInterpolator(const ChannelGrid& g) : g_(g) {}
   // Value of field f (staggered as `where`) at the channel point r; r.z must lie
   // in this rank's slab [k0 dz, (k0 + nz_local) dz).
-  [[nodiscard]] double value(const Field3& f, Staggering where, const Vec3& r) const;
+  // `extra_planes`: ghost planes in z beyond the usual one (a field made with
+  // nz_local + 2 extra_planes planes, plane k stored at k + extra_planes).
+  [[nodiscard]] double value(const Field3& f, Staggering where, const Vec3& r,
+                             int extra_planes = 0) const;
   [[nodiscard]] bool owns(double z) const;
 
 private:
@@ -27,7 +30,7 @@ private:
     int i, j, k;
     double fx, fy, fz;
   };
-  [[nodiscard]] Stencil locate(Staggering where, const Vec3& r) const;
+  [[nodiscard]] Stencil locate(Staggering where, const Vec3& r, int extra_planes) const;
   const ChannelGrid& g_;
 };
 

@@ -83,7 +83,7 @@ void ParticleSystem::add_particle(std::uint64_t id, const Vec3& x, const Vec3& u
   store_.jump_t0[p] = time_;
   store_.jump_x0[p] = x.x();
   store_.jump_max_y[p] = x.y();
-  basset_.reset(p, flow_.sample(x, time_).u - u);
+  basset_.reset(p, flow_.sample(x, time_, needs_).u - u);
 }
 
 void ParticleSystem::seed_particles(long long count, double max_height) {
@@ -190,7 +190,7 @@ void ParticleSystem::bed_impact(std::size_t p, Vec3& x, Vec3& u, Vec3& spin, dou
   store_.jump_steps[p] = 0;
   if (u.y() < P.rest_speed) come_to_rest(p, x, u, spin);
   if (P.forces.has(Force::Basset) && P.basset_reset == BassetReset::AtCollision)
-    basset_.reset(p, flow_.sample(x, t_impact).u - u);
+    basset_.reset(p, flow_.sample(x, t_impact, needs_).u - u);
 }
 
 void ParticleSystem::advance_particle(std::size_t p) {
@@ -206,7 +206,7 @@ void ParticleSystem::advance_particle(std::size_t p) {
     store_.jump_max_y[p] = x.y();
     store_.jump_u_sum[p] = 0.0;
     store_.jump_steps[p] = 0;
-    if (setup_.params.forces.has(Force::Basset)) basset_.reset(p, flow_.sample(x, time_).u - u);
+    if (setup_.params.forces.has(Force::Basset)) basset_.reset(p, flow_.sample(x, time_, needs_).u - u);
   }
   double t = time_, h_left = setup_.dt;
   Vec3 slip_end = Vec3::Zero();
@@ -360,7 +360,7 @@ void ParticleSystem::particle_collisions(const std::vector<Vec3>& start,
       store_.set_position(p, x_end);
       store_.jump_max_y[p] = std::max(store_.jump_max_y[p], x_end.y());
       if (approaching && P.forces.has(Force::Basset) && P.basset_reset == BassetReset::AtCollision)
-        basset_.reset(p, flow_.sample(x_end, time_ + h).u - u);
+        basset_.reset(p, flow_.sample(x_end, time_ + h, needs_).u - u);
     }
   }
   resolve_overlaps();

@@ -1,0 +1,106 @@
+// Grains in a stored LES: the snapshots an earlier run wrote (run.snapshot_interval)
+// are replayed linearly in time between consecutive ones, looping over the
+// stored period when the particle run is longer (the thesis's method). Only two
+// snapshots are in memory at a time; no LES is built.
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "app/grains_in_flow.hpp"
+#include "app/run_support.hpp"
+#include "core/json_writer.hpp"
+#include "core/mpi_comm.hpp"
+#include "core/progress.hpp"
+#include "coupling/snapshot_file.hpp"
+
+namespace salto {
+
+namespace fs = std::filesystem;
+
+int run_replay_case(const PreparedRun& run, const RunOptions& options) {
+  const auto t_start = std::chrono::steady_clock::now();
+  const CaseFile& scene = run.scene;
+  const Comm world;
+  const ChannelGrid grid(grid_spec_from_case(scene), world.rank(), world.size());
+  const FlowParams fp = flow_params_from_case(scene);
+  const std::string file = scene.text("flow.replay.file");
+  const std::vector<double> times = snapshot_times(file, grid, world.get());
+  const ParticleRunSetup setup = particle_setup_in_channel(scene, grid, fp.re_tau);
+  const double d_over_h = setup.params.re_star() / fp.re_tau;
+  SampleNeeds needs;
+  needs.top_bottom = setup.params.forces.has(Force::Lift);
+  needs.vorticity = setup.params.forces.has(Force::Magnus) || setup.params.spin;
+  needs.dudt = setup.params.forces.has(Force::FluidAcceleration) ||
+               setup.params.forces.has(Force::AddedMass);
+
+  FlowState state(grid);
+  FlowSnapshot earlier(grid), later(grid);
+  read_snapshot(file, 0, grid, fp.bottom, fp.top, world.get(), state);
+  later.capture(state, grid, needs, world.get());
+  earlier = later;
+  SnapshotSampler sampler(grid, d_over_h, times.front());
+  sampler.set_levels(&earlier, &later);
+  ParticleSystem system(setup, sampler, world.get());
+  const long long count = scene.integer("particles.count");
+  system.seed_particles(count, scene.real("particles.seed_height"));
+  ParticleRecorder recorder(scene, setup, world.get());
+  if (world.is_root()) fs::create_directories(run.output);
+  world.barrier();
+
+  const double end_time = scene.real("particles.end_time");
+  const long long max_steps = scene.integer("run.steps");
+  const double period = times.back() - times.front();
+  if (world.is_root() && !options.quiet)
+    std::fprintf(stderr,
+                 "salto: case '%s': %lld grains in %zu stored snapshots (%.3f h/u_tau, looped), "
+                 "d/h = %.4f, dt = %g d/u*\n",
+                 scene.name().c_str(), count, times.size(), period, d_over_h, setup.dt);
+  ProgressReporter progress(world.is_root() && !options.quiet,
+                            scene.real("run.progress_interval_s"), 0, end_time);
+  double step_s = 0.0, shift = 0.0;
+  long long particle_steps = 0;
+  std::size_t next = 1;
+  while (system.time() + setup.dt <= end_time * (1 + 1e-12) && system.steps() < max_steps) {
+    if (next == times.size()) { // loop: continue in time from the first snapshot
+      shift += period;
+      next = 1;
+      read_snapshot(file, 0, grid, fp.bottom, fp.top, world.get(), state);
+      later.capture(state, grid, needs, world.get());
+      later.time += shift;
+    }
+    std::swap(earlier, later);
+    read_snapshot(file, static_cast<int>(next), grid, fp.bottom, fp.top, world.get(), state);
+    later.capture(state, grid, needs, world.get());
+    later.time += shift;
+    ++next;
+    sampler.set_levels(&earlier, &later);
+    const double target = std::min(sampler.to_particle_time(later.time), end_time);
+    const auto t0 = std::chrono::steady_clock::now();
+    while (system.time() + setup.dt <= target + 1e-9 * setup.dt && system.steps() < max_steps) {
+      system.step();
+      particle_steps += count;
+      recorder.after_step(system);
+    }
+    step_s += seconds_since(t0);
+    progress.update(system.steps(), system.time(), setup.dt, 0.0);
+  }
+  const auto result = recorder.finish(system, run.output, step_s, particle_steps);
+  if (!world.is_root()) return 0;
+  toml::table timing = result.timing;
+  timing["wall_s"] = seconds_since(t_start);
+  timing["mpi_ranks"] = world.size();
+  toml::table root;
+  root["case"] = scene.resolved();
+  root["particles"] = result.particles;
+  root["particles"].as_table()["d_over_h"] = d_over_h;
+  root["timing"] = timing;
+  root["status"] = "ok";
+  std::ofstream out(run.output / "summary.json");
+  write_json(out, toml::value(root));
+  out << "\n";
+  if (!options.quiet) print_particle_result(result, run.output);
+  return 0;
+}
+
+} // namespace salto

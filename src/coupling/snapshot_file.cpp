@@ -1,0 +1,71 @@
+#include "coupling/snapshot_file.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "core/errors.hpp"
+#include "core/hdf5_file.hpp"
+
+namespace salto {
+
+namespace {
+std::string group(int n) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "s%06d", n);
+  return buf;
+}
+} // namespace
+
+SnapshotWriter::SnapshotWriter(std::string path, const ChannelGrid& g, MPI_Comm comm)
+    : path_(std::move(path)), g_(g), comm_(comm) {
+  H5File f(path_, H5File::Mode::Create, comm_);
+  f.write_array("grid_y_face", g.y_face);
+  f.write_array("grid_dims", {double(g.nx), double(g.ny), double(g.nz), g.lx, g.lz});
+}
+
+void SnapshotWriter::write(const FlowState& s) {
+  const int n = count();
+  {
+    H5File f(path_, H5File::Mode::Append, comm_);
+    const std::string grp = group(n);
+    f.write_field(grp + "/u", s.u, g_.ny, g_);
+    f.write_field(grp + "/v", s.v, g_.ny + 1, g_);
+    f.write_field(grp + "/w", s.w, g_.ny, g_);
+    f.write_scalar(grp + "/time", s.time);
+    times_.push_back(s.time);
+    if (f.has("times")) H5Ldelete(f.id(), "times", H5P_DEFAULT);
+    f.write_array("times", times_);
+  }
+}
+
+std::vector<double> snapshot_times(const std::string& path, const ChannelGrid& g, MPI_Comm comm) {
+  if (!std::filesystem::exists(path))
+    throw InputError("flow.replay.file: '" + path + "' not found");
+  H5File f(path, H5File::Mode::Read, comm);
+  const auto dims = f.read_array("grid_dims");
+  const auto y = f.read_array("grid_y_face");
+  bool same = dims.size() == 5 && dims[0] == g.nx && dims[1] == g.ny && dims[2] == g.nz &&
+              std::abs(dims[3] - g.lx) < 1e-12 && std::abs(dims[4] - g.lz) < 1e-12 &&
+              y.size() == g.y_face.size();
+  for (std::size_t j = 0; same && j < y.size(); ++j) same = std::abs(y[j] - g.y_face[j]) < 1e-12;
+  if (!same)
+    throw InputError("flow.replay.file: '" + path +
+                     "' was written on another grid than the case's flow.grid keys");
+  const auto t = f.read_array("times");
+  if (t.size() < 2) throw InputError("flow.replay.file: '" + path + "' holds fewer than 2 snapshots");
+  return t;
+}
+
+void read_snapshot(const std::string& path, int n, const ChannelGrid& g, WallCondition bottom,
+                   WallCondition top, MPI_Comm comm, FlowState& s) {
+  H5File f(path, H5File::Mode::Read, comm);
+  const std::string grp = group(n);
+  f.read_field(grp + "/u", s.u, g.ny, g);
+  f.read_field(grp + "/v", s.v, g.ny + 1, g);
+  f.read_field(grp + "/w", s.w, g.ny, g);
+  s.time = f.read_scalar(grp + "/time");
+  apply_boundary_conditions(s, bottom, top, comm);
+}
+
+} // namespace salto

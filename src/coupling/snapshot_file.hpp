@@ -1,0 +1,37 @@
+#pragma once
+// Velocity snapshots of an LES run for later replay (the thesis's method):
+// snapshots.h5 holds the grid's y faces and, per snapshot n, the groups
+// sNNNNNN/{u,v,w,time}; "count" and "times" index them. The file is opened
+// and closed for every snapshot, so it is readable after a crash.
+#include <mpi.h>
+
+#include <string>
+#include <vector>
+
+#include "core/grid.hpp"
+#include "flow/flow_state.hpp"
+
+namespace salto {
+
+class SnapshotWriter {
+public:
+  SnapshotWriter(std::string path, const ChannelGrid& g, MPI_Comm comm);
+  void write(const FlowState& s);
+  [[nodiscard]] int count() const { return static_cast<int>(times_.size()); }
+
+private:
+  std::string path_;
+  const ChannelGrid& g_;
+  MPI_Comm comm_;
+  std::vector<double> times_;
+};
+
+// Times of the stored snapshots; throws InputError when the file does not
+// match the grid.
+std::vector<double> snapshot_times(const std::string& path, const ChannelGrid& g, MPI_Comm comm);
+// Reads snapshot n into the state's velocity (interior), then sets the wall
+// ghosts and halos.
+void read_snapshot(const std::string& path, int n, const ChannelGrid& g, WallCondition bottom,
+                   WallCondition top, MPI_Comm comm, FlowState& s);
+
+} // namespace salto
