@@ -3,7 +3,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "app/grains_in_flow.hpp"
+#include "coupling/grains_in_flow.hpp"
 #include "app/run_support.hpp"
 #include "coupling/snapshot_file.hpp"
 
@@ -95,7 +95,7 @@ int run_flow_case(const PreparedRun& run, const RunOptions& options) {
     snapshots.emplace((run.output / "snapshots.h5").string(), grid, world.get());
     snapshots->write(flow.state());
   }
-  if (grains) grains->after_flow_step(flow.state());
+  if (grains) grains->after_flow_step(flow);
 
   const long long max_steps = scene.integer("run.steps");
   const double end_time = scene.real("run.end_time");
@@ -136,7 +136,7 @@ int run_flow_case(const PreparedRun& run, const RunOptions& options) {
     if (snapshots && flow.state().step % snapshot_every == 0) snapshots->write(flow.state());
     if (grains) {
       ScopedTimer t(particle_wall_s);
-      grains->after_flow_step(flow.state());
+      grains->after_flow_step(flow);
     }
     progress.update(flow.state().step, flow.state().time, flow.last_dt(), flow.last_cfl());
   }

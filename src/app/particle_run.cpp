@@ -6,7 +6,7 @@
 #include <fstream>
 #include <memory>
 
-#include "app/particle_recorder.hpp"
+#include "particles/particle_recorder.hpp"
 #include "app/run_support.hpp"
 #include "core/json_writer.hpp"
 #include "core/mpi_comm.hpp"
@@ -46,7 +46,7 @@ int run_particle_case(const PreparedRun& run, const RunOptions& options) {
   const auto sampler = make_sampler(scene, setup.params);
   ParticleSystem system(setup, *sampler, world.get());
   const long long count = scene.integer("particles.count");
-  system.seed_particles(count, scene.real("particles.seed_height"));
+  system.seed_particles(count, scene.real("particles.seed_height"), scene.real("particles.seed_floor"));
   if (world.is_root()) fs::create_directories(run.output);
   world.barrier();
 

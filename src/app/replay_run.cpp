@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "app/grains_in_flow.hpp"
+#include "coupling/grains_in_flow.hpp"
 #include "app/run_support.hpp"
 #include "core/json_writer.hpp"
 #include "core/mpi_comm.hpp"
@@ -43,7 +43,7 @@ int run_replay_case(const PreparedRun& run, const RunOptions& options) {
   sampler.set_levels(&earlier, &later);
   ParticleSystem system(setup, sampler, world.get());
   const long long count = scene.integer("particles.count");
-  system.seed_particles(count, scene.real("particles.seed_height"));
+  system.seed_particles(count, scene.real("particles.seed_height"), scene.real("particles.seed_floor"));
   ParticleRecorder recorder(scene, setup, world.get());
   if (world.is_root()) fs::create_directories(run.output);
   world.barrier();

@@ -4,7 +4,7 @@
 #include <filesystem>
 
 #include "app/commands.hpp"
-#include "app/particle_recorder.hpp"
+#include "particles/particle_recorder.hpp"
 #include "core/case_file.hpp"
 
 namespace salto {

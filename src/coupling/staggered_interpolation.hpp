@@ -25,12 +25,16 @@ public:
                              int extra_planes = 0) const;
   [[nodiscard]] bool owns(double z) const;
 
-private:
+  // The cell (i, j, k storage indices) whose 8 corners carry the point, and
+  // the point's fractions along each edge: the weights of interpolation and,
+  // for the two-way coupling, of projection back to the grid.
   struct Stencil {
     int i, j, k;
     double fx, fy, fz;
   };
   [[nodiscard]] Stencil locate(Staggering where, const Vec3& r, int extra_planes) const;
+
+private:
   const ChannelGrid& g_;
 };
 

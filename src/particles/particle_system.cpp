@@ -86,11 +86,12 @@ void ParticleSystem::add_particle(std::uint64_t id, const Vec3& x, const Vec3& u
   basset_.reset(p, flow_.sample(x, time_, needs_).u - u);
 }
 
-void ParticleSystem::seed_particles(long long count, double max_height) {
+void ParticleSystem::seed_particles(long long count, double max_height, double min_height) {
   for (long long n = 0; n < count; ++n) {
     const auto id = static_cast<std::uint64_t>(n);
     const auto r = rng_.uniform4(id, 0, 0xFFFFFFFFu);
-    const Vec3 x(r[0] * setup_.lx, kContactLevel + 1e-9 + r[1] * (max_height - kContactLevel),
+    const double floor = std::max(min_height, kContactLevel) + 1e-9;
+    const Vec3 x(r[0] * setup_.lx, floor + r[1] * std::max(max_height - floor, 0.0),
                  r[2] * setup_.lz);
     add_particle(id, x, setup_.launch_velocity);
   }
@@ -210,10 +211,16 @@ void ParticleSystem::advance_particle(std::size_t p) {
   }
   double t = time_, h_left = setup_.dt;
   Vec3 slip_end = Vec3::Zero();
+  // Fluid impulse over the free-flight parts of the step (two-way coupling).
+  Vec3 impulse = Vec3::Zero();
+  const Vec3 weight = setup_.params.forces.has(Force::Weight) ? submerged_weight(setup_.params)
+                                                              : Vec3::Zero();
+  const double s = setup_.params.s();
   for (int sub = 0; sub < 8 && h_left > 1e-14; ++sub) {
     const Flight f = free_flight(p, x, u, spin, h_left, t);
     slip_end = f.slip_end;
     if (f.x.y() >= kContactLevel) {
+      if (impulse_sink_) impulse += s * (f.u - u) - weight * h_left;
       store_.jump_u_sum[p] += 0.5 * (u.x() + f.u.x()) * h_left;
       x = f.x, u = f.u, spin = f.spin;
       store_.jump_max_y[p] = std::max(store_.jump_max_y[p], x.y());
@@ -227,6 +234,7 @@ void ParticleSystem::advance_particle(std::size_t p) {
     const Vec3 xc = x + lambda * (f.x - x), uc = u + lambda * (f.u - u);
     const Vec3 sc = spin + lambda * (f.spin - spin);
     store_.jump_u_sum[p] += 0.5 * (u.x() + uc.x()) * lambda * h_left;
+    if (impulse_sink_) impulse += s * (uc - u) - weight * (lambda * h_left);
     t += lambda * h_left;
     h_left -= lambda * h_left;
     x = xc, u = uc, spin = sc;
@@ -239,6 +247,7 @@ void ParticleSystem::advance_particle(std::size_t p) {
   store_.set_velocity(p, u);
   store_.set_spin(p, spin);
   if (setup_.params.forces.has(Force::Basset) && !store_.resting[p]) basset_.push(p, slip_end);
+  if (impulse_sink_) impulse_sink_(x, impulse);
 }
 
 void ParticleSystem::step() {

@@ -6,6 +6,7 @@
 // slab faces serve the collision search of the neighbour.
 #include <mpi.h>
 
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -39,12 +40,18 @@ public:
   ParticleSystem(const ParticleRunSetup& setup, const FlowSampler& flow, MPI_Comm comm);
 
   // Places `count` grains over the footprint (ids 0..count-1), just above the bed.
-  void seed_particles(long long count, double max_height);
+  void seed_particles(long long count, double max_height, double min_height = 0.5);
   // Adds one particle (on the rank that owns its z); for tests.
   void add_particle(std::uint64_t id, const Vec3& x, const Vec3& u,
                     const Vec3& spin = Vec3::Zero());
 
   void step(); // one particle step of dt
+  // Two-way coupling: called for every grain after its free flight in a step
+  // with its position and the impulse the fluid gave it (per unit grain volume,
+  // units rho u*: s du minus the submerged weight's share; bed and grain
+  // contacts excluded). Unset: nothing is computed.
+  using ImpulseSink = std::function<void(const Vec3& position, const Vec3& impulse)>;
+  void set_impulse_sink(ImpulseSink sink) { impulse_sink_ = std::move(sink); }
   [[nodiscard]] double time() const { return time_; }
   [[nodiscard]] long long steps() const { return step_; }
   [[nodiscard]] const ParticleStore& store() const { return store_; }
@@ -101,6 +108,7 @@ private:
   BassetHistory basset_;
   CounterRng rng_;
   SampleNeeds needs_; // what the scene's forces read from the flow
+  ImpulseSink impulse_sink_;
   double basset_coefficient_;
   double time_ = 0.0;
   long long step_ = 0;

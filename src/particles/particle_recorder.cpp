@@ -1,4 +1,4 @@
-#include "app/particle_recorder.hpp"
+#include "particles/particle_recorder.hpp"
 
 #include <cmath>
 #include <fstream>

@@ -6,8 +6,9 @@
 #include <memory>
 #include <optional>
 
-#include "app/particle_recorder.hpp"
+#include "particles/particle_recorder.hpp"
 #include "coupling/les_sampler.hpp"
+#include "coupling/momentum_source.hpp"
 #include "flow/channel_flow.hpp"
 #include "particles/particle_system.hpp"
 
@@ -23,7 +24,10 @@ public:
   GrainsInFlow(const CaseFile& scene, const ChannelGrid& grid, double re_tau, MPI_Comm comm);
   // Releases the grains once the flow passes particles.release_time, then
   // advances them to the flow's time. Collective.
-  void after_flow_step(const FlowState& state);
+  // With two-way coupling on, the grains' impulses are then given back to `flow`.
+  void after_flow_step(ChannelFlow& flow);
+  // Momentum given to the fluid so far (two-way coupling), channel units.
+  [[nodiscard]] const Vec3& momentum_to_fluid() const { return to_fluid_; }
   [[nodiscard]] bool released() const { return system_ != nullptr; }
   [[nodiscard]] double step_seconds() const { return step_s_; }
   [[nodiscard]] long long particle_steps() const { return particle_steps_; }
@@ -44,6 +48,8 @@ private:
   double step_s_ = 0.0;
   long long particle_steps_ = 0;
   SampleNeeds needs_;
+  std::optional<MomentumSource> source_;
+  Vec3 to_fluid_ = Vec3::Zero();
 };
 
 } // namespace salto

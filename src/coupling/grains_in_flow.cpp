@@ -1,4 +1,4 @@
-#include "app/grains_in_flow.hpp"
+#include "coupling/grains_in_flow.hpp"
 
 #include <chrono>
 #include <utility>
@@ -37,7 +37,8 @@ GrainsInFlow::GrainsInFlow(const CaseFile& scene, const ChannelGrid& grid, doubl
       d_over_h_(setup_.params.re_star() / re_tau), earlier_(grid), later_(grid),
       recorder_(scene, setup_, comm), needs_(needs_of(setup_.params)) {}
 
-void GrainsInFlow::after_flow_step(const FlowState& state) {
+void GrainsInFlow::after_flow_step(ChannelFlow& flow) {
+  const FlowState& state = flow.state();
   if (!system_) {
     if (state.time < scene_.real("particles.release_time")) return;
     later_.capture(state, grid_, needs_, comm_);
@@ -45,7 +46,13 @@ void GrainsInFlow::after_flow_step(const FlowState& state) {
     sampler_.emplace(grid_, d_over_h_, state.time);
     sampler_->set_levels(&earlier_, &later_);
     system_ = std::make_unique<ParticleSystem>(setup_, *sampler_, comm_);
-    system_->seed_particles(scene_.integer("particles.count"), scene_.real("particles.seed_height"));
+    system_->seed_particles(scene_.integer("particles.count"), scene_.real("particles.seed_height"),
+                            scene_.real("particles.seed_floor"));
+    if (scene_.boolean("particles.two_way")) {
+      source_.emplace(grid_, d_over_h_, comm_);
+      system_->set_impulse_sink(
+          [this](const Vec3& x, const Vec3& impulse) { source_->deposit(x, impulse); });
+    }
     return;
   }
   std::swap(earlier_, later_);
@@ -60,6 +67,7 @@ void GrainsInFlow::after_flow_step(const FlowState& state) {
     recorder_.after_step(*system_);
   }
   step_s_ += seconds_since(t0);
+  if (source_) to_fluid_ += source_->apply(flow);
 }
 
 } // namespace salto
