@@ -47,7 +47,8 @@ double max_error(int n, Staggering where, const Fn& fn, bool interior) {
   const StaggeredInterpolator interp(g);
   std::mt19937_64 rng(42 + c.rank());
   const double z0 = g.k0 * g.dz, z1 = (g.k0 + g.nz_local) * g.dz;
-  std::uniform_real_distribution<double> ux(interior ? 1.01 * g.dx : 0.0, interior ? g.lx - 1.01 * g.dx : g.lx);
+  std::uniform_real_distribution<double> ux(interior ? 1.01 * g.dx : 0.0,
+                                            interior ? g.lx - 1.01 * g.dx : g.lx);
   std::uniform_real_distribution<double> uy(0.01, 1.99);
   std::uniform_real_distribution<double> uz(interior ? std::max(z0, 1.01 * g.dz) : z0,
                                             interior ? std::min(z1, g.lz - 1.01 * g.dz) : z1);

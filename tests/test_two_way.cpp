@@ -3,8 +3,8 @@
 // no driving, so nothing else changes the total x and z momentum).
 #include <gtest/gtest.h>
 
-#include "coupling/grains_in_flow.hpp"
 #include "core/mpi_comm.hpp"
+#include "coupling/grains_in_flow.hpp"
 #include "coupling/momentum_source.hpp"
 #include "flow/initial_condition.hpp"
 
@@ -45,7 +45,8 @@ launch_v = 0.5
   auto grain_momentum = [&] {
     const ParticleStore& st = grains.system()->store();
     Vec3 m = Vec3::Zero();
-    for (std::size_t p = 0; p < st.size(); ++p) m += s * vp * st.velocity(p);
+    for (std::size_t p = 0; p < st.size(); ++p)
+      m += s * vp * st.velocity(p);
     return Vec3(c.sum(m.x()), c.sum(m.y()), c.sum(m.z()));
   };
   const Vec3 total0 = fluid_momentum(flow) + grain_momentum();

@@ -3,11 +3,10 @@
 #include <filesystem>
 #include <fstream>
 
-#include "coupling/grains_in_flow.hpp"
 #include "app/run_support.hpp"
+#include "coupling/grains_in_flow.hpp"
 #include "coupling/snapshot_file.hpp"
 
-#include <optional>
 #include "core/json_writer.hpp"
 #include "core/mpi_comm.hpp"
 #include "core/progress.hpp"
@@ -15,6 +14,7 @@
 #include "flow/flow_output.hpp"
 #include "flow/initial_condition.hpp"
 #include "flow/statistics.hpp"
+#include <optional>
 
 namespace salto {
 
@@ -89,6 +89,7 @@ int run_flow_case(const PreparedRun& run, const RunOptions& options) {
   std::optional<GrainsInFlow> grains;
   if (scene.integer("particles.count") > 0)
     grains.emplace(scene, grid, flow.params().re_tau, world.get());
+  if (grains) grains->recorder().set_output(run.output);
   const long long snapshot_every = scene.integer("run.snapshot_interval");
   std::optional<SnapshotWriter> snapshots;
   if (snapshot_every > 0) {
@@ -153,7 +154,8 @@ int run_flow_case(const PreparedRun& run, const RunOptions& options) {
                                              grains->particle_steps());
     summary.as_table()["particles"] = grain_result->particles;
     auto& timing = summary.as_table()["timing"].as_table();
-    for (const auto& [k, v] : grain_result->timing) timing[k] = v;
+    for (const auto& [k, v] : grain_result->timing)
+      timing[k] = v;
     timing["particles_with_sampling_s"] = particle_wall_s;
     summary.as_table()["particles"].as_table()["d_over_h"] =
         grains->setup().params.re_star() / flow.params().re_tau;
@@ -178,10 +180,10 @@ int run_flow_case(const PreparedRun& run, const RunOptions& options) {
       for (const auto& [name, t] : flow.timers().phases())
         std::fprintf(stderr, " %s %.0f%%,", name.c_str(),
                      flow_step_s > 0 ? 100 * t / flow_step_s : 0);
-      std::fprintf(stderr,
-                   "\n");
+      std::fprintf(stderr, "\n");
       if (grain_result) print_particle_result(*grain_result, run.output);
-      std::fprintf(stderr, "  output: %s (summary.json, profiles.csv, fields.xdmf, checkpoint.h5%s)\n",
+      std::fprintf(stderr,
+                   "  output: %s (summary.json, profiles.csv, fields.xdmf, checkpoint.h5%s)\n",
                    run.output.string().c_str(), grain_result ? ", jumps.csv, dispersion.csv" : "");
     }
   }

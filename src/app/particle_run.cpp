@@ -6,13 +6,13 @@
 #include <fstream>
 #include <memory>
 
-#include "particles/particle_recorder.hpp"
 #include "app/run_support.hpp"
 #include "core/json_writer.hpp"
 #include "core/mpi_comm.hpp"
 #include "core/progress.hpp"
 #include "coupling/analytic_samplers.hpp"
 #include "particles/dispersion.hpp"
+#include "particles/particle_recorder.hpp"
 #include "particles/particle_setup.hpp"
 
 namespace salto {
@@ -46,7 +46,8 @@ int run_particle_case(const PreparedRun& run, const RunOptions& options) {
   const auto sampler = make_sampler(scene, setup.params);
   ParticleSystem system(setup, *sampler, world.get());
   const long long count = scene.integer("particles.count");
-  system.seed_particles(count, scene.real("particles.seed_height"), scene.real("particles.seed_floor"));
+  system.seed_particles(count, scene.real("particles.seed_height"),
+                        scene.real("particles.seed_floor"));
   if (world.is_root()) fs::create_directories(run.output);
   world.barrier();
 
@@ -54,6 +55,7 @@ int run_particle_case(const PreparedRun& run, const RunOptions& options) {
   const long long max_steps = std::min<long long>(
       scene.integer("run.steps"), static_cast<long long>(std::llround(end_time / setup.dt)));
   ParticleRecorder recorder(scene, setup, world.get());
+  recorder.set_output(run.output);
   ProgressReporter progress(world.is_root() && !options.quiet,
                             scene.real("run.progress_interval_s"), max_steps, 1e30);
   if (world.is_root() && !options.quiet)

@@ -7,11 +7,11 @@
 #include <filesystem>
 #include <fstream>
 
-#include "coupling/grains_in_flow.hpp"
 #include "app/run_support.hpp"
 #include "core/json_writer.hpp"
 #include "core/mpi_comm.hpp"
 #include "core/progress.hpp"
+#include "coupling/grains_in_flow.hpp"
 #include "coupling/snapshot_file.hpp"
 
 namespace salto {
@@ -43,8 +43,10 @@ int run_replay_case(const PreparedRun& run, const RunOptions& options) {
   sampler.set_levels(&earlier, &later);
   ParticleSystem system(setup, sampler, world.get());
   const long long count = scene.integer("particles.count");
-  system.seed_particles(count, scene.real("particles.seed_height"), scene.real("particles.seed_floor"));
-  ParticleRecorder recorder(scene, setup, world.get());
+  system.seed_particles(count, scene.real("particles.seed_height"),
+                        scene.real("particles.seed_floor"));
+  ParticleRecorder recorder(scene, setup, world.get(), d_over_h);
+  recorder.set_output(run.output);
   if (world.is_root()) fs::create_directories(run.output);
   world.barrier();
 
@@ -61,7 +63,9 @@ int run_replay_case(const PreparedRun& run, const RunOptions& options) {
   double step_s = 0.0, shift = 0.0;
   long long particle_steps = 0;
   std::size_t next = 1;
-  while (system.time() + setup.dt <= end_time * (1 + 1e-12) && system.steps() < max_steps) {
+  // One tolerance for "another step fits before t" everywhere, so the loops agree.
+  auto fits = [&](double t) { return system.time() + setup.dt <= t + 1e-9 * setup.dt; };
+  while (fits(end_time) && system.steps() < max_steps) {
     if (next == times.size()) { // loop: continue in time from the first snapshot
       shift += period;
       next = 1;
@@ -77,7 +81,7 @@ int run_replay_case(const PreparedRun& run, const RunOptions& options) {
     sampler.set_levels(&earlier, &later);
     const double target = std::min(sampler.to_particle_time(later.time), end_time);
     const auto t0 = std::chrono::steady_clock::now();
-    while (system.time() + setup.dt <= target + 1e-9 * setup.dt && system.steps() < max_steps) {
+    while (fits(target) && system.steps() < max_steps) {
       system.step();
       particle_steps += count;
       recorder.after_step(system);

@@ -4,8 +4,8 @@
 #include <filesystem>
 
 #include "app/commands.hpp"
-#include "particles/particle_recorder.hpp"
 #include "core/case_file.hpp"
+#include "particles/particle_recorder.hpp"
 
 namespace salto {
 
@@ -20,7 +20,6 @@ PreparedRun prepare(const RunOptions& options);
 int run_flow_case(const PreparedRun& run, const RunOptions& options);
 int run_particle_case(const PreparedRun& run, const RunOptions& options);
 int run_replay_case(const PreparedRun& run, const RunOptions& options);
-
 
 // The one-paragraph account of the grains at the end of a run (stderr).
 void print_particle_result(const ParticleRecorder::Result& r, const std::filesystem::path& output);

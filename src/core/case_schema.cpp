@@ -71,7 +71,8 @@ const std::vector<KeySpec>& case_schema() {
       integer("flow.stats.interval", 5, 1, inf, "steps between statistics samples"),
       integer("run.snapshot_interval", 0, 0, inf,
               "flow steps between velocity snapshots in snapshots.h5, for replay (0: none)"),
-      text("flow.replay.file", "", {}, "snapshots.h5 of an earlier LES, for flow.mode = \"replay\""),
+      text("flow.replay.file", "", {},
+           "snapshots.h5 of an earlier LES, for flow.mode = \"replay\""),
       // Particles (units: d, u*, d/u*).
       integer("particles.count", 0, 0, 1e8, "number of grains (0: no particles)"),
       real("particles.release_time", 0.0, 0, inf,
@@ -121,6 +122,8 @@ const std::vector<KeySpec>& case_schema() {
            "what an impact does to the history: start it again, or keep it"),
       boolean("particles.basset.initial_slip", true,
               "include w(t0)/sqrt(t - t0) after a (re)start of the history"),
+      integer("particles.trace_count", 0, 0, 1e6,
+              "grains 0..N-1 whose state goes to trajectories.csv every sample interval"),
       integer("particles.seed", 2017, 0, inf, "random seed of the bed and the initial positions"),
       integer("particles.stats.discard_jumps", 10, 0, inf, "first jumps of each grain left out"),
       real("particles.stats.sample_interval", 0.1, 1e-9, 1e9,

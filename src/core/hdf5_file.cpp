@@ -10,10 +10,10 @@ H5File::H5File(const std::string& path, Mode mode, MPI_Comm comm) : comm_(comm),
   H5Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
   H5Pset_fapl_mpio(fapl.get(), comm, MPI_INFO_NULL);
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); // errors become exceptions below
-  const hid_t id = mode == Mode::Create
-                       ? H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get())
-                       : H5Fopen(path.c_str(), mode == Mode::Append ? H5F_ACC_RDWR : H5F_ACC_RDONLY,
-                                 fapl.get());
+  const hid_t id =
+      mode == Mode::Create
+          ? H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get())
+          : H5Fopen(path.c_str(), mode == Mode::Append ? H5F_ACC_RDWR : H5F_ACC_RDONLY, fapl.get());
   if (id < 0) {
     if (mode == Mode::Read) throw InputError(path + ": cannot open as an HDF5 file");
     throw std::runtime_error(path + ": cannot create the HDF5 file");
@@ -96,9 +96,11 @@ void H5File::read_field(const std::string& name, Field3& f, int ny_extent, const
         f(i, j, k) = buffer[n++];
 }
 
-void H5File::write_array(const std::string& name, const std::vector<double>& values) {
-  const hsize_t dims[1] = {values.size()};
-  H5Handle space(H5Screate_simple(1, dims, nullptr), H5Sclose);
+void H5File::write_array(const std::string& name, const std::vector<double>& values,
+                         std::size_t cols) {
+  const int rank_dims = cols > 1 ? 2 : 1;
+  const hsize_t dims[2] = {cols > 1 ? values.size() / cols : values.size(), cols};
+  H5Handle space(H5Screate_simple(rank_dims, dims, nullptr), H5Sclose);
   const H5Handle lcpl = intermediate_groups();
   H5Handle dset(H5Dcreate2(file_.get(), name.c_str(), H5T_NATIVE_DOUBLE, space.get(), lcpl.get(),
                            H5P_DEFAULT, H5P_DEFAULT),
@@ -108,7 +110,7 @@ void H5File::write_array(const std::string& name, const std::vector<double>& val
   int rank = 0;
   MPI_Comm_rank(comm_, &rank);
   H5Handle file_space(H5Dget_space(dset.get()), H5Sclose);
-  H5Handle mem_space(H5Screate_simple(1, dims, nullptr), H5Sclose);
+  H5Handle mem_space(H5Screate_simple(rank_dims, dims, nullptr), H5Sclose);
   if (rank != 0) {
     H5Sselect_none(file_space.get());
     H5Sselect_none(mem_space.get());

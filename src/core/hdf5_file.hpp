@@ -52,7 +52,9 @@ public:
   void write_field(const std::string& name, const Field3& f, int ny_extent, const ChannelGrid& g);
   void read_field(const std::string& name, Field3& f, int ny_extent, const ChannelGrid& g);
   // Small replicated arrays and scalars (every rank passes the same values).
-  void write_array(const std::string& name, const std::vector<double>& values);
+  // cols > 1 stores a (size/cols) x cols table.
+  void write_array(const std::string& name, const std::vector<double>& values,
+                   std::size_t cols = 1);
   [[nodiscard]] std::vector<double> read_array(const std::string& name);
   void write_scalar(const std::string& name, double value) { write_array(name, {value}); }
   [[nodiscard]] double read_scalar(const std::string& name);

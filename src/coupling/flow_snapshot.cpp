@@ -24,7 +24,7 @@ void widen(const Field3& from, Field3& wide, MPI_Comm comm) {
   MPI_Comm_size(comm, &size);
   const double* second_top = from.data() + from.index(-1, -1, nzl - 2);
   const double* second_bottom = from.data() + from.index(-1, -1, 1);
-  double* low = wide.data() + wide.index(-1, -1, -1);      // plane -2
+  double* low = wide.data() + wide.index(-1, -1, -1);       // plane -2
   double* high = wide.data() + wide.index(-1, -1, nzl + 2); // plane nzl+1
   const int n = static_cast<int>(plane);
   if (size == 1) {

@@ -18,9 +18,9 @@ struct FlowSnapshot {
   // interpolated exactly as on one rank.
   static constexpr int kExtraPlanes = 1;
   Field3 u, v, w;
-  Field3 wx, wy, wz;  // vorticity at centres (only when needed)
-  Field3 cx, cy, cz;  // (u . grad) u at centres (only when needed)
-  double time = 0.0;  // h/u_tau
+  Field3 wx, wy, wz; // vorticity at centres (only when needed)
+  Field3 cx, cy, cz; // (u . grad) u at centres (only when needed)
+  double time = 0.0; // h/u_tau
 
   // Copies the velocity (ghosts included) and computes what `needs` asks for.
   void capture(const FlowState& s, const ChannelGrid& g, const SampleNeeds& needs, MPI_Comm comm);

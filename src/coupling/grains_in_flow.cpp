@@ -15,7 +15,8 @@ ParticleRunSetup particle_setup_in_channel(const CaseFile& scene, const ChannelG
   s.lx = grid.lx / d_over_h;
   s.lz = grid.lz / d_over_h;
   s.slab_bounds.clear();
-  for (int r = 0; r < grid.nranks; ++r) s.slab_bounds.push_back(grid.slab_starts[r] * grid.dz / d_over_h);
+  for (int r = 0; r < grid.nranks; ++r)
+    s.slab_bounds.push_back(grid.slab_starts[r] * grid.dz / d_over_h);
   s.slab_bounds.push_back(s.lz);
   return s;
 }
@@ -35,7 +36,8 @@ GrainsInFlow::GrainsInFlow(const CaseFile& scene, const ChannelGrid& grid, doubl
     : scene_(scene), grid_(grid), comm_(comm),
       setup_(particle_setup_in_channel(scene, grid, re_tau)),
       d_over_h_(setup_.params.re_star() / re_tau), earlier_(grid), later_(grid),
-      recorder_(scene, setup_, comm), needs_(needs_of(setup_.params)) {}
+      recorder_(scene, setup_, comm, setup_.params.re_star() / re_tau),
+      needs_(needs_of(setup_.params)) {}
 
 void GrainsInFlow::after_flow_step(ChannelFlow& flow) {
   const FlowState& state = flow.state();

@@ -6,10 +6,10 @@
 #include <memory>
 #include <optional>
 
-#include "particles/particle_recorder.hpp"
 #include "coupling/les_sampler.hpp"
 #include "coupling/momentum_source.hpp"
 #include "flow/channel_flow.hpp"
+#include "particles/particle_recorder.hpp"
 #include "particles/particle_system.hpp"
 
 namespace salto {

@@ -40,10 +40,12 @@ FluidSample SnapshotSampler::sample(const Vec3& x, double t, const SampleNeeds& 
   }
   // Rates: channel units to particle units (u*/d = (u_tau/h) (h/d)).
   if (needs.vorticity)
-    s.vorticity = scale_ * both([&](const FlowSnapshot& q) { return centred(q.wx, q.wy, q.wz, r); });
+    s.vorticity =
+        scale_ * both([&](const FlowSnapshot& q) { return centred(q.wx, q.wy, q.wz, r); });
   if (needs.dudt) {
     const Vec3 dudt = span > 0.0 ? Vec3((ub - ua) / span) : Vec3::Zero();
-    s.dudt = scale_ * (dudt + both([&](const FlowSnapshot& q) { return centred(q.cx, q.cy, q.cz, r); }));
+    s.dudt =
+        scale_ * (dudt + both([&](const FlowSnapshot& q) { return centred(q.cx, q.cy, q.cz, r); }));
   }
   return s;
 }

@@ -19,7 +19,8 @@ public:
   SnapshotSampler(const ChannelGrid& g, double d_over_h, double time_origin);
   // The two levels to interpolate between (not owned; `later` may equal `earlier`).
   void set_levels(const FlowSnapshot* earlier, const FlowSnapshot* later);
-  [[nodiscard]] FluidSample sample(const Vec3& x, double t, const SampleNeeds& needs) const override;
+  [[nodiscard]] FluidSample sample(const Vec3& x, double t,
+                                   const SampleNeeds& needs) const override;
   [[nodiscard]] const char* name() const override { return "les"; }
   [[nodiscard]] double d_over_h() const { return scale_; }
   [[nodiscard]] Vec3 to_channel(const Vec3& x) const { return x * scale_; }
@@ -29,7 +30,8 @@ public:
 
 private:
   [[nodiscard]] Vec3 velocity(const FlowSnapshot& s, const Vec3& r) const;
-  [[nodiscard]] Vec3 centred(const Field3& a, const Field3& b, const Field3& c, const Vec3& r) const;
+  [[nodiscard]] Vec3 centred(const Field3& a, const Field3& b, const Field3& c,
+                             const Vec3& r) const;
   const ChannelGrid& g_;
   StaggeredInterpolator interp_;
   double scale_, t0_;

@@ -36,7 +36,8 @@ void MomentumSource::fold_ghosts(Field3& f, bool face_in_y) {
   // planes, storage planes nzl + 1, nzl + 2 to the up neighbour's bottom two.
   const auto plane = static_cast<std::size_t>(f.stride_z());
   const int n = static_cast<int>(2 * plane);
-  std::vector<double> low(f.data() + f.index(-1, -1, -1), f.data() + f.index(-1, -1, -1) + 2 * plane);
+  std::vector<double> low(f.data() + f.index(-1, -1, -1),
+                          f.data() + f.index(-1, -1, -1) + 2 * plane);
   std::vector<double> high(f.data() + f.index(-1, -1, nzl + 1),
                            f.data() + f.index(-1, -1, nzl + 1) + 2 * plane);
   std::vector<double> from_up(2 * plane), from_down(2 * plane);
@@ -44,7 +45,7 @@ void MomentumSource::fold_ghosts(Field3& f, bool face_in_y) {
   MPI_Comm_rank(comm_, &rank);
   MPI_Comm_size(comm_, &size);
   if (size == 1) {
-    from_up = low;   // my k = -2, -1 are my own top planes
+    from_up = low;    // my k = -2, -1 are my own top planes
     from_down = high; // my k = nzl, nzl+1 are my own bottom planes
   } else {
     const int up = (rank + 1) % size, down = (rank + size - 1) % size;
@@ -61,7 +62,8 @@ void MomentumSource::fold_ghosts(Field3& f, bool face_in_y) {
     bottom[q] += from_down[q];
   }
   std::fill(f.data() + f.index(-1, -1, -1), f.data() + f.index(-1, -1, 1), 0.0);
-  std::fill(f.data() + f.index(-1, -1, nzl + 1), f.data() + f.index(-1, -1, nzl + 1) + 2 * plane, 0.0);
+  std::fill(f.data() + f.index(-1, -1, nzl + 1), f.data() + f.index(-1, -1, nzl + 1) + 2 * plane,
+            0.0);
   // x: periodic; y: what fell on the wall ghosts (or on the fixed wall faces
   // of v) goes to the first interior node, so nothing is lost.
   for (int k = 1; k <= nzl; ++k) {

@@ -48,12 +48,14 @@ std::vector<double> snapshot_times(const std::string& path, const ChannelGrid& g
   bool same = dims.size() == 5 && dims[0] == g.nx && dims[1] == g.ny && dims[2] == g.nz &&
               std::abs(dims[3] - g.lx) < 1e-12 && std::abs(dims[4] - g.lz) < 1e-12 &&
               y.size() == g.y_face.size();
-  for (std::size_t j = 0; same && j < y.size(); ++j) same = std::abs(y[j] - g.y_face[j]) < 1e-12;
+  for (std::size_t j = 0; same && j < y.size(); ++j)
+    same = std::abs(y[j] - g.y_face[j]) < 1e-12;
   if (!same)
     throw InputError("flow.replay.file: '" + path +
                      "' was written on another grid than the case's flow.grid keys");
   const auto t = f.read_array("times");
-  if (t.size() < 2) throw InputError("flow.replay.file: '" + path + "' holds fewer than 2 snapshots");
+  if (t.size() < 2)
+    throw InputError("flow.replay.file: '" + path + "' holds fewer than 2 snapshots");
   return t;
 }
 

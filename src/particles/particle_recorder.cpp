@@ -3,6 +3,7 @@
 #include <cmath>
 #include <fstream>
 
+#include "core/hdf5_file.hpp"
 #include "core/mpi_comm.hpp"
 
 namespace salto {
@@ -18,22 +19,81 @@ void write_dispersion_csv(const std::string& path, const DispersionStats::Curve&
     out << c.lag[i] << ',' << c.var_x[i] << ',' << c.var_z[i] << '\n';
 }
 
+// particles.h5 + particles.xdmf: the grains as points (channel coordinates when
+// they live in a channel) with velocity and spin, for ParaView.
+void write_particle_snapshot(const fs::path& output,
+                             const std::vector<std::array<double, 10>>& rows, double scale,
+                             double time) {
+  std::vector<double> xyz, vel, spin, id;
+  for (const auto& r : rows) {
+    id.push_back(r[0]);
+    for (int c = 0; c < 3; ++c) {
+      xyz.push_back(r[1 + c] * scale);
+      vel.push_back(r[4 + c]);
+      spin.push_back(r[7 + c]);
+    }
+  }
+  {
+    H5File f((output / "particles.h5").string(), H5File::Mode::Create, MPI_COMM_SELF);
+    f.write_array("xyz", xyz, 3);
+    f.write_array("velocity", vel, 3);
+    f.write_array("spin", spin, 3);
+    f.write_array("id", id);
+  }
+  const std::size_t n = rows.size();
+  std::ofstream x(output / "particles.xdmf");
+  x << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
+    << "  <Grid Name=\"grains\" GridType=\"Uniform\">\n   <Time Value=\"" << time << "\"/>\n"
+    << "   <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n << "\"/>\n"
+    << "   <Geometry GeometryType=\"XYZ\">\n    <DataItem Dimensions=\"" << n
+    << " 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">particles.h5:/xyz</DataItem>\n"
+    << "   </Geometry>\n";
+  for (const char* a : {"velocity", "spin"})
+    x << "   <Attribute Name=\"" << a << "\" AttributeType=\"Vector\" Center=\"Node\">\n"
+      << "    <DataItem Dimensions=\"" << n << " 3\" NumberType=\"Float\" Precision=\"8\" "
+      << "Format=\"HDF\">particles.h5:/" << a << "</DataItem>\n   </Attribute>\n";
+  x << "   <Attribute Name=\"id\" AttributeType=\"Scalar\" Center=\"Node\">\n"
+    << "    <DataItem Dimensions=\"" << n << "\" NumberType=\"Float\" Precision=\"8\" "
+    << "Format=\"HDF\">particles.h5:/id</DataItem>\n   </Attribute>\n"
+    << "  </Grid>\n </Domain>\n</Xdmf>\n";
+}
+
 long long sample_steps(const CaseFile& scene, double dt) {
   return std::max<long long>(1, std::llround(scene.real("particles.stats.sample_interval") / dt));
 }
 } // namespace
 
 ParticleRecorder::ParticleRecorder(const CaseFile& scene, const ParticleRunSetup& setup,
-                                   MPI_Comm comm)
+                                   MPI_Comm comm, double channel_scale)
     : scene_(scene), setup_(setup), comm_(comm), sample_every_(sample_steps(scene, setup.dt)),
       dispersion_(static_cast<double>(sample_every_) * setup.dt,
                   static_cast<int>(scene.integer("particles.stats.origin_every")),
-                  static_cast<int>(scene.integer("particles.stats.max_lag"))) {}
+                  static_cast<int>(scene.integer("particles.stats.max_lag"))),
+      channel_scale_(channel_scale), trace_count_(scene.integer("particles.trace_count")) {}
 
 void ParticleRecorder::after_step(const ParticleSystem& system) {
   if (system.steps() % sample_every_ != 0) return;
   system.gather_positions(ids_, xs_, zs_);
-  if (Comm(comm_).is_root()) dispersion_.sample(ids_, xs_, zs_);
+  const bool root = Comm(comm_).is_root();
+  if (root) dispersion_.sample(ids_, xs_, zs_);
+  if (trace_count_ <= 0) return;
+  const auto rows = system.gather_states(static_cast<std::uint64_t>(trace_count_));
+  if (!root) return;
+  if (!trace_.is_open()) {
+    trace_.open(trace_path_);
+    trace_ << "time,id,x,y,z,u,v,w,omega_x,omega_y,omega_z\n";
+    trace_.precision(9);
+  }
+  for (const auto& r : rows) {
+    trace_ << system.time();
+    for (double v : r)
+      trace_ << ',' << v;
+    trace_ << '\n';
+  }
+}
+
+void ParticleRecorder::set_output(const std::filesystem::path& output) {
+  trace_path_ = (output / "trajectories.csv").string();
 }
 
 ParticleRecorder::Result ParticleRecorder::finish(const ParticleSystem& system,
@@ -43,6 +103,7 @@ ParticleRecorder::Result ParticleRecorder::finish(const ParticleSystem& system,
   const std::vector<Jump> jumps = system.gather_jumps();
   const ParticleSystem::Counters counters = system.counters();
   const long long count = system.global_count();
+  const auto final_states = system.gather_states(~std::uint64_t{0});
   r.collisions = counters.particle_collisions;
   r.ns_per_particle_step =
       particle_steps > 0 ? step_s * 1e9 / static_cast<double>(particle_steps) : 0.0;
@@ -61,6 +122,8 @@ ParticleRecorder::Result ParticleRecorder::finish(const ParticleSystem& system,
   const auto fx_i = DispersionStats::fit(curve, false, inter_min, t_end);
   const auto fz_i = DispersionStats::fit(curve, true, inter_min, t_end);
   write_jumps_csv((output / "jumps.csv").string(), jumps);
+  if (trace_.is_open()) trace_.close();
+  write_particle_snapshot(output, final_states, channel_scale_, system.time());
   write_dispersion_csv((output / "dispersion.csv").string(), curve);
 
   toml::table& pt = r.particles;
@@ -71,7 +134,8 @@ ParticleRecorder::Result ParticleRecorder::finish(const ParticleSystem& system,
   pt["time"] = system.time();
   pt["steps"] = system.steps();
   toml::array forces;
-  for (const auto& f : setup_.params.forces.names()) forces.push_back(f);
+  for (const auto& f : setup_.params.forces.names())
+    forces.push_back(f);
   pt["forces"] = forces;
   pt["jumps"] = js.jumps;
   pt["jumps_total"] = static_cast<std::int64_t>(jumps.size());
@@ -98,7 +162,8 @@ ParticleRecorder::Result ParticleRecorder::finish(const ParticleSystem& system,
   r.timing["particle_step_s"] = step_s;
   r.timing["particle_ns_per_particle_step"] = r.ns_per_particle_step;
   toml::table phases;
-  for (const auto& [name, t] : system.timers().phases()) phases[name] = t;
+  for (const auto& [name, t] : system.timers().phases())
+    phases[name] = t;
   r.timing["particle_phases_s"] = phases;
 
   // The key results again as flat TOML, for `salto sweep` to gather.

@@ -5,6 +5,7 @@
 #include <mpi.h>
 
 #include <filesystem>
+#include <fstream>
 #include <toml.hpp>
 
 #include "core/case_file.hpp"
@@ -16,8 +17,13 @@ namespace salto {
 
 class ParticleRecorder {
 public:
-  ParticleRecorder(const CaseFile& scene, const ParticleRunSetup& setup, MPI_Comm comm);
+  // channel_scale: d/h when the grains live in a channel (particles.h5 is then
+  // written in channel coordinates so ParaView shows it over fields.xdmf), else 1.
+  ParticleRecorder(const CaseFile& scene, const ParticleRunSetup& setup, MPI_Comm comm,
+                   double channel_scale = 1.0);
   void after_step(const ParticleSystem& system); // collective
+  // Where trajectories.csv of the traced grains goes (before the first step).
+  void set_output(const std::filesystem::path& output);
 
   struct Result {
     toml::table particles, timing; // valid on the root rank
@@ -38,6 +44,10 @@ private:
   DispersionStats dispersion_;
   std::vector<std::uint64_t> ids_;
   std::vector<double> xs_, zs_;
+  double channel_scale_;
+  long long trace_count_;
+  std::ofstream trace_;
+  std::string trace_path_ = "trajectories.csv";
 };
 
 } // namespace salto

@@ -54,7 +54,8 @@ ParticleSystem::ParticleSystem(const ParticleRunSetup& setup, const FlowSampler&
       rng_(setup.seed), basset_coefficient_(9.0 / std::sqrt(M_PI * setup.params.re_star())) {
   MPI_Comm_rank(comm, &rank_);
   MPI_Comm_size(comm, &nranks_);
-  if (!setup.slab_bounds.empty() && setup.slab_bounds.size() != static_cast<std::size_t>(nranks_) + 1)
+  if (!setup.slab_bounds.empty() &&
+      setup.slab_bounds.size() != static_cast<std::size_t>(nranks_) + 1)
     throw std::logic_error("ParticleRunSetup::slab_bounds needs nranks + 1 entries");
   const ForceSet& f = setup.params.forces;
   needs_.top_bottom = f.has(Force::Lift);
@@ -207,14 +208,15 @@ void ParticleSystem::advance_particle(std::size_t p) {
     store_.jump_max_y[p] = x.y();
     store_.jump_u_sum[p] = 0.0;
     store_.jump_steps[p] = 0;
-    if (setup_.params.forces.has(Force::Basset)) basset_.reset(p, flow_.sample(x, time_, needs_).u - u);
+    if (setup_.params.forces.has(Force::Basset))
+      basset_.reset(p, flow_.sample(x, time_, needs_).u - u);
   }
   double t = time_, h_left = setup_.dt;
   Vec3 slip_end = Vec3::Zero();
   // Fluid impulse over the free-flight parts of the step (two-way coupling).
   Vec3 impulse = Vec3::Zero();
-  const Vec3 weight = setup_.params.forces.has(Force::Weight) ? submerged_weight(setup_.params)
-                                                              : Vec3::Zero();
+  const Vec3 weight =
+      setup_.params.forces.has(Force::Weight) ? submerged_weight(setup_.params) : Vec3::Zero();
   const double s = setup_.params.s();
   for (int sub = 0; sub < 8 && h_left > 1e-14; ++sub) {
     const Flight f = free_flight(p, x, u, spin, h_left, t);
@@ -583,6 +585,30 @@ std::vector<Jump> ParticleSystem::gather_jumps() const {
     return std::tie(a.id, a.index) < std::tie(b.id, b.index);
   });
   return out;
+}
+
+std::vector<std::array<double, 10>> ParticleSystem::gather_states(std::uint64_t below) const {
+  std::vector<double> mine;
+  for (std::size_t p = 0; p < store_.size(); ++p)
+    if (store_.id[p] < below) {
+      const double rec[10] = {static_cast<double>(store_.id[p]),
+                              store_.x[p],
+                              store_.y[p],
+                              store_.z[p],
+                              store_.u[p],
+                              store_.v[p],
+                              store_.w[p],
+                              store_.ox[p],
+                              store_.oy[p],
+                              store_.oz[p]};
+      mine.insert(mine.end(), rec, rec + 10);
+    }
+  const std::vector<double> all = gather_to_root(mine);
+  std::vector<std::array<double, 10>> rows(all.size() / 10);
+  for (std::size_t q = 0; q < rows.size(); ++q)
+    std::copy(all.begin() + 10 * q, all.begin() + 10 * q + 10, rows[q].begin());
+  std::sort(rows.begin(), rows.end(), [](const auto& a, const auto& b) { return a[0] < b[0]; });
+  return rows;
 }
 
 void ParticleSystem::gather_positions(std::vector<std::uint64_t>& ids, std::vector<double>& x,

@@ -6,6 +6,7 @@
 // slab faces serve the collision search of the neighbour.
 #include <mpi.h>
 
+#include <array>
 #include <functional>
 #include <memory>
 #include <vector>
@@ -69,6 +70,9 @@ public:
   [[nodiscard]] Counters counters() const;
   // All jumps, gathered on the root rank (empty elsewhere).
   [[nodiscard]] std::vector<Jump> gather_jumps() const;
+  // Full state rows (id, x, y, z, u, v, w, ox, oy, oz) of the grains with
+  // id < below, gathered on the root and ordered by id.
+  [[nodiscard]] std::vector<std::array<double, 10>> gather_states(std::uint64_t below) const;
   // Unwrapped positions of every particle, gathered on the root.
   void gather_positions(std::vector<std::uint64_t>& ids, std::vector<double>& x,
                         std::vector<double>& z) const;

@@ -5,7 +5,8 @@ source "$(dirname "$0")/common.sh"
 QS=$SRC/cases/quickstart.toml
 GRID=(--set flow.grid.nx=16 --set flow.grid.ny=24 --set flow.grid.nz=16 --set flow.time.fixed_dt=0.004
       --set run.write_fields=false --set flow.stats.start_time=0.0 -q
-      --set particles.count=40 --set particles.dt=0.01 --set particles.seed_height=3.0)
+      --set particles.count=40 --set particles.dt=0.01 --set particles.seed_height=3.0
+      --set particles.release_time=0.0 --set particles.collisions=true)
 "$SALTO" run "$QS" -o "$WORK/live" "${GRID[@]}" --set run.steps=150 --set run.snapshot_interval=1
 t_end=$(/usr/bin/python3 -c "import json,sys; print(repr(json.load(open(sys.argv[1]))['particles']['time']))" "$WORK/live/summary.json")
 jumps=$(($(wc -l < "$WORK/live/jumps.csv") - 1))

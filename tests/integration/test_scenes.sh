@@ -1,0 +1,24 @@
+# Every scene in cases/ passes `salto check`; the default scene of `make run`
+# (cases/quickstart.toml) runs end to end, shortened, with its grains, and a
+# thesis scene runs in replay of the snapshots the quickstart stored.
+source "$(dirname "$0")/common.sh"
+for c in "$SRC"/cases/*.toml; do
+  "$SALTO" check "$c" > /dev/null || fail "salto check $(basename "$c")"
+done
+"$SALTO" run "$SRC/cases/quickstart.toml" -o "$WORK/qs" --set run.end_time=1.5 \
+  --set particles.release_time=0.5 --set run.snapshot_interval=10 2> "$WORK/qs.log" ||
+  fail "quickstart: $(tail -5 "$WORK/qs.log")"
+for f in summary.json profiles.csv fields.xdmf checkpoint.h5 jumps.csv dispersion.csv \
+         particles.xdmf trajectories.csv snapshots.h5; do
+  [ -s "$WORK/qs/$f" ] || fail "quickstart did not write $f"
+done
+grep -q "salto: grains:" "$WORK/qs.log" || fail "no grain summary in the quickstart's closing lines"
+jumps=$(($(wc -l < "$WORK/qs/jumps.csv") - 1))
+[ "$jumps" -gt 100 ] || fail "only $jumps jumps in the quickstart"
+"$SALTO" run "$SRC/cases/thesis_validation.toml" -o "$WORK/tv" -q \
+  --set flow.re_tau=180.0 --set flow.grid.nx=32 --set flow.grid.ny=48 --set flow.grid.nz=32 \
+  --set "flow.replay.file=\"$WORK/qs/snapshots.h5\"" --set particles.end_time=200.0 ||
+  fail "thesis_validation in replay of the quickstart snapshots"
+grep -q '"jumps"' "$WORK/tv/summary.json" || fail "no jump statistics in the replay"
+echo "quickstart: $jumps jumps; replayed thesis scene ran"
+echo "1 passed, 0 failed"
