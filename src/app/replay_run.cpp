@@ -2,6 +2,8 @@
 // are replayed linearly in time between consecutive ones, looping over the
 // stored period when the particle run is longer (the thesis's method). Only two
 // snapshots are in memory at a time; no LES is built.
+#include <unistd.h>
+
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -34,17 +36,31 @@ int run_replay_case(const PreparedRun& run, const RunOptions& options) {
   needs.dudt = setup.params.forces.has(Force::FluidAcceleration) ||
                setup.params.forces.has(Force::AddedMass);
 
+  // All snapshots are kept in memory when they fit in a quarter of it (cheap
+  // replays of short stored periods); otherwise two at a time are read in turn.
   FlowState state(grid);
+  const double snapshot_bytes = 12.0 * 8.0 * static_cast<double>(grid.nx + 2) * (grid.ny + 2) *
+                                (grid.nz_local + 4);
+  const double memory = static_cast<double>(sysconf(_SC_PHYS_PAGES)) * sysconf(_SC_PAGE_SIZE);
+  const bool cached = snapshot_bytes * static_cast<double>(times.size()) < 0.25 * memory;
+  std::vector<FlowSnapshot> cache;
+  auto load = [&](std::size_t n, FlowSnapshot& into) {
+    read_snapshot(file, static_cast<int>(n), grid, fp.bottom, fp.top, world.get(), state);
+    into.capture(state, grid, needs, world.get());
+  };
+  if (cached)
+    for (std::size_t n = 0; n < times.size(); ++n) {
+      cache.emplace_back(grid);
+      load(n, cache.back());
+    }
   FlowSnapshot earlier(grid), later(grid);
-  read_snapshot(file, 0, grid, fp.bottom, fp.top, world.get(), state);
-  later.capture(state, grid, needs, world.get());
-  earlier = later;
+  if (!cached) load(0, later);
+  const FlowSnapshot* first = cached ? &cache[0] : &later;
   SnapshotSampler sampler(grid, d_over_h, times.front());
-  sampler.set_levels(&earlier, &later);
+  sampler.set_levels(first, first);
   ParticleSystem system(setup, sampler, world.get());
   const long long count = scene.integer("particles.count");
-  system.seed_particles(count, scene.real("particles.seed_height"),
-                        scene.real("particles.seed_floor"));
+  system.seed_particles(count, scene.real("particles.seed_height"), scene.real("particles.seed_floor"));
   ParticleRecorder recorder(scene, setup, world.get(), d_over_h);
   recorder.set_output(run.output);
   if (world.is_root()) fs::create_directories(run.output);
@@ -55,31 +71,33 @@ int run_replay_case(const PreparedRun& run, const RunOptions& options) {
   const double period = times.back() - times.front();
   if (world.is_root() && !options.quiet)
     std::fprintf(stderr,
-                 "salto: case '%s': %lld grains in %zu stored snapshots (%.3f h/u_tau, looped), "
+                 "salto: case '%s': %lld grains in %zu stored snapshots (%.3f h/u_tau, looped%s), "
                  "d/h = %.4f, dt = %g d/u*\n",
-                 scene.name().c_str(), count, times.size(), period, d_over_h, setup.dt);
+                 scene.name().c_str(), count, times.size(), period, cached ? ", in memory" : "",
+                 d_over_h, setup.dt);
   ProgressReporter progress(world.is_root() && !options.quiet,
                             scene.real("run.progress_interval_s"), 0, end_time);
-  double step_s = 0.0, shift = 0.0;
-  long long particle_steps = 0;
+  double step_s = 0.0;
+  long long particle_steps = 0, cycle = 0;
   std::size_t next = 1;
   // One tolerance for "another step fits before t" everywhere, so the loops agree.
   auto fits = [&](double t) { return system.time() + setup.dt <= t + 1e-9 * setup.dt; };
   while (fits(end_time) && system.steps() < max_steps) {
     if (next == times.size()) { // loop: continue in time from the first snapshot
-      shift += period;
       next = 1;
-      read_snapshot(file, 0, grid, fp.bottom, fp.top, world.get(), state);
-      later.capture(state, grid, needs, world.get());
-      later.time += shift;
+      ++cycle;
+      sampler.set_time_origin(times.front() - static_cast<double>(cycle) * period);
+      if (!cached) load(0, later);
     }
-    std::swap(earlier, later);
-    read_snapshot(file, static_cast<int>(next), grid, fp.bottom, fp.top, world.get(), state);
-    later.capture(state, grid, needs, world.get());
-    later.time += shift;
+    if (cached) {
+      sampler.set_levels(&cache[next - 1], &cache[next]);
+    } else {
+      std::swap(earlier, later);
+      load(next, later);
+      sampler.set_levels(&earlier, &later);
+    }
+    const double target = std::min(sampler.to_particle_time(times[next]), end_time);
     ++next;
-    sampler.set_levels(&earlier, &later);
-    const double target = std::min(sampler.to_particle_time(later.time), end_time);
     const auto t0 = std::chrono::steady_clock::now();
     while (fits(target) && system.steps() < max_steps) {
       system.step();

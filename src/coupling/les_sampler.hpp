@@ -19,6 +19,8 @@ public:
   SnapshotSampler(const ChannelGrid& g, double d_over_h, double time_origin);
   // The two levels to interpolate between (not owned; `later` may equal `earlier`).
   void set_levels(const FlowSnapshot* earlier, const FlowSnapshot* later);
+  // Channel time at particle time 0 (a replay that loops moves it back a period).
+  void set_time_origin(double t0) { t0_ = t0; }
   [[nodiscard]] FluidSample sample(const Vec3& x, double t,
                                    const SampleNeeds& needs) const override;
   [[nodiscard]] const char* name() const override { return "les"; }
