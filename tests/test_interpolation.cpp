@@ -91,3 +91,43 @@ TEST(Interpolation, SecondOrderForSmoothPeriodicFieldsAcrossSeams) {
     EXPECT_GT(order, 1.8);
   }
 }
+
+TEST(Interpolation, CubicIsFourthOrderAcrossSlabsAndSeams) {
+  // Velocity-like fields with two ghost planes in z, as the LES snapshots hold.
+  const Fn smooth = [](double x, double y, double z) {
+    return std::sin(2 * M_PI * x / 4.0 + 0.3) * std::cos(2 * M_PI * z / 2.0) * (1 + std::sin(y));
+  };
+  auto error = [&](int n, Staggering where) {
+    const Comm c;
+    const ChannelGrid g(spec(n), c.rank(), c.size());
+    Field3 f(g.nx, g.ny, g.nz_local), wide(g.nx, g.ny, g.nz_local + 2);
+    fill(g, f, where, smooth);
+    // Fill the widened field directly from the function (planes -2..nzl+1).
+    for (int k = -2; k <= g.nz_local + 1; ++k)
+      for (int j = -1; j <= g.ny; ++j)
+        for (int i = -1; i <= g.nx; ++i) {
+          const double x = where == Staggering::UFace ? g.x_face(i) : g.x_centre(i);
+          const double z = where == Staggering::WFace ? g.z_face(k) : g.z_centre(k);
+          const double y = where == Staggering::VFace ? (j >= 0 ? g.y_face[j] : 0.0) : g.yc(j);
+          wide(i, j, k + 1) = smooth(x, y, z);
+        }
+    const StaggeredInterpolator interp(g);
+    std::mt19937_64 rng(7 + c.rank());
+    const double z0 = g.k0 * g.dz, z1 = (g.k0 + g.nz_local) * g.dz;
+    std::uniform_real_distribution<double> ux(0.0, g.lx), uy(0.05, 1.95), uz(z0, z1);
+    double e = 0.0;
+    for (int q = 0; q < 2000; ++q) {
+      const Vec3 r(ux(rng), uy(rng), uz(rng));
+      e = std::max(e, std::abs(interp.cubic_value(wide, where, r, 1) - smooth(r.x(), r.y(), r.z())));
+    }
+    return c.max(e);
+  };
+  for (auto where : {Staggering::UFace, Staggering::VFace, Staggering::WFace}) {
+    const double e1 = error(8, where), e2 = error(16, where), e3 = error(32, where);
+    const double order = std::log(e2 / e3) / std::log(2.0);
+    if (Comm().is_root())
+      std::printf("[ cubic interpolation %d ] errors %.3e %.3e %.3e, order %.2f\n",
+                  static_cast<int>(where), e1, e2, e3, order);
+    EXPECT_GT(order, 3.5);
+  }
+}

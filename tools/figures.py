@@ -110,6 +110,37 @@ def concentration_figures(d, rows):
     fig.savefig(d / "collisions_vs_concentration.png", dpi=120)
     (d / "collisions_table.md").write_text("\n".join(lines) + "\n")
     print("\n".join(lines))
+    time_split_figure(d, rows)
+
+
+def time_split_figure(d, rows):
+    """Share of the particle time per sub-model for each run (cf. thesis Fig. 4-3)."""
+    labels, shares = [], []
+    names = ("free_flight", "bed_collision", "particle_collision", "migration")
+    for r in sorted(rows, key=lambda r: (float(r.get("particles.tau_ratio", 0)), float(r["particles.count"]))):
+        summary = d / r["folder"] / "summary.json"
+        if not summary.exists():
+            continue
+        timing = json.loads(summary.read_text())["timing"]
+        phases = timing.get("particle_phases_s", timing.get("phases_s", {}))
+        total = sum(phases.get(n, 0.0) for n in names) or 1.0
+        labels.append(f"{int(float(r['particles.count']))}\n{float(r.get('particles.tau_ratio', 0)):.2f}")
+        shares.append([phases.get(n, 0.0) / total for n in names])
+    if not shares:
+        return
+    shares = np.array(shares)
+    fig, a = plt.subplots(figsize=(max(6, 0.6 * len(labels)), 4))
+    bottom = np.zeros(len(labels))
+    for k, n in enumerate(names):
+        a.bar(range(len(labels)), shares[:, k], bottom=bottom, label=n.replace("_", " "))
+        bottom += shares[:, k]
+    a.set_xticks(range(len(labels)))
+    a.set_xticklabels(labels, fontsize=7)
+    a.set_xlabel(r"grains / $\tau_*/\tau_{*c}$")
+    a.set_ylabel("share of particle time")
+    a.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(d / "time_split.png", dpi=120)
 
 
 def dispersion_figure(d):

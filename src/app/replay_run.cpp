@@ -56,7 +56,8 @@ int run_replay_case(const PreparedRun& run, const RunOptions& options) {
   FlowSnapshot earlier(grid), later(grid);
   if (!cached) load(0, later);
   const FlowSnapshot* first = cached ? &cache[0] : &later;
-  SnapshotSampler sampler(grid, d_over_h, times.front());
+  SnapshotSampler sampler(grid, d_over_h, times.front(),
+                          scene.text("particles.interpolation") == "cubic");
   sampler.set_levels(first, first);
   ParticleSystem system(setup, sampler, world.get());
   const long long count = scene.integer("particles.count");

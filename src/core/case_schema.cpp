@@ -87,6 +87,8 @@ const std::vector<KeySpec>& case_schema() {
        "forces on the grains; those left out are not computed"},
       boolean("particles.spin", true, "integrate the grain spin (Yamamoto rotational drag)"),
       boolean("particles.collisions", false, "binary grain-grain collisions"),
+      text("particles.interpolation", "trilinear", {"trilinear", "cubic"},
+           "how grains read the LES velocity: trilinear, or cubic Lagrange (4th order)"),
       boolean("particles.two_way", false,
               "give the grains' fluid impulses back to a live LES (two-way coupling)"),
       real("particles.tau_ratio", 1.79, 0, 1e3, "bed stress tau*/tau*c"),

@@ -45,7 +45,8 @@ void GrainsInFlow::after_flow_step(ChannelFlow& flow) {
     if (state.time < scene_.real("particles.release_time")) return;
     later_.capture(state, grid_, needs_, comm_);
     earlier_ = later_;
-    sampler_.emplace(grid_, d_over_h_, state.time);
+    sampler_.emplace(grid_, d_over_h_, state.time,
+                     scene_.text("particles.interpolation") == "cubic");
     sampler_->set_levels(&earlier_, &later_);
     system_ = std::make_unique<ParticleSystem>(setup_, *sampler_, comm_);
     system_->seed_particles(scene_.integer("particles.count"), scene_.real("particles.seed_height"),

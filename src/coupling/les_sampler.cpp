@@ -4,8 +4,9 @@
 
 namespace salto {
 
-SnapshotSampler::SnapshotSampler(const ChannelGrid& g, double d_over_h, double time_origin)
-    : g_(g), interp_(g), scale_(d_over_h), t0_(time_origin) {}
+SnapshotSampler::SnapshotSampler(const ChannelGrid& g, double d_over_h, double time_origin,
+                                 bool cubic)
+    : g_(g), interp_(g), scale_(d_over_h), t0_(time_origin), cubic_(cubic) {}
 
 void SnapshotSampler::set_levels(const FlowSnapshot* earlier, const FlowSnapshot* later) {
   a_ = earlier;
@@ -14,6 +15,10 @@ void SnapshotSampler::set_levels(const FlowSnapshot* earlier, const FlowSnapshot
 
 Vec3 SnapshotSampler::velocity(const FlowSnapshot& s, const Vec3& r) const {
   constexpr int e = FlowSnapshot::kExtraPlanes;
+  if (cubic_)
+    return {interp_.cubic_value(s.u, Staggering::UFace, r, e),
+            interp_.cubic_value(s.v, Staggering::VFace, r, e),
+            interp_.cubic_value(s.w, Staggering::WFace, r, e)};
   return {interp_.value(s.u, Staggering::UFace, r, e), interp_.value(s.v, Staggering::VFace, r, e),
           interp_.value(s.w, Staggering::WFace, r, e)};
 }

@@ -16,7 +16,9 @@ public:
   using FlowSampler::sample;
   // d_over_h: grain diameter in channel half-heights; time_origin: channel
   // time (h/u_tau) at particle time 0.
-  SnapshotSampler(const ChannelGrid& g, double d_over_h, double time_origin);
+  // cubic: velocities by cubic Lagrange interpolation (fourth order) instead of
+  // trilinear; the derived fields (vorticity, (u.grad)u) stay trilinear.
+  SnapshotSampler(const ChannelGrid& g, double d_over_h, double time_origin, bool cubic = false);
   // The two levels to interpolate between (not owned; `later` may equal `earlier`).
   void set_levels(const FlowSnapshot* earlier, const FlowSnapshot* later);
   // Channel time at particle time 0 (a replay that loops moves it back a period).
@@ -37,6 +39,7 @@ private:
   const ChannelGrid& g_;
   StaggeredInterpolator interp_;
   double scale_, t0_;
+  bool cubic_;
   const FlowSnapshot* a_ = nullptr;
   const FlowSnapshot* b_ = nullptr;
 };

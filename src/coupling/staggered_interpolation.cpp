@@ -54,4 +54,55 @@ double StaggeredInterpolator::value(const Field3& f, Staggering where, const Vec
   return lerp(lerp(c00, c10, s.fy), lerp(c01, c11, s.fy), s.fz);
 }
 
+namespace {
+// Lagrange weights of the nodes x[0..3] at the point t.
+void lagrange4(const double* x, double t, double* w) {
+  for (int a = 0; a < 4; ++a) {
+    double v = 1.0;
+    for (int b = 0; b < 4; ++b)
+      if (b != a) v *= (t - x[b]) / (x[a] - x[b]);
+    w[a] = v;
+  }
+}
+} // namespace
+
+double StaggeredInterpolator::cubic_value(const Field3& f, Staggering where, const Vec3& r,
+                                          int extra_planes) const {
+  const Stencil s = locate(where, r, extra_planes);
+  // x and z uniform: nodes at -1, 0, 1, 2 cells from the base node.
+  double wx[4], wz[4], wy[4];
+  const double uni[4] = {-1.0, 0.0, 1.0, 2.0};
+  lagrange4(uni, s.fx, wx);
+  // z: stored planes -1..nz_local + 2 extra_planes; shift the stencil inward
+  // for points a little outside the slab.
+  const int kz0 = std::clamp(s.k - 1, -1, g_.nz_local + 2 * extra_planes - 3);
+  double zn[4];
+  for (int a = 0; a < 4; ++a) zn[a] = kz0 + a - s.k;
+  lagrange4(zn, s.fz, wz);
+  // y: the four nodes around the point, kept inside the stored rows.
+  const bool face = where == Staggering::VFace;
+  const int lo = face ? 0 : -1, hi = g_.ny; // stored rows: faces 0..ny, centres -1..ny
+  const int j0 = std::clamp(s.j - 1, lo, hi - 3);
+  double yn[4];
+  for (int a = 0; a < 4; ++a) yn[a] = face ? g_.y_face[j0 + a] : g_.yc(j0 + a);
+  const double y = face ? g_.y_face[s.j] + s.fy * (g_.y_face[s.j + 1] - g_.y_face[s.j])
+                        : g_.yc(s.j) + s.fy * (g_.yc(s.j + 1) - g_.yc(s.j));
+  lagrange4(yn, y, wy);
+  double sum = 0.0;
+  for (int c = 0; c < 4; ++c) {
+    const int k = kz0 + c;
+    for (int b = 0; b < 4; ++b) {
+      const int j = j0 + b;
+      double line = 0.0;
+      for (int a = 0; a < 4; ++a) {
+        int i = s.i - 1 + a; // x is periodic and whole on every rank
+        i = (i % g_.nx + g_.nx) % g_.nx;
+        line += wx[a] * f(i, j, k);
+      }
+      sum += wz[c] * wy[b] * line;
+    }
+  }
+  return sum;
+}
+
 } // namespace salto

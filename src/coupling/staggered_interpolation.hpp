@@ -23,6 +23,11 @@ public:
   // nz_local + 2 extra_planes planes, plane k stored at k + extra_planes).
   [[nodiscard]] double value(const Field3& f, Staggering where, const Vec3& r,
                              int extra_planes = 0) const;
+  // Cubic Lagrange interpolation on the 4 x 4 x 4 nodes around the point
+  // (fourth order for smooth fields; non-uniform weights in y, the stencil
+  // shifted inward at the walls). Needs two ghost planes in z (extra_planes = 1).
+  [[nodiscard]] double cubic_value(const Field3& f, Staggering where, const Vec3& r,
+                                   int extra_planes) const;
   [[nodiscard]] bool owns(double z) const;
 
   // The cell (i, j, k storage indices) whose 8 corners carry the point, and
