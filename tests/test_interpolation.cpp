@@ -118,7 +118,8 @@ TEST(Interpolation, CubicIsFourthOrderAcrossSlabsAndSeams) {
     double e = 0.0;
     for (int q = 0; q < 2000; ++q) {
       const Vec3 r(ux(rng), uy(rng), uz(rng));
-      e = std::max(e, std::abs(interp.cubic_value(wide, where, r, 1) - smooth(r.x(), r.y(), r.z())));
+      e = std::max(e,
+                   std::abs(interp.cubic_value(wide, where, r, 1) - smooth(r.x(), r.y(), r.z())));
     }
     return c.max(e);
   };

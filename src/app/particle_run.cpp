@@ -28,6 +28,24 @@ std::unique_ptr<FlowSampler> make_sampler(const CaseFile& scene, const ParticleP
 
 } // namespace
 
+void write_particle_summary(const PreparedRun& run, const RunOptions& options,
+                            const ParticleRecorder::Result& result, double wall_s,
+                            double d_over_h) {
+  toml::table timing = result.timing;
+  timing["wall_s"] = wall_s;
+  timing["mpi_ranks"] = Comm().size();
+  toml::table root;
+  root["case"] = run.scene.resolved();
+  root["particles"] = result.particles;
+  if (d_over_h > 0.0) root["particles"].as_table()["d_over_h"] = d_over_h;
+  root["timing"] = timing;
+  root["status"] = "ok";
+  std::ofstream out(run.output / "summary.json");
+  write_json(out, toml::value(root));
+  out << "\n";
+  if (!options.quiet) print_particle_result(result, run.output);
+}
+
 void print_particle_result(const ParticleRecorder::Result& r, const fs::path& output) {
   std::fprintf(stderr,
                "salto: grains: %lld jumps kept (of %zu); H/d = %.2f +- %.2f, L/d = %.2f +- %.2f, "
@@ -77,18 +95,7 @@ int run_particle_case(const PreparedRun& run, const RunOptions& options) {
   const auto result = recorder.finish(system, run.output, step_s, count * max_steps);
   const double wall_s = seconds_since(t_start);
   if (!world.is_root()) return 0;
-  toml::table timing = result.timing;
-  timing["wall_s"] = wall_s;
-  timing["mpi_ranks"] = world.size();
-  toml::table root;
-  root["case"] = scene.resolved();
-  root["particles"] = result.particles;
-  root["timing"] = timing;
-  root["status"] = "ok";
-  std::ofstream out(run.output / "summary.json");
-  write_json(out, toml::value(root));
-  out << "\n";
-  if (!options.quiet) print_particle_result(result, run.output);
+  write_particle_summary(run, options, result, wall_s, 0.0);
   return 0;
 }
 

@@ -30,18 +30,15 @@ int run_replay_case(const PreparedRun& run, const RunOptions& options) {
   const std::vector<double> times = snapshot_times(file, grid, world.get());
   const ParticleRunSetup setup = particle_setup_in_channel(scene, grid, fp.re_tau);
   const double d_over_h = setup.params.re_star() / fp.re_tau;
-  SampleNeeds needs;
-  needs.top_bottom = setup.params.forces.has(Force::Lift);
-  needs.vorticity = setup.params.forces.has(Force::Magnus) || setup.params.spin;
-  needs.dudt = setup.params.forces.has(Force::FluidAcceleration) ||
-               setup.params.forces.has(Force::AddedMass);
+  const SampleNeeds needs = sample_needs(setup.params);
 
   // All snapshots are kept in memory when they fit in a quarter of it (cheap
   // replays of short stored periods); otherwise two at a time are read in turn.
   FlowState state(grid);
-  const double snapshot_bytes = 12.0 * 8.0 * static_cast<double>(grid.nx + 2) * (grid.ny + 2) *
-                                (grid.nz_local + 4);
-  const double memory = static_cast<double>(sysconf(_SC_PHYS_PAGES)) * sysconf(_SC_PAGE_SIZE);
+  const double snapshot_bytes =
+      12.0 * 8.0 * static_cast<double>(grid.nx + 2) * (grid.ny + 2) * (grid.nz_local + 4);
+  const double memory =
+      static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGE_SIZE));
   const bool cached = snapshot_bytes * static_cast<double>(times.size()) < 0.25 * memory;
   std::vector<FlowSnapshot> cache;
   auto load = [&](std::size_t n, FlowSnapshot& into) {
@@ -61,7 +58,8 @@ int run_replay_case(const PreparedRun& run, const RunOptions& options) {
   sampler.set_levels(first, first);
   ParticleSystem system(setup, sampler, world.get());
   const long long count = scene.integer("particles.count");
-  system.seed_particles(count, scene.real("particles.seed_height"), scene.real("particles.seed_floor"));
+  system.seed_particles(count, scene.real("particles.seed_height"),
+                        scene.real("particles.seed_floor"));
   ParticleRecorder recorder(scene, setup, world.get(), d_over_h);
   recorder.set_output(run.output);
   if (world.is_root()) fs::create_directories(run.output);
@@ -110,19 +108,7 @@ int run_replay_case(const PreparedRun& run, const RunOptions& options) {
   }
   const auto result = recorder.finish(system, run.output, step_s, particle_steps);
   if (!world.is_root()) return 0;
-  toml::table timing = result.timing;
-  timing["wall_s"] = seconds_since(t_start);
-  timing["mpi_ranks"] = world.size();
-  toml::table root;
-  root["case"] = scene.resolved();
-  root["particles"] = result.particles;
-  root["particles"].as_table()["d_over_h"] = d_over_h;
-  root["timing"] = timing;
-  root["status"] = "ok";
-  std::ofstream out(run.output / "summary.json");
-  write_json(out, toml::value(root));
-  out << "\n";
-  if (!options.quiet) print_particle_result(result, run.output);
+  write_particle_summary(run, options, result, seconds_since(t_start), d_over_h);
   return 0;
 }
 

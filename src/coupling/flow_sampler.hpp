@@ -3,6 +3,7 @@
 // units (length d, velocity u*, time d/u*; y measured up from the crests of
 // the bed grains). Implementations: analytic log-law profile, quiescent fluid
 // (here); live LES and replay of stored LES fields (coupling issue).
+#include "particles/particle_params.hpp"
 #include "particles/vec3.hpp"
 
 namespace salto {
@@ -21,6 +22,15 @@ struct SampleNeeds {
   bool vorticity = true;  // Magnus, spin
   bool dudt = true;       // fluid acceleration, added mass
 };
+
+// What the forces and spin of a scene read from the flow.
+inline SampleNeeds sample_needs(const ParticleParams& p) {
+  SampleNeeds n;
+  n.top_bottom = p.forces.has(Force::Lift);
+  n.vorticity = p.forces.has(Force::Magnus) || p.spin;
+  n.dudt = p.forces.has(Force::FluidAcceleration) || p.forces.has(Force::AddedMass);
+  return n;
+}
 
 class FlowSampler {
 public:

@@ -21,23 +21,13 @@ ParticleRunSetup particle_setup_in_channel(const CaseFile& scene, const ChannelG
   return s;
 }
 
-namespace {
-SampleNeeds needs_of(const ParticleParams& p) {
-  SampleNeeds n;
-  n.top_bottom = p.forces.has(Force::Lift);
-  n.vorticity = p.forces.has(Force::Magnus) || p.spin;
-  n.dudt = p.forces.has(Force::FluidAcceleration) || p.forces.has(Force::AddedMass);
-  return n;
-}
-} // namespace
-
 GrainsInFlow::GrainsInFlow(const CaseFile& scene, const ChannelGrid& grid, double re_tau,
                            MPI_Comm comm)
     : scene_(scene), grid_(grid), comm_(comm),
       setup_(particle_setup_in_channel(scene, grid, re_tau)),
       d_over_h_(setup_.params.re_star() / re_tau), earlier_(grid), later_(grid),
       recorder_(scene, setup_, comm, setup_.params.re_star() / re_tau),
-      needs_(needs_of(setup_.params)) {}
+      needs_(sample_needs(setup_.params)) {}
 
 void GrainsInFlow::after_flow_step(ChannelFlow& flow) {
   const FlowState& state = flow.state();

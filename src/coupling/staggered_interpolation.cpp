@@ -77,14 +77,16 @@ double StaggeredInterpolator::cubic_value(const Field3& f, Staggering where, con
   // for points a little outside the slab.
   const int kz0 = std::clamp(s.k - 1, -1, g_.nz_local + 2 * extra_planes - 3);
   double zn[4];
-  for (int a = 0; a < 4; ++a) zn[a] = kz0 + a - s.k;
+  for (int a = 0; a < 4; ++a)
+    zn[a] = kz0 + a - s.k;
   lagrange4(zn, s.fz, wz);
   // y: the four nodes around the point, kept inside the stored rows.
   const bool face = where == Staggering::VFace;
   const int lo = face ? 0 : -1, hi = g_.ny; // stored rows: faces 0..ny, centres -1..ny
   const int j0 = std::clamp(s.j - 1, lo, hi - 3);
   double yn[4];
-  for (int a = 0; a < 4; ++a) yn[a] = face ? g_.y_face[j0 + a] : g_.yc(j0 + a);
+  for (int a = 0; a < 4; ++a)
+    yn[a] = face ? g_.y_face[j0 + a] : g_.yc(j0 + a);
   const double y = face ? g_.y_face[s.j] + s.fy * (g_.y_face[s.j + 1] - g_.y_face[s.j])
                         : g_.yc(s.j) + s.fy * (g_.yc(s.j + 1) - g_.yc(s.j));
   lagrange4(yn, y, wy);

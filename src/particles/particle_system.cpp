@@ -57,10 +57,7 @@ ParticleSystem::ParticleSystem(const ParticleRunSetup& setup, const FlowSampler&
   if (!setup.slab_bounds.empty() &&
       setup.slab_bounds.size() != static_cast<std::size_t>(nranks_) + 1)
     throw std::logic_error("ParticleRunSetup::slab_bounds needs nranks + 1 entries");
-  const ForceSet& f = setup.params.forces;
-  needs_.top_bottom = f.has(Force::Lift);
-  needs_.vorticity = f.has(Force::Magnus) || setup.params.spin;
-  needs_.dudt = f.has(Force::FluidAcceleration) || f.has(Force::AddedMass);
+  needs_ = sample_needs(setup.params);
 }
 
 int ParticleSystem::owner_of(double z) const {
