@@ -78,16 +78,23 @@ void ParticleRecorder::after_step(const ParticleSystem& system) {
   if (root) dispersion_.sample(ids_, xs_, zs_);
   if (trace_count_ <= 0) return;
   const auto rows = system.gather_states(static_cast<std::uint64_t>(trace_count_));
+  const auto forces = system.gather_forces(static_cast<std::uint64_t>(trace_count_));
   if (!root) return;
   if (!trace_.is_open()) {
     trace_.open(trace_path_);
-    trace_ << "time,id,x,y,z,u,v,w,omega_x,omega_y,omega_z\n";
+    trace_ << "time,id,x,y,z,u,v,w,omega_x,omega_y,omega_z";
+    for (const char* f : {"weight", "drag", "lift", "magnus", "fluid_inertia", "basset"})
+      for (const char* c : {"x", "y", "z"})
+        trace_ << ",F_" << f << '_' << c;
+    trace_ << '\n';
     trace_.precision(9);
   }
-  for (const auto& r : rows) {
+  for (std::size_t q = 0; q < rows.size() && q < forces.size(); ++q) {
     trace_ << system.time();
-    for (double v : r)
+    for (double v : rows[q])
       trace_ << ',' << v;
+    for (std::size_t c = 1; c < forces[q].size(); ++c)
+      trace_ << ',' << forces[q][c];
     trace_ << '\n';
   }
 }

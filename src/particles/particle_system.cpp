@@ -608,6 +608,34 @@ std::vector<std::array<double, 10>> ParticleSystem::gather_states(std::uint64_t 
   return rows;
 }
 
+std::vector<std::array<double, 19>> ParticleSystem::gather_forces(std::uint64_t below) const {
+  const ParticleParams& P = setup_.params;
+  std::vector<double> mine;
+  for (std::size_t p = 0; p < store_.size(); ++p) {
+    if (store_.id[p] >= below) continue;
+    const Vec3 x = store_.position(p), u = store_.velocity(p), spin = store_.spin(p);
+    const FluidSample f = flow_.sample(x, time_, needs_);
+    Vec3 parts[6] = {Vec3::Zero(), Vec3::Zero(), Vec3::Zero(),
+                     Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
+    if (P.forces.has(Force::Weight)) parts[0] = submerged_weight(P);
+    if (P.forces.has(Force::Drag))
+      parts[1] = drag_factor((f.u - u).norm(), P.re_star()) * (f.u - u);
+    if (P.forces.has(Force::Lift)) parts[2] = lift_force(P, f, u);
+    if (P.forces.has(Force::Magnus)) parts[3] = magnus_force(f, u, spin);
+    parts[4] = fluid_inertia_force(P, f);
+    if (P.forces.has(Force::Basset)) parts[5] = basset_coefficient_ * basset_.integral(p);
+    mine.push_back(static_cast<double>(store_.id[p]));
+    for (const Vec3& v : parts)
+      mine.insert(mine.end(), {v.x(), v.y(), v.z()});
+  }
+  const std::vector<double> all = gather_to_root(mine);
+  std::vector<std::array<double, 19>> rows(all.size() / 19);
+  for (std::size_t q = 0; q < rows.size(); ++q)
+    std::copy(all.begin() + 19 * q, all.begin() + 19 * q + 19, rows[q].begin());
+  std::sort(rows.begin(), rows.end(), [](const auto& a, const auto& b) { return a[0] < b[0]; });
+  return rows;
+}
+
 void ParticleSystem::gather_positions(std::vector<std::uint64_t>& ids, std::vector<double>& x,
                                       std::vector<double>& z) const {
   std::vector<double> mine;

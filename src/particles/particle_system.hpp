@@ -73,6 +73,11 @@ public:
   // Full state rows (id, x, y, z, u, v, w, ox, oy, oz) of the grains with
   // id < below, gathered on the root and ordered by id.
   [[nodiscard]] std::vector<std::array<double, 10>> gather_states(std::uint64_t below) const;
+  // The forces on the grains with id < below at the current state, per unit
+  // grain volume (rho u*^2/d): id, then weight, drag, lift, Magnus, fluid
+  // inertia (fluid acceleration + added mass) and Basset, 3 components each
+  // (zero for forces the scene leaves out). Gathered on the root, by id.
+  [[nodiscard]] std::vector<std::array<double, 19>> gather_forces(std::uint64_t below) const;
   // Unwrapped positions of every particle, gathered on the root.
   void gather_positions(std::vector<std::uint64_t>& ids, std::vector<double>& x,
                         std::vector<double>& z) const;
