@@ -23,10 +23,22 @@ Vec3 SnapshotSampler::velocity(const FlowSnapshot& s, const Vec3& r) const {
           interp_.value(s.w, Staggering::WFace, r, e)};
 }
 
-Vec3 SnapshotSampler::centred(const Field3& a, const Field3& b, const Field3& c,
-                              const Vec3& r) const {
-  return {interp_.value(a, Staggering::Centre, r), interp_.value(b, Staggering::Centre, r),
-          interp_.value(c, Staggering::Centre, r)};
+void SnapshotSampler::velocity_levels(const Vec3& r, Vec3& at_a, Vec3& at_b) const {
+  if (cubic_) {
+    at_a = velocity(*a_, r);
+    at_b = a_ == b_ ? at_a : velocity(*b_, r);
+    return;
+  }
+  constexpr int e = FlowSnapshot::kExtraPlanes;
+  const auto su = interp_.locate(Staggering::UFace, r, e);
+  const auto sv = interp_.locate(Staggering::VFace, r, e);
+  const auto sw = interp_.locate(Staggering::WFace, r, e);
+  auto at = [&](const FlowSnapshot& q) {
+    return Vec3(StaggeredInterpolator::value_at(q.u, su), StaggeredInterpolator::value_at(q.v, sv),
+                StaggeredInterpolator::value_at(q.w, sw));
+  };
+  at_a = at(*a_);
+  at_b = a_ == b_ ? at_a : at(*b_);
 }
 
 FluidSample SnapshotSampler::sample(const Vec3& x, double t, const SampleNeeds& needs) const {
@@ -34,23 +46,34 @@ FluidSample SnapshotSampler::sample(const Vec3& x, double t, const SampleNeeds& 
   const double tc = t0_ + t * scale_;
   const double span = b_->time - a_->time;
   const double alpha = span > 0.0 ? std::clamp((tc - a_->time) / span, 0.0, 1.0) : 0.0;
-  auto both = [&](auto&& f) { return Vec3((1.0 - alpha) * f(*a_) + alpha * f(*b_)); };
+  auto mix = [&](const Vec3& va, const Vec3& vb) { return Vec3((1.0 - alpha) * va + alpha * vb); };
   FluidSample s;
-  const Vec3 ua = velocity(*a_, r), ub = a_ == b_ ? ua : velocity(*b_, r);
-  s.u = (1.0 - alpha) * ua + alpha * ub;
+  Vec3 ua, ub;
+  velocity_levels(r, ua, ub);
+  s.u = mix(ua, ub);
   if (needs.top_bottom) {
     const Vec3 half(0.0, 0.5 * scale_, 0.0);
-    s.u_top = both([&](const FlowSnapshot& q) { return velocity(q, r + half); });
-    s.u_bottom = both([&](const FlowSnapshot& q) { return velocity(q, r - half); });
+    Vec3 ta, tb, ba, bb;
+    velocity_levels(r + half, ta, tb);
+    velocity_levels(r - half, ba, bb);
+    s.u_top = mix(ta, tb);
+    s.u_bottom = mix(ba, bb);
   }
-  // Rates: channel units to particle units (u*/d = (u_tau/h) (h/d)).
-  if (needs.vorticity)
-    s.vorticity =
-        scale_ * both([&](const FlowSnapshot& q) { return centred(q.wx, q.wy, q.wz, r); });
-  if (needs.dudt) {
-    const Vec3 dudt = span > 0.0 ? Vec3((ub - ua) / span) : Vec3::Zero();
-    s.dudt =
-        scale_ * (dudt + both([&](const FlowSnapshot& q) { return centred(q.cx, q.cy, q.cz, r); }));
+  if (needs.vorticity || needs.dudt) {
+    // Rates: channel units to particle units (u*/d = (u_tau/h) (h/d)).
+    const auto sc = interp_.locate(Staggering::Centre, r, 0);
+    auto centred_at = [&](const Field3& f1, const Field3& f2, const Field3& f3) {
+      return Vec3(StaggeredInterpolator::value_at(f1, sc), StaggeredInterpolator::value_at(f2, sc),
+                  StaggeredInterpolator::value_at(f3, sc));
+    };
+    if (needs.vorticity)
+      s.vorticity =
+          scale_ * mix(centred_at(a_->wx, a_->wy, a_->wz), centred_at(b_->wx, b_->wy, b_->wz));
+    if (needs.dudt) {
+      const Vec3 dudt = span > 0.0 ? Vec3((ub - ua) / span) : Vec3::Zero();
+      s.dudt = scale_ *
+               (dudt + mix(centred_at(a_->cx, a_->cy, a_->cz), centred_at(b_->cx, b_->cy, b_->cz)));
+    }
   }
   return s;
 }

@@ -34,8 +34,8 @@ public:
 
 private:
   [[nodiscard]] Vec3 velocity(const FlowSnapshot& s, const Vec3& r) const;
-  [[nodiscard]] Vec3 centred(const Field3& a, const Field3& b, const Field3& c,
-                             const Vec3& r) const;
+  // Velocity at r at both time levels, each component's stencil found once.
+  void velocity_levels(const Vec3& r, Vec3& at_a, Vec3& at_b) const;
   const ChannelGrid& g_;
   StaggeredInterpolator interp_;
   double scale_, t0_;

@@ -45,7 +45,10 @@ StaggeredInterpolator::Stencil StaggeredInterpolator::locate(Staggering where, c
 
 double StaggeredInterpolator::value(const Field3& f, Staggering where, const Vec3& r,
                                     int extra_planes) const {
-  const Stencil s = locate(where, r, extra_planes);
+  return value_at(f, locate(where, r, extra_planes));
+}
+
+double StaggeredInterpolator::value_at(const Field3& f, const Stencil& s) {
   const double* p = f.data() + f.index(s.i, s.j, s.k);
   const std::ptrdiff_t sy = f.stride_y(), sz = f.stride_z();
   auto lerp = [](double a, double b, double t) { return a + t * (b - a); };

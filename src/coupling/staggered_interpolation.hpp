@@ -38,6 +38,9 @@ public:
     double fx, fy, fz;
   };
   [[nodiscard]] Stencil locate(Staggering where, const Vec3& r, int extra_planes) const;
+  // Trilinear value of f on a stencil found by locate() (reused across fields
+  // of the same staggering and time levels).
+  [[nodiscard]] static double value_at(const Field3& f, const Stencil& s);
 
 private:
   const ChannelGrid& g_;
