@@ -80,33 +80,6 @@ void convection_and_diffusion(const ChannelGrid& g, const FlowState& s, double n
   }
 }
 
-void add_wall_normal_diffusion(const ChannelGrid& g, const FlowState& s, double nu_factor,
-                               MomentumRhs& out) {
-  const int nx = g.nx, ny = g.ny, nzl = g.nz_local;
-  const std::ptrdiff_t sy = s.u.stride_y();
-  for (int k = 0; k < nzl; ++k)
-    for (int j = 0; j < ny; ++j) {
-      const std::ptrdiff_t o = s.u.index(0, j, k);
-      const double* u = s.u.data() + o;
-      const double* v = s.v.data() + o;
-      const double* w = s.w.data() + o;
-      double* ru = out.u.data() + o;
-      double* rv = out.v.data() + o;
-      double* rw = out.w.data() + o;
-      const double yn = nu_factor / (g.dyf(j + 1) * g.dyc(j));
-      const double ys = nu_factor / (g.dyf(j) * g.dyc(j));
-      for (int i = 0; i < nx; ++i) {
-        ru[i] += yn * (u[i + sy] - u[i]) - ys * (u[i] - u[i - sy]);
-        rw[i] += yn * (w[i + sy] - w[i]) - ys * (w[i] - w[i - sy]);
-      }
-      if (j == 0) continue;
-      const double vn = nu_factor / (g.dyc(j) * g.dyf(j));
-      const double vs = nu_factor / (g.dyc(j - 1) * g.dyf(j));
-      for (int i = 0; i < nx; ++i)
-        rv[i] += vn * (v[i + sy] - v[i]) - vs * (v[i] - v[i - sy]);
-    }
-}
-
 } // namespace salto
 
 namespace salto {

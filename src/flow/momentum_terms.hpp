@@ -22,10 +22,6 @@ void convection_and_diffusion(const ChannelGrid& g, const FlowState& s, double n
                               bool include_y_diffusion, MomentumRhs& out,
                               const Smagorinsky* sgs = nullptr);
 
-// out += nu d2/dy2 applied to u, v, w (scaled by `factor`).
-void add_wall_normal_diffusion(const ChannelGrid& g, const FlowState& s, double nu_factor,
-                               MomentumRhs& out);
-
 // The explicit part of one RK3 substep, in place:
 //   q += dt [gamma N(q) + zeta N_prev + a d2q/dy2 + drive e_x],
 // with a = alpha_k nu the Crank-Nicolson explicit half (0 when y is explicit).

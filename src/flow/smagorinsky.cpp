@@ -136,10 +136,4 @@ void Smagorinsky::add_stress_divergence_row(const FlowState& s, int j, int k,
   }
 }
 
-void Smagorinsky::add_stress_divergence(const FlowState& s, MomentumRhs& rhs) const {
-  for (int k = 0; k < g_.nz_local; ++k)
-    for (int j = 0; j < g_.ny; ++j)
-      add_stress_divergence_row(s, j, k, rhs);
-}
-
 } // namespace salto

@@ -23,9 +23,8 @@ public:
   Smagorinsky(const ChannelGrid& g, SmagorinskyParams params);
   // Computes nu_t from the current velocity; `u_tau` sets y+ for the damping.
   void update(const FlowState& s, double nu, double u_tau, MPI_Comm comm);
-  // rhs += div(2 nu_t S) for the three components (uses the last update()).
-  void add_stress_divergence(const FlowState& s, MomentumRhs& rhs) const;
-  // The same for the one row (j, k), so it can be fused with the convection loop.
+  // rhs += div(2 nu_t S) on the row (j, k) (uses the last update()); called from
+  // the convection loop so the row is still in cache.
   void add_stress_divergence_row(const FlowState& s, int j, int k, MomentumRhs& rhs) const;
   [[nodiscard]] const Field3& nu_t() const { return nu_t_; }
   [[nodiscard]] double max_nu_t_over_dx2() const { return max_rate_; }
