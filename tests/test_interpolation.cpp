@@ -100,7 +100,7 @@ TEST(Interpolation, CubicIsFourthOrderAcrossSlabsAndSeams) {
   auto error = [&](int n, Staggering where) {
     const Comm c;
     const ChannelGrid g(spec(n), c.rank(), c.size());
-    Field3 f(g.nx, g.ny, g.nz_local), wide(g.nx, g.ny, g.nz_local + 2);
+    Field3 f(g.nx, g.ny, g.nz_local), wide(g.nx, g.ny, g.nz_local, 2);
     fill(g, f, where, smooth);
     // Fill the widened field directly from the function (planes -2..nzl+1).
     for (int k = -2; k <= g.nz_local + 1; ++k)
@@ -109,7 +109,7 @@ TEST(Interpolation, CubicIsFourthOrderAcrossSlabsAndSeams) {
           const double x = where == Staggering::UFace ? g.x_face(i) : g.x_centre(i);
           const double z = where == Staggering::WFace ? g.z_face(k) : g.z_centre(k);
           const double y = where == Staggering::VFace ? (j >= 0 ? g.y_face[j] : 0.0) : g.yc(j);
-          wide(i, j, k + 1) = smooth(x, y, z);
+          wide(i, j, k) = smooth(x, y, z);
         }
     const StaggeredInterpolator interp(g);
     std::mt19937_64 rng(7 + c.rank());
@@ -118,8 +118,7 @@ TEST(Interpolation, CubicIsFourthOrderAcrossSlabsAndSeams) {
     double e = 0.0;
     for (int q = 0; q < 2000; ++q) {
       const Vec3 r(ux(rng), uy(rng), uz(rng));
-      e = std::max(e,
-                   std::abs(interp.cubic_value(wide, where, r, 1) - smooth(r.x(), r.y(), r.z())));
+      e = std::max(e, std::abs(interp.cubic_value(wide, where, r) - smooth(r.x(), r.y(), r.z())));
     }
     return c.max(e);
   };

@@ -39,7 +39,7 @@ launch_v = 0.5
   set_initial_condition(flow, {"rest", 0.0, 1});
   flow.state().dpdx_drive = 0.0; // no driving
   GrainsInFlow grains(scene, grid, 180.0, MPI_COMM_WORLD);
-  grains.after_flow_step(flow); // releases the grains
+  grains.step(flow); // releases the grains
   const double d_over_h = grains.setup().params.re_star() / 180.0;
   const double vp = M_PI / 6.0 * std::pow(d_over_h, 3), s = grains.setup().params.s();
   auto grain_momentum = [&] {
@@ -52,7 +52,7 @@ launch_v = 0.5
   const Vec3 total0 = fluid_momentum(flow) + grain_momentum();
   for (int n = 0; n < 30; ++n) {
     flow.step_with_dt(0.002);
-    grains.after_flow_step(flow);
+    grains.step(flow);
   }
   const Vec3 total = fluid_momentum(flow) + grain_momentum();
   const double scale = std::abs(total0.x());

@@ -5,6 +5,7 @@
 #include "core/case_schema.hpp"
 #include "core/errors.hpp"
 #include "core/mpi_comm.hpp"
+#include "flow/channel_flow.hpp"
 
 namespace salto {
 
@@ -18,17 +19,17 @@ int print_case_keys() {
 
 int check_case(const RunOptions& options) {
   const PreparedRun r = prepare(options);
+  const GridSpec grid = grid_spec_from_case(r.scene);
   if (Comm().is_root())
-    std::printf("%s: ok (case '%s', %lld x %lld x %lld cells, solver %s)\n",
-                options.case_path.c_str(), r.scene.name().c_str(), r.scene.integer("flow.grid.nx"),
-                r.scene.integer("flow.grid.ny"), r.scene.integer("flow.grid.nz"),
-                r.scene.text("flow.pressure.solver").c_str());
+    std::printf("%s: ok (case '%s', %d x %d x %d cells, solver %s)\n", options.case_path.c_str(),
+                r.scene.name().c_str(), grid.nx, grid.ny, grid.nz,
+                flow_params_from_case(r.scene).pressure_solver.c_str());
   return 0;
 }
 
 int run_case(const RunOptions& options) {
   const PreparedRun run = prepare(options);
-  const std::string mode = run.scene.text("flow.mode");
+  const std::string& mode = run.settings.flow_mode;
   if (mode == "les") return run_flow_case(run, options);
   if (mode == "replay") return run_replay_case(run, options);
   return run_particle_case(run, options);

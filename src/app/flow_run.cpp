@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 
 #include "app/run_support.hpp"
 #include "coupling/grains_in_flow.hpp"
@@ -10,11 +11,12 @@
 #include "core/json_writer.hpp"
 #include "core/mpi_comm.hpp"
 #include "core/progress.hpp"
+#include "core/run_clock.hpp"
 #include "flow/channel_flow.hpp"
 #include "flow/flow_output.hpp"
 #include "flow/initial_condition.hpp"
 #include "flow/statistics.hpp"
-#include <optional>
+#include "particles/particle_setup.hpp"
 
 namespace salto {
 
@@ -69,17 +71,16 @@ toml::value summary_table(const PreparedRun& run, const ChannelFlow& flow,
 int run_flow_case(const PreparedRun& run, const RunOptions& options) {
   const auto t_start = std::chrono::steady_clock::now();
   const CaseFile& scene = run.scene;
+  const RunSettings& rs = run.settings;
   const Comm world;
   const ChannelGrid grid(grid_spec_from_case(scene), world.rank(), world.size());
   ChannelFlow flow(grid, flow_params_from_case(scene), world.get());
   FlowStatistics stats(grid);
 
-  const std::string restart = scene.text("run.restart");
-  if (!restart.empty()) {
-    read_checkpoint(restart, flow, stats);
+  if (!rs.restart.empty()) {
+    read_checkpoint(rs.restart, flow, stats);
   } else {
-    set_initial_condition(flow, {scene.text("flow.init.type"), scene.real("flow.init.amplitude"),
-                                 static_cast<std::uint64_t>(scene.integer("run.seed"))});
+    set_initial_condition(flow, {rs.init_type, rs.init_amplitude, rs.seed});
   }
   // Input is valid: from here on files are written.
   if (world.is_root()) fs::create_directories(run.output);
@@ -87,25 +88,22 @@ int run_flow_case(const PreparedRun& run, const RunOptions& options) {
   const std::string checkpoint = (run.output / "checkpoint.h5").string();
   // Grains in the live flow, and snapshots for a later replay, when asked for.
   std::optional<GrainsInFlow> grains;
-  if (scene.integer("particles.count") > 0)
-    grains.emplace(scene, grid, flow.params().re_tau, world.get());
+  const ParticleRunSetup particles = particle_setup_from_case(scene);
+  if (particles.count > 0)
+    grains.emplace(particles, recorder_params_from_case(scene), coupling_params_from_case(scene),
+                   grid, flow.params().re_tau, world.get());
   if (grains) grains->recorder().set_output(run.output);
-  const long long snapshot_every = scene.integer("run.snapshot_interval");
   std::optional<SnapshotWriter> snapshots;
-  if (snapshot_every > 0) {
+  if (rs.snapshot_interval > 0) {
     snapshots.emplace((run.output / "snapshots.h5").string(), grid, world.get());
     snapshots->write(flow.state());
   }
-  if (grains) grains->after_flow_step(flow);
+  if (grains) grains->step(flow);
 
-  const long long max_steps = scene.integer("run.steps");
-  const double end_time = scene.real("run.end_time");
-  const double stats_start = scene.real("flow.stats.start_time");
-  const long long stats_every = scene.integer("flow.stats.interval");
-  const long long checkpoint_every = scene.integer("run.checkpoint_interval");
-  ProgressReporter progress(world.is_root() && !options.quiet,
-                            scene.real("run.progress_interval_s"), flow.state().step + max_steps,
-                            end_time);
+  const RunClock clock(rs.end_time, rs.steps);
+  const bool adaptive_dt = flow.params().fixed_dt <= 0.0;
+  ProgressReporter progress(world.is_root() && !options.quiet, rs.progress_interval_s,
+                            flow.state().step + rs.steps, rs.end_time);
   if (world.is_root() && !options.quiet)
     std::fprintf(stderr,
                  "salto: case '%s', %d x %d x %d cells on %d rank(s), %s pressure, out %s\n",
@@ -115,36 +113,33 @@ int run_flow_case(const PreparedRun& run, const RunOptions& options) {
   double flow_step_s = 0.0, particle_wall_s = 0.0;
   long long timed_steps = 0, done = 0;
   flow.timers().reset();
-  while (done < max_steps && flow.state().time < end_time * (1.0 - 1e-12)) {
+  while (clock.running(flow.state().time, done)) {
     const auto t0 = std::chrono::steady_clock::now();
     if (done == 1) flow.timers().reset(); // the first step carries start-up costs
-    if (scene.real("flow.time.fixed_dt") <= 0.0 && end_time < 1e29) {
-      // Land exactly on end_time.
-      const double dt = std::min(flow.stable_dt(), end_time - flow.state().time);
-      flow.step_with_dt(dt);
-    } else {
+    // The LES step (adaptive steps land exactly on the end time).
+    if (adaptive_dt && clock.has_end_time())
+      flow.step_with_dt(clock.landing_step(flow.state().time, flow.stable_dt()));
+    else
       flow.step();
-    }
     if (done >= 1) {
       flow_step_s += seconds_since(t0);
       ++timed_steps;
     }
     ++done;
-    if (flow.state().time >= stats_start && flow.state().step % stats_every == 0)
-      stats.sample(flow);
-    if (checkpoint_every > 0 && flow.state().step % checkpoint_every == 0)
-      write_checkpoint(checkpoint, flow, stats);
-    if (snapshots && flow.state().step % snapshot_every == 0) snapshots->write(flow.state());
+    const long long step = flow.state().step;
+    if (flow.state().time >= rs.stats_start && step % rs.stats_interval == 0) stats.sample(flow);
+    if (RunClock::due(step, rs.checkpoint_interval)) write_checkpoint(checkpoint, flow, stats);
+    if (snapshots && RunClock::due(step, rs.snapshot_interval)) snapshots->write(flow.state());
     if (grains) {
       ScopedTimer t(particle_wall_s);
-      grains->after_flow_step(flow);
+      grains->step(flow); // release if due, advance to the flow's time, feed back
     }
-    progress.update(flow.state().step, flow.state().time, flow.last_dt(), flow.last_cfl());
+    progress.update(step, flow.state().time, flow.last_dt(), flow.last_cfl());
   }
   progress.update(flow.state().step, flow.state().time, flow.last_dt(), flow.last_cfl(), true);
 
   write_checkpoint(checkpoint, flow, stats);
-  if (scene.boolean("run.write_fields"))
+  if (rs.write_fields)
     write_fields((run.output / "fields.h5").string(), (run.output / "fields.xdmf").string(), flow);
   const double wall_s = seconds_since(t_start);
   toml::value summary = summary_table(run, flow, stats, wall_s, flow_step_s, timed_steps);
@@ -157,8 +152,7 @@ int run_flow_case(const PreparedRun& run, const RunOptions& options) {
     for (const auto& [k, v] : grain_result->timing)
       timing[k] = v;
     timing["particles_with_sampling_s"] = particle_wall_s;
-    summary.as_table()["particles"].as_table()["d_over_h"] =
-        grains->setup().params.re_star() / flow.params().re_tau;
+    summary.as_table()["particles"].as_table()["d_over_h"] = grains->d_over_h();
   }
   if (world.is_root()) {
     stats.write_csv((run.output / "profiles.csv").string(), flow);

@@ -10,6 +10,7 @@
 #include "core/json_writer.hpp"
 #include "core/mpi_comm.hpp"
 #include "core/progress.hpp"
+#include "core/run_clock.hpp"
 #include "coupling/analytic_samplers.hpp"
 #include "particles/dispersion.hpp"
 #include "particles/particle_recorder.hpp"
@@ -21,9 +22,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::unique_ptr<FlowSampler> make_sampler(const CaseFile& scene, const ParticleParams& p) {
-  if (scene.text("flow.mode") == "quiescent") return std::make_unique<QuiescentSampler>();
-  return std::make_unique<LogLawSampler>(p.re_star(), scene.real("particles.bed.virtual_origin"));
+std::unique_ptr<FlowSampler> make_sampler(const std::string& mode, const ParticleRunSetup& s) {
+  if (mode == "quiescent") return std::make_unique<QuiescentSampler>();
+  return std::make_unique<LogLawSampler>(s.params.re_star(), s.bed_virtual_origin);
 }
 
 } // namespace
@@ -59,23 +60,22 @@ void print_particle_result(const ParticleRecorder::Result& r, const fs::path& ou
 int run_particle_case(const PreparedRun& run, const RunOptions& options) {
   const auto t_start = std::chrono::steady_clock::now();
   const CaseFile& scene = run.scene;
+  const RunSettings& rs = run.settings;
   const Comm world;
   const ParticleRunSetup setup = particle_setup_from_case(scene);
-  const auto sampler = make_sampler(scene, setup.params);
+  const auto sampler = make_sampler(rs.flow_mode, setup);
   ParticleSystem system(setup, *sampler, world.get());
-  const long long count = scene.integer("particles.count");
-  system.seed_particles(count, scene.real("particles.seed_height"),
-                        scene.real("particles.seed_floor"));
+  system.seed_particles();
+  const long long count = setup.count;
   if (world.is_root()) fs::create_directories(run.output);
   world.barrier();
 
-  const double end_time = scene.real("particles.end_time");
-  const long long max_steps = std::min<long long>(
-      scene.integer("run.steps"), static_cast<long long>(std::llround(end_time / setup.dt)));
-  ParticleRecorder recorder(scene, setup, world.get());
+  const RunClock clock = RunClock::fixed_steps(setup.end_time, setup.dt, rs.steps);
+  const long long max_steps = clock.max_steps();
+  ParticleRecorder recorder(recorder_params_from_case(scene), setup, world.get());
   recorder.set_output(run.output);
-  ProgressReporter progress(world.is_root() && !options.quiet,
-                            scene.real("run.progress_interval_s"), max_steps, 1e30);
+  ProgressReporter progress(world.is_root() && !options.quiet, rs.progress_interval_s, max_steps,
+                            1e30);
   if (world.is_root() && !options.quiet)
     std::fprintf(stderr,
                  "salto: case '%s': %lld grains, %s flow, Re* = %.2f, tau* = %.4f, dt = %g d/u*, "
@@ -83,7 +83,7 @@ int run_particle_case(const PreparedRun& run, const RunOptions& options) {
                  scene.name().c_str(), count, sampler->name(), setup.params.re_star(),
                  setup.params.tau_star, setup.dt, max_steps, world.size());
   double step_s = 0.0;
-  for (long long n = 0; n < max_steps; ++n) {
+  while (clock.running(system.time(), system.steps())) {
     const auto t0 = std::chrono::steady_clock::now();
     system.step();
     step_s += seconds_since(t0);

@@ -13,8 +13,10 @@
 #include "core/json_writer.hpp"
 #include "core/mpi_comm.hpp"
 #include "core/progress.hpp"
+#include "core/run_clock.hpp"
 #include "coupling/grains_in_flow.hpp"
 #include "coupling/snapshot_file.hpp"
+#include "particles/particle_setup.hpp"
 
 namespace salto {
 
@@ -23,12 +25,15 @@ namespace fs = std::filesystem;
 int run_replay_case(const PreparedRun& run, const RunOptions& options) {
   const auto t_start = std::chrono::steady_clock::now();
   const CaseFile& scene = run.scene;
+  const RunSettings& rs = run.settings;
   const Comm world;
   const ChannelGrid grid(grid_spec_from_case(scene), world.rank(), world.size());
   const FlowParams fp = flow_params_from_case(scene);
-  const std::string file = scene.text("flow.replay.file");
+  const std::string& file = rs.replay_file;
   const std::vector<double> times = snapshot_times(file, grid, world.get());
-  const ParticleRunSetup setup = particle_setup_in_channel(scene, grid, fp.re_tau);
+  const ParticleRunSetup setup =
+      particle_setup_in_channel(particle_setup_from_case(scene), grid, fp.re_tau);
+  const CouplingParams coupling = coupling_params_from_case(scene);
   const double d_over_h = setup.params.re_star() / fp.re_tau;
   const SampleNeeds needs = sample_needs(setup.params);
 
@@ -53,20 +58,17 @@ int run_replay_case(const PreparedRun& run, const RunOptions& options) {
   FlowSnapshot earlier(grid), later(grid);
   if (!cached) load(0, later);
   const FlowSnapshot* first = cached ? &cache[0] : &later;
-  SnapshotSampler sampler(grid, d_over_h, times.front(),
-                          scene.text("particles.interpolation") == "cubic");
+  SnapshotSampler sampler(grid, d_over_h, times.front(), coupling.cubic);
   sampler.set_levels(first, first);
   ParticleSystem system(setup, sampler, world.get());
-  const long long count = scene.integer("particles.count");
-  system.seed_particles(count, scene.real("particles.seed_height"),
-                        scene.real("particles.seed_floor"));
-  ParticleRecorder recorder(scene, setup, world.get(), d_over_h);
+  system.seed_particles();
+  const long long count = setup.count;
+  ParticleRecorder recorder(recorder_params_from_case(scene), setup, world.get(), d_over_h);
   recorder.set_output(run.output);
   if (world.is_root()) fs::create_directories(run.output);
   world.barrier();
 
-  const double end_time = scene.real("particles.end_time");
-  const long long max_steps = scene.integer("run.steps");
+  const RunClock clock(setup.end_time, rs.steps);
   const double period = times.back() - times.front();
   if (world.is_root() && !options.quiet)
     std::fprintf(stderr,
@@ -74,14 +76,12 @@ int run_replay_case(const PreparedRun& run, const RunOptions& options) {
                  "d/h = %.4f, dt = %g d/u*\n",
                  scene.name().c_str(), count, times.size(), period, cached ? ", in memory" : "",
                  d_over_h, setup.dt);
-  ProgressReporter progress(world.is_root() && !options.quiet,
-                            scene.real("run.progress_interval_s"), 0, end_time);
+  ProgressReporter progress(world.is_root() && !options.quiet, rs.progress_interval_s, 0,
+                            clock.end_time());
   double step_s = 0.0;
   long long particle_steps = 0, cycle = 0;
   std::size_t next = 1;
-  // One tolerance for "another step fits before t" everywhere, so the loops agree.
-  auto fits = [&](double t) { return system.time() + setup.dt <= t + 1e-9 * setup.dt; };
-  while (fits(end_time) && system.steps() < max_steps) {
+  while (clock.fits(system.time(), setup.dt, system.steps())) {
     if (next == times.size()) { // loop: continue in time from the first snapshot
       next = 1;
       ++cycle;
@@ -95,10 +95,11 @@ int run_replay_case(const PreparedRun& run, const RunOptions& options) {
       load(next, later);
       sampler.set_levels(&earlier, &later);
     }
-    const double target = std::min(sampler.to_particle_time(times[next]), end_time);
+    const double target = std::min(sampler.to_particle_time(times[next]), clock.end_time());
     ++next;
     const auto t0 = std::chrono::steady_clock::now();
-    while (fits(target) && system.steps() < max_steps) {
+    while (RunClock::fits_before(system.time(), setup.dt, target) &&
+           system.steps() < clock.max_steps()) {
       system.step();
       particle_steps += count;
       recorder.after_step(system);

@@ -9,17 +9,39 @@ namespace salto {
 
 namespace fs = std::filesystem;
 
+RunSettings run_settings_from_case(const CaseFile& scene) {
+  RunSettings r;
+  r.flow_mode = scene.text("flow.mode");
+  r.steps = scene.integer("run.steps");
+  r.end_time = scene.real("run.end_time");
+  r.progress_interval_s = scene.real("run.progress_interval_s");
+  r.checkpoint_interval = scene.integer("run.checkpoint_interval");
+  r.snapshot_interval = scene.integer("run.snapshot_interval");
+  r.restart = scene.text("run.restart");
+  r.write_fields = scene.boolean("run.write_fields");
+  r.seed = static_cast<std::uint64_t>(scene.integer("run.seed"));
+  r.stats_start = scene.real("flow.stats.start_time");
+  r.stats_interval = scene.integer("flow.stats.interval");
+  r.init_type = scene.text("flow.init.type");
+  r.init_amplitude = scene.real("flow.init.amplitude");
+  r.replay_file = scene.text("flow.replay.file");
+  return r;
+}
+
 PreparedRun prepare(const RunOptions& options) {
-  PreparedRun r{CaseFile::load(options.case_path, options.overrides), {}};
+  PreparedRun r{CaseFile::load(options.case_path, options.overrides), {}, {}};
+  r.settings = run_settings_from_case(r.scene);
   r.output = options.output_dir.empty() ? fs::path("output") / r.scene.name()
                                         : fs::path(options.output_dir);
-  const std::string mode = r.scene.text("flow.mode");
-  if (mode == "replay" && r.scene.text("flow.replay.file").empty())
+  const std::string& mode = r.settings.flow_mode;
+  const ParticleRunSetup particles = particle_setup_from_case(r.scene);
+  const bool in_channel = mode == "les" || mode == "replay";
+  if (!in_channel || particles.count > 0) check_particle_setup(particles, r.scene.origin());
+  if (mode == "replay" && r.settings.replay_file.empty())
     throw InputError(r.scene.origin() + ": key 'flow.replay.file' must name the snapshots.h5 "
                                         "of an earlier run for flow.mode = \"replay\"");
-  if ((mode == "replay" || mode == "les") && r.scene.integer("particles.count") > 0) {
-    (void)particle_setup_from_case(r.scene);
-    if (r.scene.integer("flow.grid.nz") < 2 * Comm().size())
+  if ((mode == "replay" || mode == "les") && particles.count > 0) {
+    if (grid_spec_from_case(r.scene).nz < 2 * Comm().size())
       throw InputError(r.scene.origin() + ": key 'flow.grid.nz' must give every rank at least 2 "
                                           "z-planes when grains are in the flow");
   }
@@ -29,11 +51,9 @@ PreparedRun prepare(const RunOptions& options) {
     ChannelGrid grid(spec, world.rank(), world.size()); // checks nz against the rank count
     if (spec.nx % 2 != 0)
       throw InputError(r.scene.origin() + ": key 'flow.grid.nx' must be even for the real FFT");
-  } else {
-    (void)particle_setup_from_case(r.scene); // throws on inconsistent particle keys
   }
   (void)r.scene.sweep_entries(); // a malformed [sweep] table is an input error too
-  const std::string restart = r.scene.text("run.restart");
+  const std::string& restart = r.settings.restart;
   if (!restart.empty() && !fs::exists(restart))
     throw InputError(r.scene.origin() + ": key 'run.restart': file '" + restart + "' not found");
   if (fs::exists(r.output) && !fs::is_directory(r.output))

@@ -1,7 +1,9 @@
 #pragma once
 // What every run shares: the checked scene and its output folder, found
 // before any file is written.
+#include <cstdint>
 #include <filesystem>
+#include <string>
 
 #include "app/commands.hpp"
 #include "core/case_file.hpp"
@@ -9,9 +11,29 @@
 
 namespace salto {
 
+// The run.* keys and the flow's run-time schedule, read once.
+struct RunSettings {
+  std::string flow_mode;             // les, replay, loglaw, quiescent
+  long long steps = 0;               // cap on steps
+  double end_time = 1e30;            // h/u_tau (flow and live grains)
+  double progress_interval_s = 1.0;  // wall seconds between progress lines
+  long long checkpoint_interval = 0; // steps (0: at the end only)
+  long long snapshot_interval = 0;   // steps between stored snapshots (0: none)
+  std::string restart;               // checkpoint to start from
+  bool write_fields = true;
+  std::uint64_t seed = 12345; // of the initial perturbations
+  double stats_start = 0.0;   // h/u_tau: flow statistics from here
+  long long stats_interval = 1;
+  std::string init_type = "turbulent";
+  double init_amplitude = 0.15;
+  std::string replay_file; // snapshots.h5 of an earlier run (replay)
+};
+RunSettings run_settings_from_case(const CaseFile& scene);
+
 struct PreparedRun {
   CaseFile scene;
   std::filesystem::path output;
+  RunSettings settings;
 };
 
 // Loads and checks the scene (throws InputError naming the key); writes nothing.

@@ -45,4 +45,20 @@ void Comm::sum_in_place(std::vector<double>& values) const {
                 comm_);
 }
 
+std::vector<double> Comm::gather_to_root(const std::vector<double>& mine) const {
+  int n = static_cast<int>(mine.size());
+  std::vector<int> counts(size_), displs(size_);
+  MPI_Gather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm_);
+  std::vector<double> all;
+  if (rank_ == 0) {
+    int total = 0;
+    for (int r = 0; r < size_; ++r)
+      displs[r] = total, total += counts[r];
+    all.resize(total);
+  }
+  MPI_Gatherv(mine.data(), n, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE, 0,
+              comm_);
+  return all;
+}
+
 } // namespace salto

@@ -2,7 +2,7 @@
 // Analytic flows for particle runs without the LES.
 #include <vector>
 
-#include "coupling/flow_sampler.hpp"
+#include "particles/flow_sampler.hpp"
 
 namespace salto {
 

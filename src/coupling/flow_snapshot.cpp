@@ -7,36 +7,17 @@
 namespace salto {
 
 FlowSnapshot::FlowSnapshot(const ChannelGrid& g)
-    : u(g.nx, g.ny, g.nz_local + 2), v(g.nx, g.ny, g.nz_local + 2), w(g.nx, g.ny, g.nz_local + 2) {}
+    : u(g.nx, g.ny, g.nz_local, kVelocityGhosts), v(g.nx, g.ny, g.nz_local, kVelocityGhosts),
+      w(g.nx, g.ny, g.nz_local, kVelocityGhosts) {}
 
 namespace {
-// Copies planes -1..nzl of `from` into `wide` (offset by one plane), then
-// fetches the second ghost planes: the down neighbour's plane nzl-2 becomes
-// plane -2, the up neighbour's plane 1 becomes plane nzl+1.
+// The slab's planes (x and y ghosts included) into the wider field, whose z
+// ghosts then come from the neighbours.
 void widen(const Field3& from, Field3& wide, MPI_Comm comm) {
-  const int nzl = from.nz_local();
   const auto plane = static_cast<std::size_t>(from.stride_z());
-  for (int k = -1; k <= nzl; ++k)
-    std::copy(from.data() + from.index(-1, -1, k), from.data() + from.index(-1, -1, k) + plane,
-              wide.data() + wide.index(-1, -1, k + 1));
-  int rank = 0, size = 1;
-  MPI_Comm_rank(comm, &rank);
-  MPI_Comm_size(comm, &size);
-  const double* second_top = from.data() + from.index(-1, -1, nzl - 2);
-  const double* second_bottom = from.data() + from.index(-1, -1, 1);
-  double* low = wide.data() + wide.index(-1, -1, -1);       // plane -2
-  double* high = wide.data() + wide.index(-1, -1, nzl + 2); // plane nzl+1
-  const int n = static_cast<int>(plane);
-  if (size == 1) {
-    std::copy(second_top, second_top + plane, low);
-    std::copy(second_bottom, second_bottom + plane, high);
-    return;
-  }
-  const int up = (rank + 1) % size, down = (rank + size - 1) % size;
-  MPI_Sendrecv(second_top, n, MPI_DOUBLE, up, 31, low, n, MPI_DOUBLE, down, 31, comm,
-               MPI_STATUS_IGNORE);
-  MPI_Sendrecv(second_bottom, n, MPI_DOUBLE, down, 32, high, n, MPI_DOUBLE, up, 32, comm,
-               MPI_STATUS_IGNORE);
+  for (int k = 0; k < from.nz_local(); ++k)
+    std::copy(from.plane(k), from.plane(k) + plane, wide.plane(k));
+  exchange_z_planes(wide, comm);
 }
 } // namespace
 
@@ -57,11 +38,10 @@ void FlowSnapshot::compute_derived(const ChannelGrid& g, const SampleNeeds& need
   for (int k = 0; k < nzl; ++k)
     for (int j = -1; j <= ny; ++j)
       for (int i = 0; i < nx; ++i) {
-        const int q = k + kExtraPlanes; // storage plane of k in the widened velocity
-        uc(i, j, k) = 0.5 * (u(i, j, q) + u(i + 1, j, q));
-        wc(i, j, k) = 0.5 * (w(i, j, q) + w(i, j, q + 1));
+        uc(i, j, k) = 0.5 * (u(i, j, k) + u(i + 1, j, k));
+        wc(i, j, k) = 0.5 * (w(i, j, k) + w(i, j, k + 1));
         // v is odd about each wall: the ghost centre mirrors the first one.
-        if (j >= 0 && j < ny) vc(i, j, k) = 0.5 * (v(i, j, q) + v(i, j + 1, q));
+        if (j >= 0 && j < ny) vc(i, j, k) = 0.5 * (v(i, j, k) + v(i, j + 1, k));
       }
   for (int k = 0; k < nzl; ++k)
     for (int i = 0; i < nx; ++i) {

@@ -6,17 +6,17 @@
 
 #include "core/field.hpp"
 #include "core/grid.hpp"
-#include "coupling/flow_sampler.hpp"
 #include "flow/flow_state.hpp"
+#include "particles/flow_sampler.hpp"
 
 namespace salto {
 
 struct FlowSnapshot {
   explicit FlowSnapshot(const ChannelGrid& g);
-  // Velocity with two ghost planes in z (plane k stored at k + 1), so a grain
-  // whose predicted position leaves the slab by less than a cell is still
-  // interpolated exactly as on one rank.
-  static constexpr int kExtraPlanes = 1;
+  // The velocity has two ghost planes in z, so a grain whose predicted
+  // position leaves the slab by less than a cell is still interpolated exactly
+  // as on one rank.
+  static constexpr int kVelocityGhosts = 2;
   Field3 u, v, w;
   Field3 wx, wy, wz; // vorticity at centres (only when needed)
   Field3 cx, cy, cz; // (u . grad) u at centres (only when needed)

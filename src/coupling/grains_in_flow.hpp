@@ -1,8 +1,16 @@
 #pragma once
-// Grains in the live LES, in one process: after every flow step the new
-// velocity is captured, and the particles advance with their own step dt_p up
-// to the new flow time, sampling the fields interpolated between the flow's
-// last two time levels. Their time lags the flow's by less than dt_p.
+// Grains in the live LES, in one process. One coupled step:
+//   1. the LES advances one step dt_f (flow/channel_flow.cpp: RK3 with a
+//      projection per substep);
+//   2. grains_in_flow.step(flow):
+//      a. release-if-due: once the flow passes particles.release_time the
+//         grains are seeded (and nothing else happens this step);
+//      b. the new velocity is captured as the later of two time levels;
+//      c. advance-to(t): the grains take their own steps dt_p up to the new
+//         flow time, sampling the fields interpolated between the two levels
+//         (their time lags the flow's by less than dt_p);
+//      d. feed-back(flow), with two-way coupling only: the fluid gets the
+//         opposite of the grains' fluid impulses, and is projected again.
 #include <memory>
 #include <optional>
 
@@ -14,18 +22,29 @@
 
 namespace salto {
 
+// The coupling's own keys (particles.release_time, .interpolation, .two_way).
+struct CouplingParams {
+  double release_time = 0.0; // h/u_tau
+  bool cubic = false;        // cubic Lagrange velocity interpolation, else trilinear
+  bool two_way = false;
+};
+CouplingParams coupling_params_from_case(const CaseFile& scene);
+
 // The particle setup of a scene whose grains live in the channel of `grid`:
 // footprint and slab bounds from the flow, in grain diameters.
-ParticleRunSetup particle_setup_in_channel(const CaseFile& scene, const ChannelGrid& grid,
-                                           double re_tau);
+ParticleRunSetup particle_setup_in_channel(const ParticleRunSetup& scene_setup,
+                                           const ChannelGrid& grid, double re_tau);
 
 class GrainsInFlow {
 public:
+  GrainsInFlow(const ParticleRunSetup& scene_setup, const RecorderParams& recording,
+               const CouplingParams& coupling, const ChannelGrid& grid, double re_tau,
+               MPI_Comm comm);
+  // All from the scene's keys.
   GrainsInFlow(const CaseFile& scene, const ChannelGrid& grid, double re_tau, MPI_Comm comm);
-  // Releases the grains once the flow passes particles.release_time, then
-  // advances them to the flow's time. Collective.
-  // With two-way coupling on, the grains' impulses are then given back to `flow`.
-  void after_flow_step(ChannelFlow& flow);
+  // Steps 2a-2d above, after each flow step. Collective.
+  void step(ChannelFlow& flow);
+
   // Momentum given to the fluid so far (two-way coupling), channel units.
   [[nodiscard]] const Vec3& momentum_to_fluid() const { return to_fluid_; }
   [[nodiscard]] bool released() const { return system_ != nullptr; }
@@ -34,20 +53,26 @@ public:
   [[nodiscard]] const ParticleSystem* system() const { return system_.get(); }
   ParticleRecorder& recorder() { return recorder_; }
   [[nodiscard]] const ParticleRunSetup& setup() const { return setup_; }
+  [[nodiscard]] double d_over_h() const { return d_over_h_; }
 
 private:
-  const CaseFile& scene_;
+  void release(ChannelFlow& flow);
+  void capture_level(const FlowState& state);
+  void advance_to(double flow_time);
+  void feed_back(ChannelFlow& flow);
+
   const ChannelGrid& grid_;
   MPI_Comm comm_;
+  CouplingParams coupling_;
   ParticleRunSetup setup_;
   double d_over_h_;
+  SampleNeeds needs_;
   FlowSnapshot earlier_, later_;
   std::optional<SnapshotSampler> sampler_;
   std::unique_ptr<ParticleSystem> system_;
   ParticleRecorder recorder_;
   double step_s_ = 0.0;
   long long particle_steps_ = 0;
-  SampleNeeds needs_;
   std::optional<MomentumSource> source_;
   Vec3 to_fluid_ = Vec3::Zero();
 };

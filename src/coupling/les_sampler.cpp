@@ -14,13 +14,12 @@ void SnapshotSampler::set_levels(const FlowSnapshot* earlier, const FlowSnapshot
 }
 
 Vec3 SnapshotSampler::velocity(const FlowSnapshot& s, const Vec3& r) const {
-  constexpr int e = FlowSnapshot::kExtraPlanes;
   if (cubic_)
-    return {interp_.cubic_value(s.u, Staggering::UFace, r, e),
-            interp_.cubic_value(s.v, Staggering::VFace, r, e),
-            interp_.cubic_value(s.w, Staggering::WFace, r, e)};
-  return {interp_.value(s.u, Staggering::UFace, r, e), interp_.value(s.v, Staggering::VFace, r, e),
-          interp_.value(s.w, Staggering::WFace, r, e)};
+    return {interp_.cubic_value(s.u, Staggering::UFace, r),
+            interp_.cubic_value(s.v, Staggering::VFace, r),
+            interp_.cubic_value(s.w, Staggering::WFace, r)};
+  return {interp_.value(s.u, Staggering::UFace, r), interp_.value(s.v, Staggering::VFace, r),
+          interp_.value(s.w, Staggering::WFace, r)};
 }
 
 void SnapshotSampler::velocity_levels(const Vec3& r, Vec3& at_a, Vec3& at_b) const {
@@ -29,7 +28,7 @@ void SnapshotSampler::velocity_levels(const Vec3& r, Vec3& at_a, Vec3& at_b) con
     at_b = a_ == b_ ? at_a : velocity(*b_, r);
     return;
   }
-  constexpr int e = FlowSnapshot::kExtraPlanes;
+  constexpr int e = FlowSnapshot::kVelocityGhosts;
   const auto su = interp_.locate(Staggering::UFace, r, e);
   const auto sv = interp_.locate(Staggering::VFace, r, e);
   const auto sw = interp_.locate(Staggering::WFace, r, e);
@@ -61,7 +60,7 @@ FluidSample SnapshotSampler::sample(const Vec3& x, double t, const SampleNeeds& 
   }
   if (needs.vorticity || needs.dudt) {
     // Rates: channel units to particle units (u*/d = (u_tau/h) (h/d)).
-    const auto sc = interp_.locate(Staggering::Centre, r, 0);
+    const auto sc = interp_.locate(Staggering::Centre, r, 1);
     auto centred_at = [&](const Field3& f1, const Field3& f2, const Field3& f3) {
       return Vec3(StaggeredInterpolator::value_at(f1, sc), StaggeredInterpolator::value_at(f2, sc),
                   StaggeredInterpolator::value_at(f3, sc));

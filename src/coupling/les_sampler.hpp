@@ -5,9 +5,9 @@
 // are the live flow before and after its step, or two stored snapshots
 // (replay). Maps particle units (d, u*, d/u*) to channel units (h, u_tau,
 // h/u_tau) with d/h = Re* / Re_tau; the bed crests are the bottom wall.
-#include "coupling/flow_sampler.hpp"
 #include "coupling/flow_snapshot.hpp"
 #include "coupling/staggered_interpolation.hpp"
+#include "particles/flow_sampler.hpp"
 
 namespace salto {
 

@@ -2,14 +2,15 @@
 
 #include <cmath>
 
+#include "core/halo.hpp"
 #include "core/mpi_comm.hpp"
 
 namespace salto {
 
 MomentumSource::MomentumSource(const ChannelGrid& g, double d_over_h, MPI_Comm comm)
     : g_(g), interp_(g), scale_(d_over_h), grain_volume_(M_PI / 6.0 * std::pow(d_over_h, 3)),
-      comm_(comm), mx_(g.nx, g.ny, g.nz_local + 2), my_(g.nx, g.ny, g.nz_local + 2),
-      mz_(g.nx, g.ny, g.nz_local + 2) {}
+      comm_(comm), mx_(g.nx, g.ny, g.nz_local, kGhosts), my_(g.nx, g.ny, g.nz_local, kGhosts),
+      mz_(g.nx, g.ny, g.nz_local, kGhosts) {}
 
 void MomentumSource::deposit(const Vec3& x, const Vec3& impulse) {
   const Vec3 r = x * scale_;
@@ -20,7 +21,7 @@ void MomentumSource::deposit(const Vec3& x, const Vec3& impulse) {
   for (int c = 0; c < 3; ++c) {
     if (m[c] == 0.0) continue;
     Field3& f = *parts[c].first;
-    const auto s = interp_.locate(parts[c].second, r, 1);
+    const auto s = interp_.locate(parts[c].second, r, kGhosts);
     for (int dk = 0; dk < 2; ++dk)
       for (int dj = 0; dj < 2; ++dj)
         for (int di = 0; di < 2; ++di) {
@@ -31,47 +32,13 @@ void MomentumSource::deposit(const Vec3& x, const Vec3& impulse) {
 }
 
 void MomentumSource::fold_ghosts(Field3& f, bool face_in_y) {
-  const int nx = g_.nx, ny = g_.ny, nzl = g_.nz_local; // f has nzl + 2 planes (offset 1)
-  // z: storage planes -1, 0 (k = -2, -1) belong to the down neighbour's top two
-  // planes, storage planes nzl + 1, nzl + 2 to the up neighbour's bottom two.
-  const auto plane = static_cast<std::size_t>(f.stride_z());
-  const int n = static_cast<int>(2 * plane);
-  std::vector<double> low(f.data() + f.index(-1, -1, -1),
-                          f.data() + f.index(-1, -1, -1) + 2 * plane);
-  std::vector<double> high(f.data() + f.index(-1, -1, nzl + 1),
-                           f.data() + f.index(-1, -1, nzl + 1) + 2 * plane);
-  std::vector<double> from_up(2 * plane), from_down(2 * plane);
-  int rank = 0, size = 1;
-  MPI_Comm_rank(comm_, &rank);
-  MPI_Comm_size(comm_, &size);
-  if (size == 1) {
-    from_up = low;    // my k = -2, -1 are my own top planes
-    from_down = high; // my k = nzl, nzl+1 are my own bottom planes
-  } else {
-    const int up = (rank + 1) % size, down = (rank + size - 1) % size;
-    MPI_Sendrecv(low.data(), n, MPI_DOUBLE, down, 41, from_up.data(), n, MPI_DOUBLE, up, 41, comm_,
-                 MPI_STATUS_IGNORE);
-    MPI_Sendrecv(high.data(), n, MPI_DOUBLE, up, 42, from_down.data(), n, MPI_DOUBLE, down, 42,
-                 comm_, MPI_STATUS_IGNORE);
-  }
-  // from_up holds the up neighbour's k = -2, -1: my nzl - 2, nzl - 1 (storage nzl - 1, nzl).
-  double* top = f.data() + f.index(-1, -1, nzl - 1);
-  double* bottom = f.data() + f.index(-1, -1, 1);
-  for (std::size_t q = 0; q < 2 * plane; ++q) {
-    top[q] += from_up[q];
-    bottom[q] += from_down[q];
-  }
-  std::fill(f.data() + f.index(-1, -1, -1), f.data() + f.index(-1, -1, 1), 0.0);
-  std::fill(f.data() + f.index(-1, -1, nzl + 1), f.data() + f.index(-1, -1, nzl + 1) + 2 * plane,
-            0.0);
-  // x: periodic; y: what fell on the wall ghosts (or on the fixed wall faces
-  // of v) goes to the first interior node, so nothing is lost.
-  for (int k = 1; k <= nzl; ++k) {
-    for (int j = -1; j <= ny; ++j) {
-      f(0, j, k) += f(nx, j, k);
-      f(nx - 1, j, k) += f(-1, j, k);
-      f(nx, j, k) = f(-1, j, k) = 0.0;
-    }
+  // z and x: what fell on the ghosts belongs to the neighbours' (or the
+  // periodic images') nodes.
+  exchange_halo(f, comm_, HaloMode::Add);
+  // y: what fell on the wall ghosts (or on the fixed wall faces of v) goes to
+  // the first interior node, so nothing is lost.
+  const int nx = g_.nx, ny = g_.ny;
+  for (int k = 0; k < g_.nz_local; ++k)
     for (int i = 0; i < nx; ++i) {
       if (face_in_y) {
         f(i, 1, k) += f(i, 0, k) + f(i, -1, k);
@@ -83,7 +50,6 @@ void MomentumSource::fold_ghosts(Field3& f, bool face_in_y) {
         f(i, -1, k) = f(i, ny, k) = 0.0;
       }
     }
-  }
 }
 
 Vec3 MomentumSource::apply(ChannelFlow& flow) {
@@ -96,13 +62,13 @@ Vec3 MomentumSource::apply(ChannelFlow& flow) {
     for (int j = 0; j < g_.ny; ++j)
       for (int i = 0; i < g_.nx; ++i) {
         const double vc = g_.dx * g_.dyc(j) * g_.dz;
-        s.u(i, j, k) += mx_(i, j, k + 1) / vc;
-        s.w(i, j, k) += mz_(i, j, k + 1) / vc;
-        added.x() += mx_(i, j, k + 1);
-        added.z() += mz_(i, j, k + 1);
+        s.u(i, j, k) += mx_(i, j, k) / vc;
+        s.w(i, j, k) += mz_(i, j, k) / vc;
+        added.x() += mx_(i, j, k);
+        added.z() += mz_(i, j, k);
         if (j > 0) {
-          s.v(i, j, k) += my_(i, j, k + 1) / (g_.dx * g_.dyf(j) * g_.dz);
-          added.y() += my_(i, j, k + 1);
+          s.v(i, j, k) += my_(i, j, k) / (g_.dx * g_.dyf(j) * g_.dz);
+          added.y() += my_(i, j, k);
         }
       }
   mx_.fill(0.0);

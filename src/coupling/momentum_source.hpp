@@ -26,7 +26,9 @@ private:
   StaggeredInterpolator interp_;
   double scale_, grain_volume_;
   MPI_Comm comm_;
-  Field3 mx_, my_, mz_; // momentum per node, two ghost planes in z
+  // A grain a little outside the slab still deposits on its cell's corners.
+  static constexpr int kGhosts = 2;
+  Field3 mx_, my_, mz_; // momentum per velocity node
 };
 
 // Fluid momentum, sum over the velocity nodes of u dV (channel units), all ranks.

@@ -11,7 +11,8 @@ bool StaggeredInterpolator::owns(double z) const {
 }
 
 StaggeredInterpolator::Stencil StaggeredInterpolator::locate(Staggering where, const Vec3& r,
-                                                             int extra_planes) const {
+                                                             int ghosts_z) const {
+  const int extra_planes = ghosts_z - 1; // beyond the one every field has
   Stencil s{};
   const double x = r.x() - g_.lx * std::floor(r.x() / g_.lx);
   // The periodic image of z nearest this rank's slab (a predicted position may
@@ -27,7 +28,6 @@ StaggeredInterpolator::Stencil StaggeredInterpolator::locate(Staggering where, c
   s.k = std::clamp(static_cast<int>(std::floor(zs)), -1 - extra_planes,
                    g_.nz_local - 1 + extra_planes);
   s.fz = zs - s.k;
-  s.k += extra_planes; // storage index
   // y: faces y_face[0..ny] for v, centres with their mirrored ghosts otherwise.
   const double y = std::clamp(r.y(), 0.0, 2.0);
   if (where == Staggering::VFace) {
@@ -43,9 +43,8 @@ StaggeredInterpolator::Stencil StaggeredInterpolator::locate(Staggering where, c
   return s;
 }
 
-double StaggeredInterpolator::value(const Field3& f, Staggering where, const Vec3& r,
-                                    int extra_planes) const {
-  return value_at(f, locate(where, r, extra_planes));
+double StaggeredInterpolator::value(const Field3& f, Staggering where, const Vec3& r) const {
+  return value_at(f, locate(where, r, f.ghosts_z()));
 }
 
 double StaggeredInterpolator::value_at(const Field3& f, const Stencil& s) {
@@ -69,16 +68,16 @@ void lagrange4(const double* x, double t, double* w) {
 }
 } // namespace
 
-double StaggeredInterpolator::cubic_value(const Field3& f, Staggering where, const Vec3& r,
-                                          int extra_planes) const {
-  const Stencil s = locate(where, r, extra_planes);
+double StaggeredInterpolator::cubic_value(const Field3& f, Staggering where, const Vec3& r) const {
+  const int g = f.ghosts_z();
+  const Stencil s = locate(where, r, g);
   // x and z uniform: nodes at -1, 0, 1, 2 cells from the base node.
   double wx[4], wz[4], wy[4];
   const double uni[4] = {-1.0, 0.0, 1.0, 2.0};
   lagrange4(uni, s.fx, wx);
-  // z: stored planes -1..nz_local + 2 extra_planes; shift the stencil inward
-  // for points a little outside the slab.
-  const int kz0 = std::clamp(s.k - 1, -1, g_.nz_local + 2 * extra_planes - 3);
+  // z: stored planes -g..nz_local + g - 1; shift the stencil inward for
+  // points a little outside the slab.
+  const int kz0 = std::clamp(s.k - 1, -g, g_.nz_local + g - 4);
   double zn[4];
   for (int a = 0; a < 4; ++a)
     zn[a] = kz0 + a - s.k;

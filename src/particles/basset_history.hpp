@@ -10,7 +10,7 @@
 // is added, averaged exactly over the coming step (it is singular at t0).
 #include <vector>
 
-#include "particles/vec3.hpp"
+#include "core/vec3.hpp"
 
 namespace salto {
 

@@ -5,7 +5,7 @@
 #include <utility>
 #include <vector>
 
-#include "particles/vec3.hpp"
+#include "core/vec3.hpp"
 
 namespace salto {
 

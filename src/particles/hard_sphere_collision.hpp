@@ -3,7 +3,7 @@
 // (Tsuji et al. 1985/1987; Tanaka & Tsuji 1991; Crowe et al. 2011), in the
 // vector form of physics-reference.md sections 4.1 and 5.1. Radii are 1/2
 // (units of d); spheres are solid (I = m d^2 / 10), so the sticking limit is 2/7.
-#include "particles/vec3.hpp"
+#include "core/vec3.hpp"
 
 namespace salto {
 

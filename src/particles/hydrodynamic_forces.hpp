@@ -6,7 +6,7 @@
 //   Magnus:        (3/4) (omega_r x u_r), omega_r = curl(u)/2 - omega_p
 //   fluid accel.:  Du/Dt (pressure gradient and viscous stress of the undisturbed flow)
 //   added mass:    C_m Du/Dt (its -C_m du_p/dt sits on the left-hand side)
-#include "coupling/flow_sampler.hpp"
+#include "particles/flow_sampler.hpp"
 #include "particles/particle_params.hpp"
 
 namespace salto {

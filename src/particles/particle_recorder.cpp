@@ -58,18 +58,17 @@ void write_particle_snapshot(const fs::path& output,
     << "  </Grid>\n </Domain>\n</Xdmf>\n";
 }
 
-long long sample_steps(const CaseFile& scene, double dt) {
-  return std::max<long long>(1, std::llround(scene.real("particles.stats.sample_interval") / dt));
+long long sample_steps(const RecorderParams& params, double dt) {
+  return std::max<long long>(1, std::llround(params.sample_interval / dt));
 }
 } // namespace
 
-ParticleRecorder::ParticleRecorder(const CaseFile& scene, const ParticleRunSetup& setup,
+ParticleRecorder::ParticleRecorder(const RecorderParams& params, const ParticleRunSetup& setup,
                                    MPI_Comm comm, double channel_scale)
-    : scene_(scene), setup_(setup), comm_(comm), sample_every_(sample_steps(scene, setup.dt)),
-      dispersion_(static_cast<double>(sample_every_) * setup.dt,
-                  static_cast<int>(scene.integer("particles.stats.origin_every")),
-                  static_cast<int>(scene.integer("particles.stats.max_lag"))),
-      channel_scale_(channel_scale), trace_count_(scene.integer("particles.trace_count")) {}
+    : params_(params), setup_(setup), comm_(comm), sample_every_(sample_steps(params, setup.dt)),
+      dispersion_(static_cast<double>(sample_every_) * setup.dt, params.origin_every,
+                  params.max_lag),
+      channel_scale_(channel_scale), trace_count_(params.trace_count) {}
 
 void ParticleRecorder::after_step(const ParticleSystem& system) {
   if (system.steps() % sample_every_ != 0) return;
@@ -116,14 +115,14 @@ ParticleRecorder::Result ParticleRecorder::finish(const ParticleSystem& system,
       particle_steps > 0 ? step_s * 1e9 / static_cast<double>(particle_steps) : 0.0;
   if (!Comm(comm_).is_root()) return r;
 
-  const JumpSummary js = summarise_jumps(jumps, scene_.integer("particles.stats.discard_jumps"));
+  const JumpSummary js = summarise_jumps(jumps, params_.discard_jumps);
   r.jumps = js;
   r.jumps_total = jumps.size();
   const DispersionStats::Curve curve = dispersion_.curve();
   const double hop = js.duration.mean > 0 ? js.duration.mean : 1.0;
   const double t_end = curve.lag.empty() ? 0.0 : curve.lag.back();
-  const double local_max = scene_.real("particles.stats.local_max") * hop;
-  const double inter_min = scene_.real("particles.stats.intermediate_min") * hop;
+  const double local_max = params_.local_max * hop;
+  const double inter_min = params_.intermediate_min * hop;
   const auto fx_l = DispersionStats::fit(curve, false, 0.0, local_max);
   const auto fz_l = DispersionStats::fit(curve, true, 0.0, local_max);
   const auto fx_i = DispersionStats::fit(curve, false, inter_min, t_end);

@@ -8,18 +8,28 @@
 #include <fstream>
 #include <toml.hpp>
 
-#include "core/case_file.hpp"
 #include "particles/dispersion.hpp"
 #include "particles/jump_statistics.hpp"
 #include "particles/particle_system.hpp"
 
 namespace salto {
 
+// What is recorded and how the statistics are taken (particles.stats.*).
+struct RecorderParams {
+  long long trace_count = 0;     // grains 0..trace_count-1 go to trajectories.csv
+  long long discard_jumps = 10;  // first jumps of each grain left out
+  double sample_interval = 0.1;  // d/u* between dispersion samples
+  int max_lag = 1000;            // longest dispersion lag, samples
+  int origin_every = 50;         // samples between dispersion origins
+  double local_max = 0.5;        // local range ends at this fraction of the mean jump time
+  double intermediate_min = 4.0; // intermediate range starts at this many mean jump times
+};
+
 class ParticleRecorder {
 public:
   // channel_scale: d/h when the grains live in a channel (particles.h5 is then
   // written in channel coordinates so ParaView shows it over fields.xdmf), else 1.
-  ParticleRecorder(const CaseFile& scene, const ParticleRunSetup& setup, MPI_Comm comm,
+  ParticleRecorder(const RecorderParams& params, const ParticleRunSetup& setup, MPI_Comm comm,
                    double channel_scale = 1.0);
   void after_step(const ParticleSystem& system); // collective
   // Where trajectories.csv of the traced grains goes (before the first step).
@@ -37,7 +47,7 @@ public:
                 long long particle_steps);
 
 private:
-  const CaseFile& scene_;
+  RecorderParams params_;
   ParticleRunSetup setup_;
   MPI_Comm comm_;
   long long sample_every_;

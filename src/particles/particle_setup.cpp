@@ -16,8 +16,6 @@ ParticleRunSetup particle_setup_from_case(const CaseFile& c) {
     p.rp = std::sqrt(p.r * c.real("particles.gravity") * d) * d / nu;
   }
   p.tau_star = c.real("particles.tau_ratio") * c.real("particles.tau_c");
-  if (p.tau_star <= 0.0)
-    throw InputError(c.origin() + ": key 'particles.tau_ratio' must be > 0 for a particle run");
   p.restitution = c.real("particles.restitution");
   p.friction = c.real("particles.friction");
   p.c_m = c.real("particles.c_m");
@@ -39,7 +37,29 @@ ParticleRunSetup particle_setup_from_case(const CaseFile& c) {
   s.rest_time = c.real("particles.rest_time");
   s.launch_velocity = Vec3(c.real("particles.launch_u"), c.real("particles.launch_v"), 0.0);
   s.seed = static_cast<std::uint64_t>(c.integer("particles.seed"));
+  s.count = c.integer("particles.count");
+  s.seed_height = c.real("particles.seed_height");
+  s.seed_floor = c.real("particles.seed_floor");
+  s.end_time = c.real("particles.end_time");
+  s.bed_virtual_origin = c.real("particles.bed.virtual_origin");
   return s;
+}
+
+void check_particle_setup(const ParticleRunSetup& s, const std::string& origin) {
+  if (s.params.tau_star <= 0.0)
+    throw InputError(origin + ": key 'particles.tau_ratio' must be > 0 for a particle run");
+}
+
+RecorderParams recorder_params_from_case(const CaseFile& c) {
+  RecorderParams r;
+  r.trace_count = c.integer("particles.trace_count");
+  r.discard_jumps = c.integer("particles.stats.discard_jumps");
+  r.sample_interval = c.real("particles.stats.sample_interval");
+  r.max_lag = static_cast<int>(c.integer("particles.stats.max_lag"));
+  r.origin_every = static_cast<int>(c.integer("particles.stats.origin_every"));
+  r.local_max = c.real("particles.stats.local_max");
+  r.intermediate_min = c.real("particles.stats.intermediate_min");
+  return r;
 }
 
 } // namespace salto

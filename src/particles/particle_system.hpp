@@ -1,9 +1,9 @@
 #pragma once
-// The Lagrangian saltation model: free flight under the scene's forces and
-// spin, collisions with the random rough bed and between grains, resting and
-// relaunch, jump and dispersion statistics. Particles live on the MPI rank
-// whose z-slab holds them and migrate after every step; copies of grains near
-// slab faces serve the collision search of the neighbour.
+// The Lagrangian saltation model's step over all grains of a rank: each
+// grain's free flight (grain_flight.hpp) up to its impacts with the random
+// rough bed (rough_bed.hpp), resting and relaunch, then grain-grain
+// collisions (grain_collisions.cpp), then migration between ranks
+// (grain_exchange.hpp); jumps are recorded as they end.
 #include <mpi.h>
 
 #include <array>
@@ -12,10 +12,12 @@
 #include <vector>
 
 #include "core/phase_timers.hpp"
-#include "coupling/flow_sampler.hpp"
 #include "particles/basset_history.hpp"
 #include "particles/cell_list.hpp"
 #include "particles/counter_rng.hpp"
+#include "particles/flow_sampler.hpp"
+#include "particles/grain_exchange.hpp"
+#include "particles/grain_flight.hpp"
 #include "particles/jump_statistics.hpp"
 #include "particles/particle_params.hpp"
 #include "particles/particle_store.hpp"
@@ -34,6 +36,11 @@ struct ParticleRunSetup {
   // z-bounds of the ranks' slabs (size nranks + 1, in d) when they must match
   // a flow decomposition; empty: equal slabs.
   std::vector<double> slab_bounds;
+  // The grains of the scene: how many, where they start, how long they run.
+  long long count = 0;
+  double seed_height = 1.0, seed_floor = 0.5; // d above the crests
+  double end_time = 1000.0;                   // d/u*, runs without the LES
+  double bed_virtual_origin = 0.25;           // d below the crests, for the log law
 };
 
 class ParticleSystem {
@@ -42,6 +49,8 @@ public:
 
   // Places `count` grains over the footprint (ids 0..count-1), just above the bed.
   void seed_particles(long long count, double max_height, double min_height = 0.5);
+  // The scene's grains (setup count, seed_height, seed_floor).
+  void seed_particles() { seed_particles(setup_.count, setup_.seed_height, setup_.seed_floor); }
   // Adds one particle (on the rank that owns its z); for tests.
   void add_particle(std::uint64_t id, const Vec3& x, const Vec3& u,
                     const Vec3& spin = Vec3::Zero());
@@ -83,40 +92,33 @@ public:
                         std::vector<double>& z) const;
 
 private:
-  struct Flight {
-    Vec3 x, u, spin, slip_end;
-  };
-  [[nodiscard]] Flight free_flight(std::size_t p, const Vec3& x0, const Vec3& u0, const Vec3& spin0,
-                                   double h, double t) const;
   void advance_particle(std::size_t p);
   void bed_impact(std::size_t p, Vec3& x, Vec3& u, Vec3& spin, double t_impact);
   void record_jump_end(std::size_t p, double t_impact);
   void come_to_rest(std::size_t p, Vec3& x, Vec3& u, Vec3& spin);
+  // grain_collisions.cpp
   void particle_collisions(const std::vector<Vec3>& start, const std::vector<Vec3>& end);
+  void resolve_overlaps();
   // A grain in the collision search: its start, mean velocity over the step,
   // end-of-step velocity and spin (own grains first, then other ranks' copies).
   struct Candidate {
     Vec3 x0, xbar_velocity, u, spin;
     std::uint64_t id;
   };
-  void resolve_overlaps();
-  // Copies of the other ranks' grains within `band` of this rank's slab faces.
-  [[nodiscard]] std::vector<Candidate> exchange_band(const std::vector<Candidate>& own,
-                                                     double band) const;
-
-  void migrate();
-  // Concatenation of every rank's `mine` on rank 0 (empty elsewhere).
-  [[nodiscard]] std::vector<double> gather_to_root(const std::vector<double>& mine) const;
-  [[nodiscard]] int owner_of(double z) const;
+  // Copies of the other ranks' candidates within `band` of this rank's slab faces.
+  [[nodiscard]] std::vector<Candidate> copies_near_faces(const std::vector<Candidate>& own,
+                                                         double band) const;
 
   ParticleRunSetup setup_;
   const FlowSampler& flow_;
   MPI_Comm comm_;
   int rank_ = 0, nranks_ = 1;
+  SampleNeeds needs_; // what the scene's forces read from the flow
+  GrainFlight flight_;
+  GrainExchange exchange_;
   ParticleStore store_;
   BassetHistory basset_;
   CounterRng rng_;
-  SampleNeeds needs_; // what the scene's forces read from the flow
   ImpulseSink impulse_sink_;
   double basset_coefficient_;
   double time_ = 0.0;

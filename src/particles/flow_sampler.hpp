@@ -1,10 +1,10 @@
 #pragma once
 // What a particle needs to know about the fluid at its position, in particle
 // units (length d, velocity u*, time d/u*; y measured up from the crests of
-// the bed grains). Implementations: analytic log-law profile, quiescent fluid
-// (here); live LES and replay of stored LES fields (coupling issue).
+// the bed grains). This is the particles' own interface; the samplers that
+// implement it (log law, still water, live LES, replay) are in src/coupling.
+#include "core/vec3.hpp"
 #include "particles/particle_params.hpp"
-#include "particles/vec3.hpp"
 
 namespace salto {
 

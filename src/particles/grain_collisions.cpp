@@ -1,0 +1,204 @@
+// Grain-grain collisions of one step (physics-reference.md 4.2): contacts
+// found on the straight paths of the step, taken in time order with one
+// collision per grain, then overlaps left at the end of the step pushed apart.
+// Every decision is ordered by grain ids, so 1 and N ranks agree bit for bit;
+// grains near the slab faces take part through copies from the neighbours.
+#include <algorithm>
+#include <cmath>
+#include <tuple>
+
+#include "core/mpi_comm.hpp"
+#include "particles/cell_list.hpp"
+#include "particles/hard_sphere_collision.hpp"
+#include "particles/particle_system.hpp"
+
+namespace salto {
+
+namespace {
+constexpr std::size_t kCandidateRecord = 13; // x0, mean velocity, u, spin, id
+}
+
+std::vector<ParticleSystem::Candidate>
+ParticleSystem::copies_near_faces(const std::vector<Candidate>& own, double band) const {
+  std::vector<Candidate> copies;
+  if (nranks_ == 1) return copies;
+  std::vector<double> records;
+  records.reserve(own.size() * kCandidateRecord);
+  for (const Candidate& q : own)
+    records.insert(records.end(),
+                   {q.x0.x(), q.x0.y(), q.x0.z(), q.xbar_velocity.x(), q.xbar_velocity.y(),
+                    q.xbar_velocity.z(), q.u.x(), q.u.y(), q.u.z(), q.spin.x(), q.spin.y(),
+                    q.spin.z(), static_cast<double>(q.id)});
+  const std::vector<double> in = exchange_.band_copies(records, kCandidateRecord, band);
+  for (std::size_t q = 0; q + kCandidateRecord <= in.size(); q += kCandidateRecord) {
+    const double* r = in.data() + q;
+    copies.push_back({Vec3(r[0], r[1], r[2]), Vec3(r[3], r[4], r[5]), Vec3(r[6], r[7], r[8]),
+                      Vec3(r[9], r[10], r[11]), static_cast<std::uint64_t>(r[12])});
+  }
+  return copies;
+}
+
+void ParticleSystem::particle_collisions(const std::vector<Vec3>& start,
+                                         const std::vector<Vec3>& end) {
+  const ParticleParams& P = setup_.params;
+  const double h = setup_.dt;
+  const std::size_t n_own = store_.size();
+  // Candidates: own grains, then copies of the neighbours' grains near the slab faces.
+  std::vector<Candidate> c(n_own);
+  double max_disp = 0.0;
+  for (std::size_t p = 0; p < n_own; ++p) {
+    c[p] = {start[p], (end[p] - start[p]) / h, store_.velocity(p), store_.spin(p), store_.id[p]};
+    max_disp = std::max(max_disp, (end[p] - start[p]).norm());
+  }
+  max_disp = Comm(comm_).max(max_disp);
+  const double cutoff = 1.0 + 2.0 * max_disp;
+  // Copies of the neighbours' grains near the slab faces; three cut-offs deep so
+  // a chain of earlier events decides the same way on both sides.
+  const std::vector<Candidate> ghosts = copies_near_faces(c, 3.0 * cutoff);
+  c.insert(c.end(), ghosts.begin(), ghosts.end());
+  std::vector<Vec3> x0(c.size());
+  for (std::size_t q = 0; q < c.size(); ++q)
+    x0[q] = c[q].x0;
+  const PeriodicBox box{setup_.lx, setup_.lz};
+  const auto pairs = neighbour_pairs(x0, box, cutoff);
+  // Contact times of the straight-line paths over the step.
+  struct Event {
+    double tau;
+    std::uint64_t id_a, id_b;
+    int a, b;
+  };
+  std::vector<Event> events;
+  for (const auto& [i0, j0] : pairs) {
+    const int i = c[i0].id < c[j0].id ? i0 : j0, j = c[i0].id < c[j0].id ? j0 : i0;
+    const Vec3 r = box.minimum_image(c[j].x0 - c[i].x0);
+    const Vec3 v = c[j].xbar_velocity - c[i].xbar_velocity;
+    const double a = v.squaredNorm(), b = r.dot(v), cc = r.squaredNorm() - 1.0;
+    double tau = -1.0;
+    if (cc < 0.0) {
+      tau = 0.0; // overlapping already: collide now if approaching, else separate below
+    } else if (b < 0.0 && a > 0.0) {
+      const double disc = b * b - a * cc;
+      if (disc >= 0.0) tau = (-b - std::sqrt(disc)) / a;
+    }
+    if (tau < 0.0 || tau > h) continue;
+    // Oriented by id (i has the smaller), so every rank computes it the same way round.
+    events.push_back({tau, c[i].id, c[j].id, i, j});
+  }
+  // Time order, ties broken by ids, so every rank takes the same decisions.
+  std::sort(events.begin(), events.end(), [](const Event& l, const Event& r) {
+    return std::tie(l.tau, l.id_a, l.id_b) < std::tie(r.tau, r.id_a, r.id_b);
+  });
+  std::vector<char> used(c.size(), 0);
+  for (const Event& ev : events) {
+    if (used[ev.a] || used[ev.b]) continue; // one collision per grain per step
+    used[ev.a] = used[ev.b] = 1;
+    const Vec3 xa = c[ev.a].x0 + c[ev.a].xbar_velocity * ev.tau;
+    const Vec3 xb = c[ev.b].x0 + c[ev.b].xbar_velocity * ev.tau;
+    const Vec3 r = box.minimum_image(xb - xa);
+    const double dist = r.norm();
+    if (dist <= 0.0) continue;
+    const Vec3 n = r / dist;
+    SphereState sa{c[ev.a].u, c[ev.a].spin}, sb{c[ev.b].u, c[ev.b].spin};
+    const bool approaching = n.dot(sa.velocity - sb.velocity) > 0.0;
+    if (approaching) binary_collision(sa, sb, n, P.restitution, P.friction);
+    // Push overlapping pairs apart so no overlap persists.
+    const double overlap = std::max(0.0, 1.0 - dist);
+    for (auto [q, s, sign] : {std::tuple{ev.a, sa, -1.0}, std::tuple{ev.b, sb, 1.0}}) {
+      if (q >= static_cast<int>(n_own)) continue; // a copy: its owner applies it
+      const auto p = static_cast<std::size_t>(q);
+      const Vec3 xq = (q == ev.a ? xa : xb) + sign * 0.5 * overlap * n;
+      Vec3 x_end = xq + s.velocity * (h - ev.tau);
+      store_.set_velocity(p, s.velocity);
+      store_.set_spin(p, s.spin);
+      if (approaching) {
+        ++store_.collisions[p];
+        ++counters_.particle_collisions;
+      }
+      Vec3 u = s.velocity, spin = s.spin;
+      if (x_end.y() < kContactLevel) {
+        // The collision drove it into the bed: it rebounds there instead.
+        x_end.y() = kContactLevel;
+        store_.set_position(p, x_end);
+        if (u.y() < 0.0) bed_impact(p, x_end, u, spin, time_ + h);
+        store_.set_velocity(p, u);
+        store_.set_spin(p, spin);
+      }
+      store_.set_position(p, x_end);
+      store_.jump_max_y[p] = std::max(store_.jump_max_y[p], x_end.y());
+      if (approaching && P.forces.has(Force::Basset) && P.basset_reset == BassetReset::AtCollision)
+        basset_.reset(p, flow_.sample(x_end, time_ + h, needs_).u - u);
+    }
+  }
+  resolve_overlaps();
+}
+
+void ParticleSystem::resolve_overlaps() {
+  // A grain touching several others takes one collision per step; what is left
+  // overlapping at the end of the step is pushed apart here: each grain of a
+  // pair moves half the overlap along the line of centres (all of it when the
+  // bed stops its partner), and pairs still approaching get the collision
+  // impulse. Each sweep works from the state at its start (Jacobi) with the
+  // pairs in id order, so every rank count gives the same sums.
+  const ParticleParams& P = setup_.params;
+  const PeriodicBox box{setup_.lx, setup_.lz};
+  const std::size_t n_own = store_.size();
+  for (int sweep = 0; sweep < 16; ++sweep) {
+    std::vector<Candidate> c(n_own);
+    for (std::size_t p = 0; p < n_own; ++p)
+      c[p] = {store_.position(p), Vec3::Zero(), store_.velocity(p), store_.spin(p), store_.id[p]};
+    const std::vector<Candidate> ghosts = copies_near_faces(c, 1.0);
+    c.insert(c.end(), ghosts.begin(), ghosts.end());
+    std::vector<Vec3> pos(c.size());
+    for (std::size_t q = 0; q < c.size(); ++q)
+      pos[q] = c[q].x0;
+    auto pairs = neighbour_pairs(pos, box, 1.0);
+    const long long found = Comm(comm_).sum(static_cast<long long>(pairs.size()));
+    if (found == 0) break;
+    std::sort(pairs.begin(), pairs.end(), [&](const auto& a, const auto& b) {
+      return std::minmax(c[a.first].id, c[a.second].id) <
+             std::minmax(c[b.first].id, c[b.second].id);
+    });
+    std::vector<Vec3> dx(n_own, Vec3::Zero()), du(n_own, Vec3::Zero()), dw(n_own, Vec3::Zero());
+    std::vector<int> hits(n_own, 0);
+    for (const auto& [i0, j0] : pairs) {
+      // Orient each pair by id so both ranks compute it the same way.
+      const bool swap = c[i0].id > c[j0].id;
+      const int i = swap ? j0 : i0, j = swap ? i0 : j0;
+      Vec3 r = box.minimum_image(c[j].x0 - c[i].x0);
+      const double dist = r.norm();
+      const Vec3 n = dist > 1e-12 ? Vec3(r / dist) : Vec3::UnitX();
+      const Vec3 push = (1.0 - dist + 1e-9) * n;
+      const bool i_blocked = c[i].x0.y() - 0.5 * push.y() < kContactLevel;
+      const bool j_blocked = c[j].x0.y() + 0.5 * push.y() < kContactLevel;
+      const double share_i = i_blocked ? 0.0 : (j_blocked ? 1.0 : 0.5);
+      const double share_j = j_blocked ? 0.0 : (i_blocked ? 1.0 : 0.5);
+      SphereState si{c[i].u, c[i].spin}, sj{c[j].u, c[j].spin};
+      const bool approaching = n.dot(si.velocity - sj.velocity) > 0.0;
+      if (approaching) binary_collision(si, sj, n, P.restitution, P.friction);
+      if (i < static_cast<int>(n_own)) {
+        dx[i] -= share_i * push;
+        du[i] += si.velocity - c[i].u;
+        dw[i] += si.spin - c[i].spin;
+        hits[i] += approaching;
+      }
+      if (j < static_cast<int>(n_own)) {
+        dx[j] += share_j * push;
+        du[j] += sj.velocity - c[j].u;
+        dw[j] += sj.spin - c[j].spin;
+        hits[j] += approaching;
+      }
+    }
+    for (std::size_t p = 0; p < n_own; ++p) {
+      if (dx[p].isZero(0.0) && hits[p] == 0) continue;
+      Vec3 x = store_.position(p) + dx[p];
+      x.y() = std::max(x.y(), kContactLevel);
+      store_.set_position(p, x);
+      store_.set_velocity(p, store_.velocity(p) + du[p]);
+      store_.set_spin(p, store_.spin(p) + dw[p]);
+      store_.collisions[p] += hits[p];
+      counters_.particle_collisions += hits[p];
+    }
+  }
+}
+
+} // namespace salto

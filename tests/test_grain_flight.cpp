@@ -1,0 +1,95 @@
+// One grain's free flight on its own: no MPI, no ParticleSystem.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "particles/drag.hpp"
+#include "particles/grain_flight.hpp"
+
+using namespace salto;
+
+namespace {
+// A steady linear shear u = (G y, 0, 0) with its vorticity (0, 0, -G).
+class ShearSampler final : public FlowSampler {
+public:
+  using FlowSampler::sample;
+  explicit ShearSampler(double rate) : rate_(rate) {}
+  [[nodiscard]] FluidSample sample(const Vec3& x, double, const SampleNeeds&) const override {
+    FluidSample f;
+    f.u = Vec3(rate_ * x.y(), 0.0, 0.0);
+    f.u_top = Vec3(rate_ * (x.y() + 0.5), 0.0, 0.0);
+    f.u_bottom = Vec3(rate_ * (x.y() - 0.5), 0.0, 0.0);
+    f.vorticity = Vec3(0.0, 0.0, -rate_);
+    return f;
+  }
+  [[nodiscard]] const char* name() const override { return "shear"; }
+
+private:
+  double rate_;
+};
+
+ParticleParams params(const std::vector<std::string>& forces) {
+  ParticleParams p;
+  p.forces = ForceSet::from_names(forces);
+  return p;
+}
+
+GrainState fly(const GrainFlight& flight, GrainState s, double h, double t_end) {
+  const int n = static_cast<int>(std::lround(t_end / h));
+  for (int q = 0; q < n; ++q)
+    s = flight.advance(s, Vec3::Zero(), h, q * h).end;
+  return s;
+}
+} // namespace
+
+TEST(GrainFlight, BallisticWithoutDragIsExact) {
+  const ParticleParams p = params({"weight"});
+  const ShearSampler flow(1.0);
+  const GrainFlight flight(p, flow, sample_needs(p));
+  const GrainState s0{Vec3(0.0, 10.0, 0.0), Vec3(3.0, 2.0, -1.0), Vec3::Zero()};
+  const double h = 0.37, g = 1.0 / (p.tau_star * p.inertia());
+  const GrainState e = flight.advance(s0, Vec3::Zero(), h, 0.0).end;
+  EXPECT_NEAR(e.x.x(), 3.0 * h, 1e-13);
+  EXPECT_NEAR(e.x.y(), 10.0 + 2.0 * h - 0.5 * g * h * h, 1e-12);
+  EXPECT_NEAR(e.x.z(), -h, 1e-13);
+  EXPECT_NEAR(e.u.y(), 2.0 - g * h, 1e-12);
+}
+
+TEST(GrainFlight, SecondOrderInTheStep) {
+  // Drag, lift, Magnus and weight in a shear flow, with spin: every force the
+  // integrator couples. Errors at t = 2 d/u* against a fine-step reference.
+  const ParticleParams p = params({"weight", "drag", "lift", "magnus"});
+  const ShearSampler flow(2.0);
+  const GrainFlight flight(p, flow, sample_needs(p));
+  const GrainState s0{Vec3(0.0, 5.0, 0.0), Vec3(4.0, 1.5, 0.3), Vec3(0.0, 0.0, 0.5)};
+  const GrainState ref = fly(flight, s0, 1e-4, 2.0);
+  double err[3];
+  for (int n = 0; n < 3; ++n) {
+    const GrainState e = fly(flight, s0, 0.1 / (1 << n), 2.0);
+    err[n] = (e.x - ref.x).norm() + (e.u - ref.u).norm();
+  }
+  const double order = std::log2(err[1] / err[2]);
+  std::printf("[ grain flight ] errors %.3e %.3e %.3e, order %.2f\n", err[0], err[1], err[2],
+              order);
+  EXPECT_GT(order, 1.8);
+  EXPECT_LT(order, 2.5);
+}
+
+TEST(GrainFlight, StiffGrainRelaxesInOneStep) {
+  // Re* = 1e-3: the response time is ~1e-4 d/u*, a thousandth of the step;
+  // an explicit scheme would blow up, the exponential one lands on the fluid
+  // velocity plus the settling drift.
+  ParticleParams p = params({"weight", "drag"});
+  p.rp = 1e-3 / std::sqrt(p.tau_star);
+  const ShearSampler flow(1.0);
+  const GrainFlight flight(p, flow, sample_needs(p));
+  const GrainState s0{Vec3(0.0, 3.0, 0.0), Vec3(40.0, -30.0, 20.0), Vec3::Zero()};
+  const GrainState e = fly(flight, s0, 0.1, 1.0);
+  double settling = 0.0; // drag_factor(w) w = 1/tau*, by fixed point
+  for (int it = 0; it < 100; ++it)
+    settling = 1.0 / (p.tau_star * drag_factor(settling, p.re_star()));
+  EXPECT_NEAR(e.u.y(), -settling, 1e-6 * settling);
+  EXPECT_NEAR(e.u.x(), e.x.y(), 1e-3); // follows the shear flow at its height
+  EXPECT_NEAR(e.u.z(), 0.0, 1e-9);
+}
