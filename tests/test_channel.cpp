@@ -2,6 +2,9 @@
 // convection, and the Smagorinsky viscosity of a known shear.
 #include <gtest/gtest.h>
 
+#include <memory>
+
+#include "core/halo.hpp"
 #include "flow/initial_condition.hpp"
 #include "flow/projection.hpp"
 #include "flow_test_utils.hpp"
@@ -103,4 +106,89 @@ TEST(Channel, SmagorinskyViscosityOfUniformShear) {
         worst = std::max(worst, std::abs(sgs.nu_t()(i, j, k) - expected) / expected);
     }
   EXPECT_LT(worst, 1e-12);
+}
+
+namespace {
+std::unique_ptr<ChannelFlow> developed_flow(const ChannelGrid& g, Driving driving) {
+  FlowParams p;
+  p.re_tau = 180.0;
+  p.driving = driving;
+  if (driving == Driving::FlowRate) p.u_bulk_target = dean_bulk_velocity(p.re_tau);
+  auto flow = std::make_unique<ChannelFlow>(g, p, MPI_COMM_WORLD);
+  set_initial_condition(*flow, {"turbulent", 0.3, 5});
+  for (int n = 0; n < 3; ++n)
+    flow->step_with_dt(0.002);
+  return flow;
+}
+} // namespace
+
+TEST(Projection, ExtraProjectionAddsItsPressureToTheStepsPressure) {
+  // u + G psi projected again: the velocity comes back and the pressure gains
+  // psi / dt (to a constant), the pressure that would have removed G psi over
+  // the step. (It used to be reset to zero, so fields.h5 showed p = 0.)
+  const Comm c;
+  GridSpec s;
+  s.nx = 16, s.ny = 24, s.nz = 16, s.stretching = 2.0;
+  const ChannelGrid g(s, c.rank(), c.size());
+  const auto owned = developed_flow(g, Driving::PressureGradient);
+  ChannelFlow& flow = *owned;
+  FlowState& st = flow.state();
+  const Field3 p_step = st.p, u_step = st.u;
+  Field3 psi(g.nx, g.ny, g.nz_local);
+  for (int k = 0; k < g.nz_local; ++k)
+    for (int j = 0; j < g.ny; ++j)
+      for (int i = 0; i < g.nx; ++i)
+        psi(i, j, k) = 1e-3 * std::cos(2 * M_PI * g.x_centre(i) / g.lx) * std::cos(g.yc(j)) *
+                       std::sin(2 * M_PI * g.z_centre(k) / g.lz + 0.4);
+  exchange_halo(psi, MPI_COMM_WORLD);
+  subtract_gradient(g, psi, -1.0, st); // u += G psi
+  flow.project();
+  const double dt = flow.last_dt();
+  double shift = 0.0, worst_p = 0.0, worst_u = 0.0, scale = 0.0;
+  for (int pass = 0; pass < 2; ++pass) {
+    double sum = 0.0, cells = 0.0;
+    for (int k = 0; k < g.nz_local; ++k)
+      for (int j = 0; j < g.ny; ++j)
+        for (int i = 0; i < g.nx; ++i) {
+          const double d = st.p(i, j, k) - p_step(i, j, k) - psi(i, j, k) / dt;
+          if (pass == 0) {
+            sum += d, cells += 1.0;
+          } else {
+            worst_p = std::max(worst_p, std::abs(d - shift));
+            scale = std::max(scale, std::abs(psi(i, j, k) / dt));
+            worst_u = std::max(worst_u, std::abs(st.u(i, j, k) - u_step(i, j, k)));
+          }
+        }
+    if (pass == 0) shift = c.sum(sum) / c.sum(cells);
+  }
+  worst_p = c.max(worst_p), worst_u = c.max(worst_u), scale = c.max(scale);
+  if (c.is_root())
+    std::printf("[ extra projection ] p - p_step - psi/dt: %.1e of %.1e; u restored to %.1e\n",
+                worst_p, scale, worst_u);
+  EXPECT_LT(worst_p, 1e-9 * scale);
+  EXPECT_LT(worst_u, 1e-12);
+}
+
+TEST(Projection, ExtraProjectionShiftReachesTheFlowRateDrive) {
+  // Momentum taken out uniformly after the step (as grains take it): holding
+  // the flow rate puts it back, and the drive grows by what that takes per
+  // unit time, so the next step starts from the right gradient.
+  const Comm c;
+  GridSpec s;
+  s.nx = 16, s.ny = 24, s.nz = 16, s.stretching = 2.0;
+  const ChannelGrid g(s, c.rank(), c.size());
+  const auto owned = developed_flow(g, Driving::FlowRate);
+  ChannelFlow& flow = *owned;
+  const double drive = flow.state().dpdx_drive, delta = 0.01;
+  for (int k = 0; k < g.nz_local; ++k)
+    for (int j = 0; j < g.ny; ++j)
+      for (int i = 0; i < g.nx; ++i)
+        flow.state().u(i, j, k) -= delta;
+  flow.project();
+  const double grown = flow.state().dpdx_drive - drive;
+  if (c.is_root())
+    std::printf("[ extra projection ] drive %.6f -> %.6f: +%.6e, expected %.6e\n", drive,
+                flow.state().dpdx_drive, grown, delta / flow.last_dt());
+  EXPECT_NEAR(grown, delta / flow.last_dt(), 1e-9 * delta / flow.last_dt());
+  EXPECT_NEAR(flow.bulk_velocity(), flow.params().u_bulk_target, 1e-12);
 }

@@ -136,9 +136,20 @@ double ChannelFlow::wall_shear() const {
 }
 
 void ChannelFlow::project() {
+  // A projection after the step (the two-way source terms): its pressure acts
+  // over the last step, so it is solved for with that dt and added to the
+  // step's pressure, and the flow-rate shift it makes enters the drive, as a
+  // substep's would.
   apply_boundary_conditions();
-  pressure_projection(1.0);
-  state_.p.fill(0.0);
+  const double dt = last_dt_ > 0.0 ? last_dt_ : 1.0;
+  flow_rate_shift_ = 0.0;
+  pressure_projection(dt); // state_.p: the increment, phi_: the step's pressure
+  const std::size_t n = state_.p.size();
+  double* p = state_.p.data();
+  const double* before = phi_.data();
+  for (std::size_t q = 0; q < n; ++q)
+    p[q] += before[q];
+  if (p_.driving == Driving::FlowRate) state_.dpdx_drive += flow_rate_shift_ / dt;
 }
 
 void ChannelFlow::pressure_projection(double dt_k) {

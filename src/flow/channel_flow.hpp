@@ -46,7 +46,9 @@ public:
 
   void step(); // one RK3 step with the adaptive (or fixed) dt
   void step_with_dt(double dt);
-  void project(); // makes the current velocity divergence-free
+  // Makes the current velocity divergence-free after the step (source terms
+  // added to it); its pressure and flow-rate drive count towards the last step.
+  void project();
   void apply_boundary_conditions();
 
   [[nodiscard]] double stable_dt() const;
