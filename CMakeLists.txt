@@ -15,7 +15,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(PETSC REQUIRED IMPORTED_TARGET petsc)
 pkg_check_modules(FFTW REQUIRED IMPORTED_TARGET fftw3)
 pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5-openmpi)
-find_package(fmt REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark QUIET)
 
@@ -28,7 +28,7 @@ target_include_directories(salto_lib PUBLIC src)
 # Third-party headers are system includes so our warning flags stay on our code only.
 target_include_directories(salto_lib SYSTEM PUBLIC /usr/include/eigen3)
 target_link_libraries(salto_lib PUBLIC MPI::MPI_C MPI::MPI_CXX PkgConfig::PETSC PkgConfig::FFTW
-  PkgConfig::HDF5 fmt::fmt)
+  PkgConfig::HDF5 nlohmann_json::nlohmann_json)
 target_compile_options(salto_lib PRIVATE ${SALTO_WARNINGS})
 
 file(GLOB SALTO_APP_SOURCES CONFIGURE_DEPENDS src/app/*.cpp)

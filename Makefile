@@ -4,10 +4,10 @@ JOBS ?= 2
 CASE ?= cases/quickstart.toml
 APT_PACKAGES = cmake g++ make pkg-config petsc-dev libeigen3-dev libhdf5-openmpi-dev \
   libfftw3-dev libfftw3-mpi-dev libopenmpi-dev openmpi-bin libgtest-dev libbenchmark-dev \
-  libtoml11-dev libcli11-dev libfmt-dev librandom123-dev python3-numpy python3-matplotlib \
+  libtoml11-dev libcli11-dev nlohmann-json3-dev librandom123-dev clang-format python3-numpy python3-matplotlib \
   python3-h5py
 
-.PHONY: setup build run test bench clean format
+.PHONY: setup build run test bench clean format format-check
 
 setup:
 	@missing=""; for p in $(APT_PACKAGES); do \
@@ -35,6 +35,9 @@ bench: build
 
 format:
 	clang-format -i $$(git ls-files '*.cpp' '*.hpp')
+
+format-check: setup
+	clang-format --dry-run --Werror $$(git ls-files '*.cpp' '*.hpp')
 
 clean:
 	rm -rf $(BUILD_DIR)

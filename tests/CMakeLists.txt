@@ -13,10 +13,21 @@ target_compile_options(salto_tests PRIVATE ${SALTO_WARNINGS})
 add_executable(compare_checkpoints compare_checkpoints.cpp)
 target_link_libraries(compare_checkpoints PRIVATE salto_lib)
 
+# Labels: `ctest -L unit` (seconds: single models, by hand or exact values),
+# `-L verification` (convergence orders, solver agreement, conservation),
+# `-L integration` (the salto executable on whole scenes).
+set(VERIFICATION_SUITES
+  "Poisson*:*Poiseuille*:Orders*:Channel*:*Projection*:Interpolation*:TwoWay*")
 foreach(np 1 2)
   add_test(NAME unit_np${np}
-           COMMAND ${MPIEXEC_BIN} ${MPI_FLAGS} -np ${np} $<TARGET_FILE:salto_tests>)
-  set_tests_properties(unit_np${np} PROPERTIES PROCESSORS ${np} TIMEOUT 600)
+           COMMAND ${MPIEXEC_BIN} ${MPI_FLAGS} -np ${np} $<TARGET_FILE:salto_tests>
+                   --gtest_filter=-${VERIFICATION_SUITES})
+  set_tests_properties(unit_np${np} PROPERTIES PROCESSORS ${np} TIMEOUT 600 LABELS unit)
+  add_test(NAME verification_np${np}
+           COMMAND ${MPIEXEC_BIN} ${MPI_FLAGS} -np ${np} $<TARGET_FILE:salto_tests>
+                   --gtest_filter=${VERIFICATION_SUITES})
+  set_tests_properties(verification_np${np} PROPERTIES PROCESSORS ${np} TIMEOUT 600
+                       LABELS verification)
 endforeach()
 
 file(GLOB INTEGRATION_SCRIPTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/integration/test_*.sh)
@@ -24,5 +35,5 @@ foreach(script ${INTEGRATION_SCRIPTS})
   get_filename_component(name ${script} NAME_WE)
   add_test(NAME ${name} COMMAND bash ${script} $<TARGET_FILE:salto>
            $<TARGET_FILE:compare_checkpoints> ${CMAKE_SOURCE_DIR})
-  set_tests_properties(${name} PROPERTIES TIMEOUT 600 PROCESSORS 2)
+  set_tests_properties(${name} PROPERTIES TIMEOUT 600 PROCESSORS 2 LABELS integration)
 endforeach()
