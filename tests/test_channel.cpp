@@ -109,6 +109,12 @@ TEST(Channel, SmagorinskyViscosityOfUniformShear) {
 }
 
 namespace {
+GridSpec small_stretched_grid() {
+  GridSpec s;
+  s.nx = 16, s.ny = 24, s.nz = 16, s.stretching = 2.0;
+  return s;
+}
+
 std::unique_ptr<ChannelFlow> developed_flow(const ChannelGrid& g, Driving driving) {
   FlowParams p;
   p.re_tau = 180.0;
@@ -127,9 +133,7 @@ TEST(Projection, ExtraProjectionAddsItsPressureToTheStepsPressure) {
   // psi / dt (to a constant), the pressure that would have removed G psi over
   // the step. (It used to be reset to zero, so fields.h5 showed p = 0.)
   const Comm c;
-  GridSpec s;
-  s.nx = 16, s.ny = 24, s.nz = 16, s.stretching = 2.0;
-  const ChannelGrid g(s, c.rank(), c.size());
+  const ChannelGrid g(small_stretched_grid(), c.rank(), c.size());
   const auto owned = developed_flow(g, Driving::PressureGradient);
   ChannelFlow& flow = *owned;
   FlowState& st = flow.state();
@@ -174,9 +178,7 @@ TEST(Projection, ExtraProjectionShiftReachesTheFlowRateDrive) {
   // the flow rate puts it back, and the drive grows by what that takes per
   // unit time, so the next step starts from the right gradient.
   const Comm c;
-  GridSpec s;
-  s.nx = 16, s.ny = 24, s.nz = 16, s.stretching = 2.0;
-  const ChannelGrid g(s, c.rank(), c.size());
+  const ChannelGrid g(small_stretched_grid(), c.rank(), c.size());
   const auto owned = developed_flow(g, Driving::FlowRate);
   ChannelFlow& flow = *owned;
   const double drive = flow.state().dpdx_drive, delta = 0.01;
