@@ -2,7 +2,9 @@
 // convection, and the Smagorinsky viscosity of a known shear.
 #include <gtest/gtest.h>
 
+#include <functional>
 #include <memory>
+#include <vector>
 
 #include "core/halo.hpp"
 #include "flow/initial_condition.hpp"
@@ -91,7 +93,7 @@ TEST(Channel, SmagorinskyViscosityOfUniformShear) {
       for (int i = 0; i < g.nx; ++i)
         flow.state().u(i, j, k) = shear * g.yc(j);
   flow.apply_boundary_conditions();
-  Smagorinsky sgs(g, p.smagorinsky);
+  EddyViscosity sgs(g, p.eddy_viscosity);
   const double u_tau = 1.0;
   sgs.update(flow.state(), p.nu(), u_tau, MPI_COMM_WORLD);
   // Away from the walls (j = 2..ny-3) the edge average sees the uniform shear.
@@ -100,12 +102,85 @@ TEST(Channel, SmagorinskyViscosityOfUniformShear) {
     for (int j = 2; j < g.ny - 2; ++j) {
       const double yplus = std::min(g.yc(j), 2 - g.yc(j)) * u_tau / p.nu();
       const double delta = std::cbrt(g.dx * g.dyc(j) * g.dz);
-      const double l = p.smagorinsky.cs * delta * (1 - std::exp(-yplus / p.smagorinsky.a_plus));
+      const double l = p.eddy_viscosity.cs * delta * (1 - std::exp(-yplus / p.eddy_viscosity.a_plus));
       const double expected = l * l * shear; // |S| = sqrt(2 * 2 (shear/2)^2) = shear
       for (int i = 0; i < g.nx; ++i)
         worst = std::max(worst, std::abs(sgs.nu_t()(i, j, k) - expected) / expected);
     }
   EXPECT_LT(worst, 1e-12);
+}
+
+namespace {
+// nu_t of the WALE model for the velocity set by `fill` (interior; the walls
+// and ghosts from the boundary conditions).
+Field3 wale_nu_t(const ChannelGrid& g, const std::function<void(FlowState&)>& fill) {
+  FlowParams p;
+  p.re_tau = 100.0;
+  p.eddy_viscosity.model = SgsModel::Wale;
+  ChannelFlow flow(g, p, MPI_COMM_WORLD);
+  fill(flow.state());
+  flow.apply_boundary_conditions();
+  EddyViscosity sgs(g, p.eddy_viscosity);
+  sgs.update(flow.state(), p.nu(), 1.0, MPI_COMM_WORLD);
+  return sgs.nu_t();
+}
+} // namespace
+
+TEST(Channel, WaleViscosityVanishesInPureShear) {
+  // g = G e_x e_y: g.g = 0, so Sd = 0 and nu_t = 0 whatever the shear (the
+  // Smagorinsky viscosity of the same flow is (C_s Delta)^2 G).
+  const Comm c;
+  GridSpec s;
+  s.nx = 8, s.ny = 16, s.nz = 8, s.stretching = 1.5;
+  const ChannelGrid g(s, c.rank(), c.size());
+  const Field3 nu_t = wale_nu_t(g, [&](FlowState& st) {
+    for (int k = 0; k < g.nz_local; ++k)
+      for (int j = 0; j < g.ny; ++j)
+        for (int i = 0; i < g.nx; ++i)
+          st.u(i, j, k) = 3.0 * g.yc(j);
+  });
+  double worst = 0.0;
+  for (int k = 0; k < g.nz_local; ++k)
+    for (int j = 0; j < g.ny - 2; ++j) // the top wall's mirror breaks the uniform shear
+      for (int i = 0; i < g.nx; ++i)
+        worst = std::max(worst, std::abs(nu_t(i, j, k)));
+  worst = c.max(worst);
+  EXPECT_EQ(worst, 0.0);
+}
+
+TEST(Channel, WaleViscosityGrowsAsYCubedAtTheWall) {
+  // A no-slip near-wall field with its Taylor behaviour: u, w ~ y, v ~ y^2,
+  // varying in x and z. Sd:Sd ~ y^2 against S:S ~ 1, so nu_t / (C_w Delta)^2
+  // ~ y^3 (Nicoud & Ducros 1999); the log slope over the first cells.
+  const Comm c;
+  GridSpec s;
+  s.nx = 16, s.ny = 96, s.nz = 16;
+  s.stretching = stretching_for_first_cell(s.ny, 2e-3);
+  const ChannelGrid g(s, c.rank(), c.size());
+  const double kx = 2 * M_PI / g.lx, kz = 2 * M_PI / g.lz;
+  const Field3 nu_t = wale_nu_t(g, [&](FlowState& st) {
+    for (int k = 0; k < g.nz_local; ++k)
+      for (int j = 0; j < g.ny; ++j)
+        for (int i = 0; i < g.nx; ++i) {
+          st.u(i, j, k) = g.yc(j) * std::cos(kz * g.z_centre(k));
+          st.w(i, j, k) = g.yc(j) * std::sin(kx * g.x_centre(i));
+          st.v(i, j, k) = g.y_face[j] * g.y_face[j] * std::cos(kx * g.x_centre(i));
+        }
+  });
+  std::vector<double> mean(4, 0.0);
+  for (int j = 0; j < 4; ++j) {
+    double sum = 0.0;
+    for (int k = 0; k < g.nz_local; ++k)
+      for (int i = 0; i < g.nx; ++i)
+        sum += nu_t(i, j, k);
+    const double delta2 = std::pow(0.325 * std::cbrt(g.dx * g.dyc(j) * g.dz), 2);
+    mean[j] = c.sum(sum) / (g.nx * g.nz) / delta2;
+  }
+  const double slope = std::log(mean[3] / mean[0]) / std::log(g.yc(3) / g.yc(0));
+  if (c.is_root())
+    std::printf("[ wale ] nu_t/(C_w Delta)^2 at y = %.2e..%.2e: %.3e..%.3e, slope %.3f\n",
+                g.yc(0), g.yc(3), mean[0], mean[3], slope);
+  EXPECT_NEAR(slope, 3.0, 0.1);
 }
 
 namespace {

@@ -39,9 +39,12 @@ FlowParams flow_params_from_case(const CaseFile& c) {
   p.u_bulk_target = c.real("flow.driving.u_bulk");
   if (p.driving == Driving::FlowRate && p.u_bulk_target <= 0.0)
     p.u_bulk_target = dean_bulk_velocity(p.re_tau);
-  p.sgs = c.text("flow.sgs.model") == "smagorinsky";
-  p.smagorinsky.cs = c.real("flow.sgs.cs");
-  p.smagorinsky.a_plus = c.real("flow.sgs.a_plus");
+  const std::string sgs = c.text("flow.sgs.model");
+  p.sgs = sgs != "none";
+  p.eddy_viscosity.model = sgs == "wale" ? SgsModel::Wale : SgsModel::Smagorinsky;
+  p.eddy_viscosity.cs = c.real("flow.sgs.cs");
+  p.eddy_viscosity.a_plus = c.real("flow.sgs.a_plus");
+  p.eddy_viscosity.cw = c.real("flow.sgs.cw");
   p.pressure_solver = c.text("flow.pressure.solver");
   p.petsc_options = c.text("flow.pressure.petsc_options");
   return p;
@@ -65,7 +68,7 @@ ChannelFlow::ChannelFlow(const ChannelGrid& g, const FlowParams& p, MPI_Comm com
       phi_(g.nx, g.ny, g.nz_local),
       pressure_(make_pressure_solver(p.pressure_solver, g, comm, p.petsc_options)),
       wall_diffusion_(g, p.bottom, p.top) {
-  if (p.sgs) sgs_.emplace(g, p.smagorinsky);
+  if (p.sgs) sgs_.emplace(g, p.eddy_viscosity);
   state_.dpdx_drive = 1.0;
 }
 

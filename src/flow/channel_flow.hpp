@@ -14,7 +14,7 @@
 #include "flow/flow_state.hpp"
 #include "flow/momentum_terms.hpp"
 #include "flow/pressure_solver.hpp"
-#include "flow/smagorinsky.hpp"
+#include "flow/eddy_viscosity.hpp"
 #include "flow/wall_normal_diffusion.hpp"
 
 namespace salto {
@@ -29,7 +29,7 @@ struct FlowParams {
   Driving driving = Driving::PressureGradient;
   double u_bulk_target = 0.0;
   bool sgs = true;
-  SmagorinskyParams smagorinsky;
+  SgsParams eddy_viscosity; // when sgs
   std::string pressure_solver = "fft";
   std::string petsc_options;
   [[nodiscard]] double nu() const { return 1.0 / re_tau; }
@@ -80,7 +80,7 @@ private:
   MomentumRhs n_cur_, n_prev_;
   Field3 div_, phi_;
   std::unique_ptr<PressureSolver> pressure_;
-  std::optional<Smagorinsky> sgs_;
+  std::optional<EddyViscosity> sgs_;
   WallNormalDiffusion wall_diffusion_;
   PhaseTimers timers_;
   double last_dt_ = 0.0, last_cfl_ = 0.0;

@@ -14,13 +14,13 @@ struct MomentumRhs {
   Field3 u, v, w;
 };
 
-class Smagorinsky;
+class EddyViscosity;
 
 // out = -div(u u) + nu (d2/dx2 + d2/dz2 [+ d2/dy2 if include_y_diffusion])
 //       [+ div(2 nu_t S) when an updated SGS model is given].
 void convection_and_diffusion(const ChannelGrid& g, const FlowState& s, double nu,
                               bool include_y_diffusion, MomentumRhs& out,
-                              const Smagorinsky* sgs = nullptr);
+                              const EddyViscosity* sgs = nullptr);
 
 // The explicit part of one RK3 substep, in place:
 //   q += dt [gamma N(q) + zeta N_prev + a d2q/dy2 + drive e_x],

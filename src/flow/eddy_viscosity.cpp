@@ -1,4 +1,4 @@
-#include "flow/smagorinsky.hpp"
+#include "flow/eddy_viscosity.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,11 +7,11 @@
 
 namespace salto {
 
-Smagorinsky::Smagorinsky(const ChannelGrid& g, SmagorinskyParams params)
+EddyViscosity::EddyViscosity(const ChannelGrid& g, SgsParams params)
     : g_(g), params_(params), nu_t_(g.nx, g.ny, g.nz_local), s12_(g.nx, g.ny, g.nz_local),
       s13_(g.nx, g.ny, g.nz_local), s23_(g.nx, g.ny, g.nz_local) {}
 
-void Smagorinsky::update(const FlowState& s, double nu, double u_tau, MPI_Comm comm) {
+void EddyViscosity::update(const FlowState& s, double nu, double u_tau, MPI_Comm comm) {
   const int nx = g_.nx, ny = g_.ny, nzl = g_.nz_local;
   const double idx = 1.0 / g_.dx, idz = 1.0 / g_.dz;
   const std::ptrdiff_t sy = s.u.stride_y(), sz = s.u.stride_z();
@@ -55,6 +55,13 @@ void Smagorinsky::update(const FlowState& s, double nu, double u_tau, MPI_Comm c
       const double* e23 = s23_.data() + o;
       double* nt = nu_t_.data() + o;
       double row_max = 0.0;
+      if (params_.model == SgsModel::Wale) {
+        wale_row(s, j, k, nt);
+        for (int i = 0; i < nx; ++i)
+          row_max = std::max(row_max, nt[i]);
+        max_rate = std::max(max_rate, row_max * rate);
+        continue;
+      }
       for (int i = 0; i < nx; ++i) {
         const double s11 = (u[i + 1] - u[i]) * idx;
         const double s22 = (v[i + sy] - v[i]) * idyc;
@@ -101,7 +108,53 @@ void Smagorinsky::update(const FlowState& s, double nu, double u_tau, MPI_Comm c
     }
 }
 
-void Smagorinsky::add_stress_divergence_row(const FlowState& s, int j, int k,
+void EddyViscosity::wale_row(const FlowState& s, int j, int k, double* nu_t_row) const {
+  const int nx = g_.nx;
+  const double idx = 1.0 / g_.dx, idz = 1.0 / g_.dz, idyc = 1.0 / g_.dyc(j);
+  // Centre-to-centre spacings below and above the cell (edges j and j + 1).
+  const double idy_lo = 1.0 / g_.dyf(j), idy_hi = 1.0 / g_.dyf(j + 1);
+  const double delta = std::cbrt(g_.dx * g_.dyc(j) * g_.dz);
+  const double length2 = std::pow(params_.cw * delta, 2);
+  const std::ptrdiff_t sy = s.u.stride_y(), sz = s.u.stride_z();
+  const auto o = s.u.index(0, j, k);
+  const double* u = s.u.data() + o;
+  const double* v = s.v.data() + o;
+  const double* w = s.w.data() + o;
+  for (int i = 0; i < nx; ++i) {
+    double g[3][3]; // g[a][b] = du_a/dx_b at the centre
+    g[0][0] = (u[i + 1] - u[i]) * idx;
+    g[1][1] = (v[i + sy] - v[i]) * idyc;
+    g[2][2] = (w[i + sz] - w[i]) * idz;
+    // Off-diagonal gradients on the four edges around the centre, averaged.
+    g[0][1] = 0.25 * ((u[i] - u[i - sy] + u[i + 1] - u[i + 1 - sy]) * idy_lo +
+                      (u[i + sy] - u[i] + u[i + 1 + sy] - u[i + 1]) * idy_hi);
+    g[1][0] = 0.25 * (v[i + 1] - v[i - 1] + v[i + 1 + sy] - v[i - 1 + sy]) * idx;
+    g[0][2] = 0.25 * (u[i] - u[i - sz] + u[i + 1] - u[i + 1 - sz] + u[i + sz] - u[i] +
+                      u[i + 1 + sz] - u[i + 1]) * idz;
+    g[2][0] = 0.25 * (w[i + 1] - w[i - 1] + w[i + 1 + sz] - w[i - 1 + sz]) * idx;
+    g[1][2] = 0.25 * (v[i] - v[i - sz] + v[i + sy] - v[i + sy - sz] + v[i + sz] - v[i] +
+                      v[i + sy + sz] - v[i + sy]) * idz;
+    g[2][1] = 0.25 * ((w[i] - w[i - sy] + w[i + sz] - w[i + sz - sy]) * idy_lo +
+                      (w[i + sy] - w[i] + w[i + sz + sy] - w[i + sz]) * idy_hi);
+    double g2[3][3]; // g_ik g_kj
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b)
+        g2[a][b] = g[a][0] * g[0][b] + g[a][1] * g[1][b] + g[a][2] * g[2][b];
+    const double trace = (g2[0][0] + g2[1][1] + g2[2][2]) / 3.0;
+    double sd2 = 0.0, ss = 0.0;
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) {
+        const double sd = 0.5 * (g2[a][b] + g2[b][a]) - (a == b ? trace : 0.0);
+        const double sab = 0.5 * (g[a][b] + g[b][a]);
+        sd2 += sd * sd;
+        ss += sab * sab;
+      }
+    const double denominator = std::pow(ss, 2.5) + std::pow(sd2, 1.25);
+    nu_t_row[i] = denominator > 0.0 ? length2 * std::pow(sd2, 1.5) / denominator : 0.0;
+  }
+}
+
+void EddyViscosity::add_stress_divergence_row(const FlowState& s, int j, int k,
                                             MomentumRhs& rhs) const {
   const int nx = g_.nx;
   const double idx = 1.0 / g_.dx, idz = 1.0 / g_.dz;
