@@ -7,6 +7,7 @@
 
 #include "core/mpi_comm.hpp"
 #include "coupling/analytic_samplers.hpp"
+#include "flow/initial_condition.hpp"
 #include "particles/basset_history.hpp"
 #include "particles/drag.hpp"
 #include "particles/particle_system.hpp"
@@ -205,4 +206,34 @@ TEST(Basset, StokesSettlingFromRestMatchesTheAnalyticSolution) {
     // The history force matters here: the velocity is well below the drag-only terminal one.
     EXPECT_GT(std::abs(exact - no_basset) / std::abs(no_basset), 0.05);
   }
+}
+
+TEST(WallLaw, HandValuesAtHopHeights) {
+  // u/u* at 1 d and 2 d above the crests (origin 0.25 d below them) for the
+  // 1.79 tau*c grains (Re* = 17.4713), by hand (Python, independent of salto):
+  // y+ = (h + 0.25) Re*, ks+ = ks Re*.
+  const double re = 17.4712655523;
+  struct Row {
+    double ks, h, nikuradse, colebrook, shifted;
+  };
+  const Row rows[] = {{1, 1, 9.904413, 8.254878, 10.313194},
+                      {1, 2, 11.338039, 9.688504, 11.988251},
+                      {2, 1, 7.783554, 6.767938, 10.028249},
+                      {2, 2, 9.217180, 8.201564, 11.173529}};
+  for (const Row& r : rows) {
+    const double yp = (r.h + 0.25) * re, ksp = r.ks * re;
+    EXPECT_NEAR(rough_wall_u_plus(yp, ksp, WallLaw::Nikuradse), r.nikuradse, 1e-6);
+    EXPECT_NEAR(rough_wall_u_plus(yp, ksp, WallLaw::Colebrook), r.colebrook, 1e-6);
+    EXPECT_NEAR(rough_wall_u_plus(yp, ksp, WallLaw::ReichardtShifted), r.shifted, 1e-6);
+    const LogLawSampler flow(re, 0.25, {r.ks, WallLaw::Nikuradse});
+    EXPECT_NEAR(flow.velocity(r.h), r.nikuradse, 1e-5); // tabulated
+  }
+  // Hand values of the roughness functions at ks+ = 17.4713 and 34.9425.
+  EXPECT_NEAR(nikuradse_delta_b(re), 2.816810, 1e-6);
+  EXPECT_NEAR(nikuradse_delta_b(2 * re), 4.937668, 1e-6);
+  EXPECT_NEAR(colebrook_delta_u(re), 4.466345, 1e-6);
+  // Fully rough: Nikuradse's (1/kappa) ln(y/ks) + 8.5; hydraulically smooth: no shift.
+  EXPECT_NEAR(rough_wall_u_plus(3000.0, 300.0, WallLaw::Nikuradse), std::log(10.0) / 0.41 + 8.5,
+              1e-9);
+  EXPECT_NEAR(rough_wall_u_plus(5.0, 1.0, WallLaw::Nikuradse), reichardt_u_plus(5.0), 1e-12);
 }

@@ -119,6 +119,10 @@ const std::vector<KeySpec>& case_schema() {
       real("particles.bed.pocket_angle", 30.0, 0, 89, "largest tilt of a bed-sphere normal (deg)"),
       real("particles.bed.virtual_origin", 0.25, 0, 1,
            "depth of the log-law origin below the bed crests, in d"),
+      real("particles.bed.ks", 1.0, 0, 20, "equivalent sand roughness of the bed, in d"),
+      text("particles.bed.profile", "nikuradse", {"nikuradse", "colebrook", "reichardt_shifted"},
+           "log-law mean flow over the bed: the rough log law with Nikuradse's or a Colebrook-type "
+           "roughness function, or the first version's shifted Reichardt profile"),
       integer("particles.basset.window", 32, 1, 1e6, "steps integrated exactly in the history"),
       text("particles.basset.method", "window_tail", {"window_tail", "full"},
            "O(1) window plus exponential tail, or the full O(n) quadrature"),

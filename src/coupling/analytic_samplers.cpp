@@ -6,16 +6,35 @@
 
 namespace salto {
 
-double roughness_function_delta_b(double ks_plus) {
-  constexpr double kappa = 0.41, b = 5.2;
+namespace {
+constexpr double kKappa = 0.41, kB = 5.2;
+}
+
+double nikuradse_delta_b(double ks_plus) {
   if (ks_plus < 2.25) return 0.0;
-  const double full = b - 8.5 + std::log(ks_plus) / kappa;
+  const double full = kB - 8.5 + std::log(ks_plus) / kKappa;
   if (ks_plus >= 90.0) return full;
   return full * std::sin(0.4258 * (std::log(ks_plus) - 0.811));
 }
 
-LogLawSampler::LogLawSampler(double re_star, double virtual_origin)
-    : re_star_(re_star), y0_(virtual_origin), delta_b_(roughness_function_delta_b(re_star)) {
+double colebrook_delta_u(double ks_plus) {
+  return std::log1p(0.3 * ks_plus) / kKappa;
+}
+
+double rough_wall_u_plus(double y_plus, double ks_plus, WallLaw law) {
+  if (y_plus <= 0.0) return 0.0;
+  const double smooth = reichardt_u_plus(y_plus);
+  if (law == WallLaw::ReichardtShifted)
+    return std::max(0.0, smooth - nikuradse_delta_b(ks_plus) *
+                                      (ks_plus > 0.0 ? 1.0 - std::exp(-y_plus / ks_plus) : 0.0));
+  const double shift =
+      law == WallLaw::Nikuradse ? nikuradse_delta_b(ks_plus) : colebrook_delta_u(ks_plus);
+  const double rough_log = std::log(y_plus) / kKappa + kB - shift;
+  return std::max(0.0, std::min(smooth, rough_log));
+}
+
+LogLawSampler::LogLawSampler(double re_star, double virtual_origin, BedRoughness roughness)
+    : re_star_(re_star), y0_(virtual_origin), roughness_(roughness) {
   const auto n = static_cast<std::size_t>((kTableTop + y0_) / kTableStep) + 2;
   u_table_.resize(n);
   shear_table_.resize(n);
@@ -36,10 +55,7 @@ double LogLawSampler::velocity(double y) const {
 }
 
 double LogLawSampler::analytic_velocity(double y) const {
-  const double yp = (y + y0_) * re_star_;
-  if (yp <= 0.0) return 0.0;
-  const double u = reichardt_u_plus(yp) - delta_b_ * (1.0 - std::exp(-yp / re_star_));
-  return std::max(u, 0.0);
+  return rough_wall_u_plus((y + y0_) * re_star_, roughness_.ks * re_star_, roughness_.law);
 }
 
 double LogLawSampler::shear(double y) const {

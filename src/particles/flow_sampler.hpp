@@ -39,6 +39,9 @@ public:
                                            const SampleNeeds& needs) const = 0;
   [[nodiscard]] FluidSample sample(const Vec3& x, double t) const { return sample(x, t, {}); }
   [[nodiscard]] virtual const char* name() const = 0;
+  // True for a mean flow that is the same at every time and every x, z (one
+  // sample describes it).
+  [[nodiscard]] virtual bool steady_and_uniform() const { return false; }
 };
 
 } // namespace salto

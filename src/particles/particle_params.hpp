@@ -32,6 +32,18 @@ private:
 
 enum class BassetReset { AtCollision, Keep };
 
+// The mean flow over the bed of grains as the log-law sampler gives it: the
+// smooth-wall profile shifted by a roughness function of ks+ = ks Re*.
+enum class WallLaw {
+  Nikuradse,        // log law shifted by Nikuradse's Delta B(ks+) (Cebeci-Bradshaw fit), in full
+  Colebrook,        // log law shifted by (1/kappa) ln(1 + 0.3 ks+) (Colebrook-type, monotonic)
+  ReichardtShifted, // Reichardt's profile less Delta B (1 - exp(-y+/ks+)) (the first version)
+};
+struct BedRoughness {
+  double ks = 1.0; // equivalent sand roughness, in grain diameters
+  WallLaw law = WallLaw::Nikuradse;
+};
+
 struct ParticleParams {
   double rp = 73.0;         // particle Reynolds number sqrt(R g d) d / nu
   double r = 1.65;          // submerged specific gravity rho_s/rho - 1

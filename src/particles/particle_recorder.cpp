@@ -1,5 +1,6 @@
 #include "particles/particle_recorder.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 
@@ -72,6 +73,11 @@ ParticleRecorder::ParticleRecorder(const RecorderParams& params, const ParticleR
 
 void ParticleRecorder::after_step(const ParticleSystem& system) {
   if (system.steps() % sample_every_ != 0) return;
+  if (fluid_samples_ == 0 || !system.flow().steady_and_uniform()) {
+    for (int h = 0; h < kProfileHeights; ++h)
+      fluid_u_sum_[h] += system.mean_fluid_u(h * kProfileStep);
+    ++fluid_samples_;
+  }
   system.gather_positions(ids_, xs_, zs_);
   const bool root = Comm(comm_).is_root();
   if (root) dispersion_.sample(ids_, xs_, zs_);
@@ -100,6 +106,15 @@ void ParticleRecorder::after_step(const ParticleSystem& system) {
 
 void ParticleRecorder::set_output(const std::filesystem::path& output) {
   trace_path_ = (output / "trajectories.csv").string();
+}
+
+double ParticleRecorder::fluid_u_at(double height) const {
+  if (fluid_samples_ == 0) return 0.0;
+  const double s = std::clamp(height / kProfileStep, 0.0, kProfileHeights - 1.0);
+  const int lo = std::min(static_cast<int>(s), kProfileHeights - 2);
+  const double f = s - lo;
+  return ((1.0 - f) * fluid_u_sum_[lo] + f * fluid_u_sum_[lo + 1]) /
+         static_cast<double>(fluid_samples_);
 }
 
 ParticleRecorder::Result ParticleRecorder::finish(const ParticleSystem& system,
@@ -152,6 +167,13 @@ ParticleRecorder::Result ParticleRecorder::finish(const ParticleSystem& system,
   pt["up_mean"] = js.mean_u.mean;
   pt["up_std"] = js.mean_u.std;
   pt["jump_duration_mean"] = js.duration.mean;
+  // The flow the grains saw, separated from what they did with it: the mean
+  // fluid velocity 1 d and 2 d above the crests, and the grains' speed over
+  // the fluid's at the apex of the mean hop (centre 0.5 d + H_mean up).
+  pt["u_fluid_1d"] = fluid_u_at(1.0);
+  pt["u_fluid_2d"] = fluid_u_at(2.0);
+  const double u_hop = fluid_u_at(kContactLevel + js.height.mean);
+  pt["up_over_u_hop"] = u_hop > 0.0 && js.jumps > 0 ? js.mean_u.mean / u_hop : 0.0;
   pt["bed_impacts"] = counters.bed_impacts;
   pt["double_collisions"] = counters.double_collisions;
   pt["rest_events"] = counters.rest_events;
@@ -175,8 +197,8 @@ ParticleRecorder::Result ParticleRecorder::finish(const ParticleSystem& system,
   // The key results again as flat TOML, for `salto sweep` to gather.
   toml::table flat;
   for (const char* k : {"H_mean", "H_std", "L_mean", "L_std", "up_mean", "up_std", "jumps",
-                        "collisions_per_particle", "gamma_x_local", "gamma_x_inter",
-                        "gamma_z_local", "gamma_z_inter"})
+                        "u_fluid_1d", "u_fluid_2d", "up_over_u_hop", "collisions_per_particle",
+                        "gamma_x_local", "gamma_x_inter", "gamma_z_local", "gamma_z_inter"})
     flat[k] = pt.at(k);
   flat["particle_ns_per_particle_step"] = r.ns_per_particle_step;
   std::ofstream res(output / "results.toml");

@@ -54,6 +54,13 @@ private:
   DispersionStats dispersion_;
   std::vector<std::uint64_t> ids_;
   std::vector<double> xs_, zs_;
+  // Mean fluid velocity profile over the bed, sampled with the dispersion:
+  // heights 0, 0.25, ..., 6 d above the crests.
+  static constexpr int kProfileHeights = 25;
+  static constexpr double kProfileStep = 0.25;
+  std::vector<double> fluid_u_sum_ = std::vector<double>(kProfileHeights, 0.0);
+  long long fluid_samples_ = 0;
+  [[nodiscard]] double fluid_u_at(double height) const; // interpolated mean profile
   double channel_scale_;
   long long trace_count_;
   std::ofstream trace_;

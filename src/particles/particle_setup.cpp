@@ -42,6 +42,11 @@ ParticleRunSetup particle_setup_from_case(const CaseFile& c) {
   s.seed_floor = c.real("particles.seed_floor");
   s.end_time = c.real("particles.end_time");
   s.bed_virtual_origin = c.real("particles.bed.virtual_origin");
+  s.bed_roughness.ks = c.real("particles.bed.ks");
+  const std::string law = c.text("particles.bed.profile");
+  s.bed_roughness.law = law == "colebrook"           ? WallLaw::Colebrook
+                        : law == "reichardt_shifted" ? WallLaw::ReichardtShifted
+                                                     : WallLaw::Nikuradse;
   return s;
 }
 

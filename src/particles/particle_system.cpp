@@ -268,6 +268,21 @@ std::vector<std::array<double, 19>> ParticleSystem::gather_forces(std::uint64_t 
   return Comm(comm_).gather_rows_by_id<19>(mine);
 }
 
+double ParticleSystem::mean_fluid_u(double height) const {
+  constexpr int nx = 16, nz = 8;
+  const SampleNeeds velocity_only{false, false, false};
+  if (flow_.steady_and_uniform())
+    return flow_.sample(Vec3(0.0, height, 0.0), time_, velocity_only).u.x();
+  double sum = 0.0;
+  for (int k = 0; k < nz; ++k) {
+    const double z = (k + 0.5) * setup_.lz / nz;
+    if (!exchange_.owns(z)) continue;
+    for (int i = 0; i < nx; ++i)
+      sum += flow_.sample(Vec3((i + 0.5) * setup_.lx / nx, height, z), time_, velocity_only).u.x();
+  }
+  return Comm(comm_).sum(sum) / (nx * nz);
+}
+
 void ParticleSystem::gather_positions(std::vector<std::uint64_t>& ids, std::vector<double>& x,
                                       std::vector<double>& z) const {
   std::vector<double> mine;

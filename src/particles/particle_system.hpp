@@ -41,6 +41,7 @@ struct ParticleRunSetup {
   double seed_height = 1.0, seed_floor = 0.5; // d above the crests
   double end_time = 1000.0;                   // d/u*, runs without the LES
   double bed_virtual_origin = 0.25;           // d below the crests, for the log law
+  BedRoughness bed_roughness;
 };
 
 class ParticleSystem {
@@ -71,6 +72,7 @@ public:
   PhaseTimers& timers() { return timers_; }
   [[nodiscard]] const PhaseTimers& timers() const { return timers_; }
   [[nodiscard]] const ParticleRunSetup& setup() const { return setup_; }
+  [[nodiscard]] const FlowSampler& flow() const { return flow_; }
 
   // Counters summed over ranks.
   struct Counters {
@@ -87,6 +89,9 @@ public:
   // inertia (fluid acceleration + added mass) and Basset, 3 components each
   // (zero for forces the scene leaves out). Gathered on the root, by id.
   [[nodiscard]] std::vector<std::array<double, 19>> gather_forces(std::uint64_t below) const;
+  // The fluid's streamwise velocity (u*) at `height` above the crests (d),
+  // averaged over a 16 x 8 lattice of the footprint at the current time. Collective.
+  [[nodiscard]] double mean_fluid_u(double height) const;
   // Unwrapped positions of every particle, gathered on the root.
   void gather_positions(std::vector<std::uint64_t>& ids, std::vector<double>& x,
                         std::vector<double>& z) const;
