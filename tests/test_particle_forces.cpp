@@ -10,6 +10,7 @@
 #include "flow/initial_condition.hpp"
 #include "particles/basset_history.hpp"
 #include "particles/drag.hpp"
+#include "particles/hydrodynamic_forces.hpp"
 #include "particles/particle_system.hpp"
 #include "particles/rotational_drag.hpp"
 
@@ -236,4 +237,17 @@ TEST(WallLaw, HandValuesAtHopHeights) {
   EXPECT_NEAR(rough_wall_u_plus(3000.0, 300.0, WallLaw::Nikuradse), std::log(10.0) / 0.41 + 8.5,
               1e-9);
   EXPECT_NEAR(rough_wall_u_plus(5.0, 1.0, WallLaw::Nikuradse), reichardt_u_plus(5.0), 1e-12);
+}
+
+TEST(Magnus, VectorAndThesisFormsByHand) {
+  // u_f = (10, 0, 0), u_p = (7, 1, 0): u_r = (3, -1, 0); curl u = (0, 0, -4),
+  // spin (0, 0, 1): omega_r = (0, 0, -3). omega_r x u_r = (-3, -9, 0).
+  FluidSample f;
+  f.u = Vec3(10.0, 0.0, 0.0);
+  f.vorticity = Vec3(0.0, 0.0, -4.0);
+  const Vec3 up(7.0, 1.0, 0.0), spin(0.0, 0.0, 1.0);
+  const Vec3 vector = magnus_force(f, up, spin, MagnusForm::Vector);
+  const Vec3 thesis = magnus_force(f, up, spin, MagnusForm::Thesis);
+  EXPECT_NEAR((vector - Vec3(-2.25, -6.75, 0.0)).norm(), 0.0, 1e-14);
+  EXPECT_NEAR((thesis - Vec3(0.0, -0.75 * std::sqrt(10.0) * 3.0, 0.0)).norm(), 0.0, 1e-14);
 }

@@ -48,7 +48,7 @@ GrainFlight::Rates GrainFlight::rates(const FluidSample& f, const Vec3& u, const
   Vec3 force = basset;
   if (on.has(Force::Weight)) force += submerged_weight(p_);
   if (on.has(Force::Lift)) force += lift_force(p_, f, u);
-  if (on.has(Force::Magnus)) force += magnus_force(f, u, spin);
+  if (on.has(Force::Magnus)) force += magnus_force(f, u, spin, p_.magnus_form);
   if (on.has(Force::FluidAcceleration) || on.has(Force::AddedMass))
     force += fluid_inertia_force(p_, f);
   Rates r;

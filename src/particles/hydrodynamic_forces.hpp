@@ -3,7 +3,8 @@
 // (units rho u*^2/d), each one switchable (physics-reference.md section 2.1):
 //   weight:        -(1/tau*) e_y
 //   lift:          (3/4) C_L (|u_r,top|^2 - |u_r,bottom|^2) e_y  (Nino & Garcia 1994)
-//   Magnus:        (3/4) (omega_r x u_r), omega_r = curl(u)/2 - omega_p
+//   Magnus:        (3/4) (omega_r x u_r), omega_r = curl(u)/2 - omega_p (or the
+//                  thesis's eq. 10: (3/4) |u_r| omega_r,z e_y, vertical only)
 //   fluid accel.:  Du/Dt (pressure gradient and viscous stress of the undisturbed flow)
 //   added mass:    C_m Du/Dt (its -C_m du_p/dt sits on the left-hand side)
 #include "particles/flow_sampler.hpp"
@@ -24,8 +25,11 @@ inline Vec3 relative_spin(const FluidSample& f, const Vec3& spin) {
   return 0.5 * f.vorticity - spin;
 }
 
-inline Vec3 magnus_force(const FluidSample& f, const Vec3& up, const Vec3& spin) {
-  return 0.75 * relative_spin(f, spin).cross(f.u - up);
+inline Vec3 magnus_force(const FluidSample& f, const Vec3& up, const Vec3& spin,
+                         MagnusForm form = MagnusForm::Vector) {
+  const Vec3 omega_r = relative_spin(f, spin);
+  if (form == MagnusForm::Thesis) return Vec3(0.0, 0.75 * (f.u - up).norm() * omega_r.z(), 0.0);
+  return 0.75 * omega_r.cross(f.u - up);
 }
 
 // Fluid-acceleration and added-mass terms together: (1 + C_m) Du/Dt when both are on.

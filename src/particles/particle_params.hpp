@@ -32,6 +32,10 @@ private:
 
 enum class BassetReset { AtCollision, Keep };
 
+// Vector: (3/4) omega_r x u_r (Rubinow & Keller); Thesis: its eq. 10, the
+// vertical part only, (3/4) |u_r| omega_r,z e_y.
+enum class MagnusForm { Vector, Thesis };
+
 // The mean flow over the bed of grains as the log-law sampler gives it: the
 // smooth-wall profile shifted by a roughness function of ks+ = ks Re*.
 enum class WallLaw {
@@ -56,6 +60,7 @@ struct ParticleParams {
   bool spin = true;       // integrate the spin (rotational drag)
   int basset_window = 32; // steps in the exact window of the history integral
   BassetReset basset_reset = BassetReset::AtCollision;
+  MagnusForm magnus_form = MagnusForm::Vector;
   bool basset_initial_slip = true;  // include w(t0)/sqrt(t - t0) after a (re)start
   double pocket_angle = M_PI / 6.0; // largest bed-normal tilt of the rough bed (rad)
   double rest_speed = 0.05;         // below this rebound normal speed (u*) a grain rests

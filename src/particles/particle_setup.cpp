@@ -26,6 +26,8 @@ ParticleRunSetup particle_setup_from_case(const CaseFile& c) {
   p.basset_reset = c.text("particles.basset.on_collision") == "keep" ? BassetReset::Keep
                                                                      : BassetReset::AtCollision;
   p.basset_initial_slip = c.boolean("particles.basset.initial_slip");
+  p.magnus_form =
+      c.text("particles.magnus.form") == "thesis" ? MagnusForm::Thesis : MagnusForm::Vector;
   p.pocket_angle = c.real("particles.bed.pocket_angle") * M_PI / 180.0;
   p.rest_speed = c.real("particles.rest_speed");
   s.dt = c.real("particles.dt");

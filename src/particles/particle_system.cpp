@@ -258,7 +258,7 @@ std::vector<std::array<double, 19>> ParticleSystem::gather_forces(std::uint64_t 
     if (P.forces.has(Force::Drag))
       parts[1] = drag_factor((f.u - u).norm(), P.re_star()) * (f.u - u);
     if (P.forces.has(Force::Lift)) parts[2] = lift_force(P, f, u);
-    if (P.forces.has(Force::Magnus)) parts[3] = magnus_force(f, u, spin);
+    if (P.forces.has(Force::Magnus)) parts[3] = magnus_force(f, u, spin, P.magnus_form);
     parts[4] = fluid_inertia_force(P, f);
     if (P.forces.has(Force::Basset)) parts[5] = basset_coefficient_ * basset_.integral(p);
     mine.push_back(static_cast<double>(store_.id[p]));
