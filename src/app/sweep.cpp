@@ -50,7 +50,10 @@ const char* const kResultColumns[] = {"H_mean",
                                       "gamma_x_inter",
                                       "gamma_z_local",
                                       "gamma_z_inter",
-                                      "particle_ns_per_particle_step"};
+                                      "particle_ns_per_particle_step",
+                                      "u_fluid_1d",
+                                      "u_fluid_2d",
+                                      "up_over_u_hop"};
 
 struct SweepRun {
   std::vector<std::string> values; // one per swept key
