@@ -1,6 +1,7 @@
 #include "app/run_support.hpp"
 
 #include <cstdio>
+#include <string>
 
 #include "core/case_schema.hpp"
 #include "core/errors.hpp"
@@ -9,11 +10,23 @@
 
 namespace salto {
 
+namespace {
+// A default as a reader writes it: 0.1, not its nearest double's 17 digits.
+std::string default_text(const toml::value& v) {
+  if (!v.is_floating()) return toml::format(v);
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.12g", v.as_floating());
+  std::string text = buf;
+  if (text.find_first_of(".eEn") == std::string::npos) text += ".0";
+  return text;
+}
+} // namespace
+
 int print_case_keys() {
   std::printf("| key | type | default | meaning |\n|---|---|---|---|\n");
   for (const auto& spec : case_schema())
     std::printf("| `%s` | %s | `%s` | %s |\n", spec.key.c_str(), describe_expected(spec).c_str(),
-                toml::format(spec.default_value).c_str(), spec.doc.c_str());
+                default_text(spec.default_value).c_str(), spec.doc.c_str());
   return 0;
 }
 

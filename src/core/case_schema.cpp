@@ -130,9 +130,9 @@ const std::vector<KeySpec>& case_schema() {
            "what an impact does to the history: start it again, or keep it"),
       boolean("particles.basset.initial_slip", true,
               "include w(t0)/sqrt(t - t0) after a (re)start of the history"),
-      text(
-          "particles.magnus.form", "vector", {"vector", "thesis"},
-          "Magnus as (3/4) omega_r x u_r, or the thesis's eq. 10 (vertical only, |u_r| omega_r,z)"),
+      text("particles.magnus.form", "vector", {"vector", "thesis"},
+           "Magnus as (3/4) omega_r x u_r, or the thesis's eq. 10 (vertical only: (3/4) mag(u_r) "
+           "omega_r,z)"),
       integer("particles.trace_count", 0, 0, 1e6,
               "grains 0..N-1 whose state goes to trajectories.csv every sample interval"),
       integer("particles.seed", 2017, 0, inf, "random seed of the bed and the initial positions"),
