@@ -149,8 +149,10 @@ void EddyViscosity::wale_row(const FlowState& s, int j, int k, double* nu_t_row)
         sd2 += sd * sd;
         ss += sab * sab;
       }
-    const double denominator = std::pow(ss, 2.5) + std::pow(sd2, 1.25);
-    nu_t_row[i] = denominator > 0.0 ? length2 * std::pow(sd2, 1.5) / denominator : 0.0;
+    // Powers through square roots: pow() would double the cost of the model.
+    const double root_sd2 = std::sqrt(sd2);
+    const double denominator = ss * ss * std::sqrt(ss) + sd2 * std::sqrt(root_sd2);
+    nu_t_row[i] = denominator > 0.0 ? length2 * sd2 * root_sd2 / denominator : 0.0;
   }
 }
 
