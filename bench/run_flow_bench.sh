@@ -26,3 +26,18 @@ print(f"| {sys.argv[2]} | {sys.argv[3]} | {t['flow_ns_per_cell_step']:.1f} | {ph
 PY
   done
 done
+echo
+echo "| sgs model (fft, 1 rank) | ns/cell/step | sgs_viscosity phase (ns/cell/step) |"
+echo "|---|---|---|"
+for model in none smagorinsky wale; do
+  build/salto run cases/channel590.toml -o "$out/sgs_$model" -q --set run.steps=$steps \
+    --set run.write_fields=false --set "flow.sgs.model=\"$model\""
+  /usr/bin/python3 - "$out/sgs_$model/summary.json" $model <<'PY'
+import json, sys
+d = json.load(open(sys.argv[1]))
+t = d["timing"]
+cells, n = d["flow"]["cells"], t["timed_steps"]
+sgs = t["phases_s"].get("sgs_viscosity", 0.0) / n / cells * 1e9
+print(f"| {sys.argv[2]} | {t['flow_ns_per_cell_step']:.1f} | {sgs:.1f} |")
+PY
+done
