@@ -80,3 +80,37 @@ TEST(Poiseuille, ConstantFlowRateHoldsBulkAndFindsTheGradient) {
   EXPECT_LT(worst_bulk, 1e-12);
   EXPECT_LT(rel, 1e-3); // the second-order wall error at ny = 64
 }
+
+TEST(RoughPoiseuille, DriveBalancesWallShearAndLayerDrag) {
+  // Laminar flow with the parametric roughness layer (h_r = 0.2 h, alpha = 2):
+  // at the steady state the drive over the channel height (2 h u_tau^2 per
+  // unit wall area) is carried by the shear at the two walls plus the drag
+  // of the two layers, to round-off, and the layer slows the flow.
+  const Comm c;
+  GridSpec s;
+  s.nx = 4, s.nz = 4, s.ny = 32;
+  s.stretching = stretching_for_first_cell(32, 0.02);
+  const ChannelGrid g(s, c.rank(), c.size());
+  FlowParams p;
+  p.re_tau = 10.0;
+  p.sgs = false;
+  ChannelFlow smooth(g, p, MPI_COMM_WORLD);
+  p.roughness = {0.2, 2.0};
+  ChannelFlow rough(g, p, MPI_COMM_WORLD);
+  for (ChannelFlow* f : {&smooth, &rough}) {
+    set_initial_condition(*f, {"rest", 0.0, 1});
+    test::run_to(*f, 120.0, 0.05);
+  }
+  ASSERT_NE(rough.roughness(), nullptr);
+  const double drag = rough.roughness()->wall_parallel_drag(rough.state(), MPI_COMM_WORLD);
+  const double shear = 2.0 * rough.wall_shear();
+  const double drive = 2.0 * rough.state().dpdx_drive;
+  const double ub_rough = rough.bulk_velocity(), ub_smooth = smooth.bulk_velocity();
+  if (c.is_root())
+    std::printf("[ rough laminar ] drive %.12f = wall shear %.12f + layer drag %.12f "
+                "(residual %.1e); U_bulk %.4f vs smooth %.4f\n",
+                drive, shear, drag, drive - shear - drag, ub_rough, ub_smooth);
+  EXPECT_GT(drag, 0.2 * drive); // the layer takes a real share
+  EXPECT_NEAR(shear + drag, drive, 1e-9 * drive);
+  EXPECT_LT(ub_rough, 0.9 * ub_smooth);
+}

@@ -45,6 +45,8 @@ FlowParams flow_params_from_case(const CaseFile& c) {
   p.eddy_viscosity.cs = c.real("flow.sgs.cs");
   p.eddy_viscosity.a_plus = c.real("flow.sgs.a_plus");
   p.eddy_viscosity.cw = c.real("flow.sgs.cw");
+  p.roughness.height = c.real("flow.roughness.height");
+  p.roughness.alpha = c.real("flow.roughness.alpha");
   p.pressure_solver = c.text("flow.pressure.solver");
   p.petsc_options = c.text("flow.pressure.petsc_options");
   return p;
@@ -69,6 +71,7 @@ ChannelFlow::ChannelFlow(const ChannelGrid& g, const FlowParams& p, MPI_Comm com
       pressure_(make_pressure_solver(p.pressure_solver, g, comm, p.petsc_options)),
       wall_diffusion_(g, p.bottom, p.top) {
   if (p.sgs) sgs_.emplace(g, p.eddy_viscosity);
+  if (p.roughness.active()) roughness_.emplace(g, p.roughness);
   state_.dpdx_drive = 1.0;
 }
 
@@ -106,6 +109,11 @@ double ChannelFlow::stable_dt() const {
   }
   if (sgs_) diff_rate += Comm(comm_).max(sgs_->max_nu_t_over_dx2());
   dt = std::min(dt, 0.6 / diff_rate);
+  // The explicit roughness drag: a real negative rate, well inside RK3's reach.
+  if (roughness_) {
+    const double rate = Comm(comm_).max(roughness_->max_rate(state_));
+    if (rate > 0.0) dt = std::min(dt, 1.0 / rate);
+  }
   return dt;
 }
 
@@ -196,6 +204,10 @@ void ChannelFlow::substep(int k, double dt) {
     ScopedTimer t(timers_.slot("momentum_terms"));
     convection_and_diffusion(g_, state_, nu, !p_.implicit_y_diffusion, n_cur_,
                              sgs_ ? &*sgs_ : nullptr);
+  }
+  if (roughness_) {
+    ScopedTimer t(timers_.slot("roughness"));
+    roughness_->add(state_, n_cur_);
   }
   {
     ScopedTimer t(timers_.slot("rk_update"));

@@ -14,6 +14,7 @@
 #include "flow/flow_state.hpp"
 #include "flow/momentum_terms.hpp"
 #include "flow/pressure_solver.hpp"
+#include "flow/roughness_forcing.hpp"
 #include "flow/eddy_viscosity.hpp"
 #include "flow/wall_normal_diffusion.hpp"
 
@@ -30,6 +31,7 @@ struct FlowParams {
   double u_bulk_target = 0.0;
   bool sgs = true;
   SgsParams eddy_viscosity; // when sgs
+  RoughnessParams roughness; // the bed's parametric roughness layer (off by default)
   std::string pressure_solver = "fft";
   std::string petsc_options;
   [[nodiscard]] double nu() const { return 1.0 / re_tau; }
@@ -64,6 +66,9 @@ public:
   [[nodiscard]] const FlowParams& params() const { return p_; }
   [[nodiscard]] const Field3* nu_t() const { return sgs_ ? &sgs_->nu_t() : nullptr; }
   [[nodiscard]] const PressureSolver& pressure_solver() const { return *pressure_; }
+  [[nodiscard]] const RoughnessForcing* roughness() const {
+    return roughness_ ? &*roughness_ : nullptr;
+  }
   PhaseTimers& timers() { return timers_; }
   [[nodiscard]] const PhaseTimers& timers() const { return timers_; }
   [[nodiscard]] MPI_Comm comm() const { return comm_; }
@@ -81,6 +86,7 @@ private:
   Field3 div_, phi_;
   std::unique_ptr<PressureSolver> pressure_;
   std::optional<EddyViscosity> sgs_;
+  std::optional<RoughnessForcing> roughness_;
   WallNormalDiffusion wall_diffusion_;
   PhaseTimers timers_;
   double last_dt_ = 0.0, last_cfl_ = 0.0;
