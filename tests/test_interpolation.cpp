@@ -8,6 +8,7 @@
 
 #include "core/halo.hpp"
 #include "core/mpi_comm.hpp"
+#include "coupling/les_sampler.hpp"
 #include "coupling/staggered_interpolation.hpp"
 
 using namespace salto;
@@ -130,4 +131,31 @@ TEST(Interpolation, CubicIsFourthOrderAcrossSlabsAndSeams) {
                   static_cast<int>(where), e1, e2, e3, order);
     EXPECT_GT(order, 3.5);
   }
+}
+
+TEST(Interpolation, GrainsSeeTheRoughLayerCrestsAsTheirBed) {
+  // u = y (channel units, exact for trilinear interpolation): a grain at
+  // height y_p above the crests of a roughness layer h_r deep samples
+  // u = h_r + y_p d/h, and the two-way source puts its momentum there.
+  const Comm c;
+  GridSpec s;
+  s.nx = 8, s.ny = 32, s.nz = 8, s.stretching = 1.5;
+  const ChannelGrid g(s, c.rank(), c.size());
+  FlowState st(g);
+  for (int k = -1; k <= g.nz_local; ++k)
+    for (int j = -1; j <= g.ny; ++j)
+      for (int i = -1; i <= g.nx; ++i)
+        st.u(i, j, k) = g.yc(j);
+  FlowSnapshot snap(g);
+  snap.capture(st, g, SampleNeeds{false, false, false}, MPI_COMM_WORLD);
+  const double d_over_h = 0.05, crest = 0.1;
+  SnapshotSampler sampler(g, d_over_h, 0.0, false, crest);
+  sampler.set_levels(&snap, &snap);
+  double worst = 0.0;
+  for (double yp : {0.5, 1.0, 2.0, 7.5}) {
+    const double z = (g.k0 + 0.5 * g.nz_local) * g.dz / d_over_h; // inside this rank's slab
+    const FluidSample f = sampler.sample(Vec3(3.0, yp, z), 0.0, SampleNeeds{false, false, false});
+    worst = std::max(worst, std::abs(f.u.x() - (crest + yp * d_over_h)));
+  }
+  EXPECT_LT(c.max(worst), 1e-12);
 }

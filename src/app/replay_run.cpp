@@ -58,7 +58,7 @@ int run_replay_case(const PreparedRun& run, const RunOptions& options) {
   FlowSnapshot earlier(grid), later(grid);
   if (!cached) load(0, later);
   const FlowSnapshot* first = cached ? &cache[0] : &later;
-  SnapshotSampler sampler(grid, d_over_h, times.front(), coupling.cubic);
+  SnapshotSampler sampler(grid, d_over_h, times.front(), coupling.cubic, fp.roughness.height);
   sampler.set_levels(first, first);
   ParticleSystem system(setup, sampler, world.get());
   system.seed_particles();

@@ -57,12 +57,13 @@ void GrainsInFlow::release(ChannelFlow& flow) {
   const FlowState& state = flow.state();
   later_.capture(state, grid_, needs_, comm_);
   earlier_ = later_;
-  sampler_.emplace(grid_, d_over_h_, state.time, coupling_.cubic);
+  const double crest = flow.params().roughness.height;
+  sampler_.emplace(grid_, d_over_h_, state.time, coupling_.cubic, crest);
   sampler_->set_levels(&earlier_, &later_);
   system_ = std::make_unique<ParticleSystem>(setup_, *sampler_, comm_);
   system_->seed_particles();
   if (coupling_.two_way) {
-    source_.emplace(grid_, d_over_h_, comm_);
+    source_.emplace(grid_, d_over_h_, comm_, crest);
     system_->set_impulse_sink(
         [this](const Vec3& x, const Vec3& impulse) { source_->deposit(x, impulse); });
   }

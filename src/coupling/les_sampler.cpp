@@ -5,8 +5,8 @@
 namespace salto {
 
 SnapshotSampler::SnapshotSampler(const ChannelGrid& g, double d_over_h, double time_origin,
-                                 bool cubic)
-    : g_(g), interp_(g), scale_(d_over_h), t0_(time_origin), cubic_(cubic) {}
+                                 bool cubic, double crest_height)
+    : g_(g), interp_(g), scale_(d_over_h), t0_(time_origin), crest_(crest_height), cubic_(cubic) {}
 
 void SnapshotSampler::set_levels(const FlowSnapshot* earlier, const FlowSnapshot* later) {
   a_ = earlier;

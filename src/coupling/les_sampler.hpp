@@ -4,7 +4,8 @@
 // of the staggered fields and linearly in time between them; the two levels
 // are the live flow before and after its step, or two stored snapshots
 // (replay). Maps particle units (d, u*, d/u*) to channel units (h, u_tau,
-// h/u_tau) with d/h = Re* / Re_tau; the bed crests are the bottom wall.
+// h/u_tau) with d/h = Re* / Re_tau; the bed crests are the bottom wall, or
+// the top of its roughness layer when the LES has one.
 #include "coupling/flow_snapshot.hpp"
 #include "coupling/staggered_interpolation.hpp"
 #include "particles/flow_sampler.hpp"
@@ -18,7 +19,10 @@ public:
   // time (h/u_tau) at particle time 0.
   // cubic: velocities by cubic Lagrange interpolation (fourth order) instead of
   // trilinear; the derived fields (vorticity, (u.grad)u) stay trilinear.
-  SnapshotSampler(const ChannelGrid& g, double d_over_h, double time_origin, bool cubic = false);
+  // crest_height: channel y of the bed crests (the top of the LES roughness
+  // layer, flow.roughness.height; 0 for a smooth wall).
+  SnapshotSampler(const ChannelGrid& g, double d_over_h, double time_origin, bool cubic = false,
+                  double crest_height = 0.0);
   // The two levels to interpolate between (not owned; `later` may equal `earlier`).
   void set_levels(const FlowSnapshot* earlier, const FlowSnapshot* later);
   // Channel time at particle time 0 (a replay that loops moves it back a period).
@@ -27,7 +31,9 @@ public:
                                    const SampleNeeds& needs) const override;
   [[nodiscard]] const char* name() const override { return "les"; }
   [[nodiscard]] double d_over_h() const { return scale_; }
-  [[nodiscard]] Vec3 to_channel(const Vec3& x) const { return x * scale_; }
+  [[nodiscard]] Vec3 to_channel(const Vec3& x) const {
+    return {x.x() * scale_, crest_ + x.y() * scale_, x.z() * scale_};
+  }
   [[nodiscard]] double to_particle_time(double t_channel) const {
     return (t_channel - t0_) / scale_;
   }
@@ -38,7 +44,7 @@ private:
   void velocity_levels(const Vec3& r, Vec3& at_a, Vec3& at_b) const;
   const ChannelGrid& g_;
   StaggeredInterpolator interp_;
-  double scale_, t0_;
+  double scale_, t0_, crest_;
   bool cubic_;
   const FlowSnapshot* a_ = nullptr;
   const FlowSnapshot* b_ = nullptr;

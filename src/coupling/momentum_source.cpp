@@ -7,13 +7,14 @@
 
 namespace salto {
 
-MomentumSource::MomentumSource(const ChannelGrid& g, double d_over_h, MPI_Comm comm)
+MomentumSource::MomentumSource(const ChannelGrid& g, double d_over_h, MPI_Comm comm,
+                               double crest_height)
     : g_(g), interp_(g), scale_(d_over_h), grain_volume_(M_PI / 6.0 * std::pow(d_over_h, 3)),
-      comm_(comm), mx_(g.nx, g.ny, g.nz_local, kGhosts), my_(g.nx, g.ny, g.nz_local, kGhosts),
-      mz_(g.nx, g.ny, g.nz_local, kGhosts) {}
+      crest_(crest_height), comm_(comm), mx_(g.nx, g.ny, g.nz_local, kGhosts),
+      my_(g.nx, g.ny, g.nz_local, kGhosts), mz_(g.nx, g.ny, g.nz_local, kGhosts) {}
 
 void MomentumSource::deposit(const Vec3& x, const Vec3& impulse) {
-  const Vec3 r = x * scale_;
+  const Vec3 r(x.x() * scale_, crest_ + x.y() * scale_, x.z() * scale_);
   // Momentum the fluid receives: minus the grain's, rho = 1, velocity u* = u_tau.
   const Vec3 m = -grain_volume_ * impulse;
   const std::pair<Field3*, Staggering> parts[3] = {

@@ -13,7 +13,8 @@ namespace salto {
 
 class MomentumSource {
 public:
-  MomentumSource(const ChannelGrid& g, double d_over_h, MPI_Comm comm);
+  // crest_height: channel y of the bed crests (see SnapshotSampler).
+  MomentumSource(const ChannelGrid& g, double d_over_h, MPI_Comm comm, double crest_height = 0.0);
   // x: grain position, impulse: per unit grain volume, both in grain units.
   void deposit(const Vec3& x, const Vec3& impulse);
   // Adds the deposited momentum to the flow (then projects) and clears it.
@@ -24,7 +25,7 @@ private:
   void fold_ghosts(Field3& f, bool face_in_y);
   const ChannelGrid& g_;
   StaggeredInterpolator interp_;
-  double scale_, grain_volume_;
+  double scale_, grain_volume_, crest_;
   MPI_Comm comm_;
   // A grain a little outside the slab still deposits on its cell's corners.
   static constexpr int kGhosts = 2;
