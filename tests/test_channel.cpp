@@ -102,7 +102,8 @@ TEST(Channel, SmagorinskyViscosityOfUniformShear) {
     for (int j = 2; j < g.ny - 2; ++j) {
       const double yplus = std::min(g.yc(j), 2 - g.yc(j)) * u_tau / p.nu();
       const double delta = std::cbrt(g.dx * g.dyc(j) * g.dz);
-      const double l = p.eddy_viscosity.cs * delta * (1 - std::exp(-yplus / p.eddy_viscosity.a_plus));
+      const double l =
+          p.eddy_viscosity.cs * delta * (1 - std::exp(-yplus / p.eddy_viscosity.a_plus));
       const double expected = l * l * shear; // |S| = sqrt(2 * 2 (shear/2)^2) = shear
       for (int i = 0; i < g.nx; ++i)
         worst = std::max(worst, std::abs(sgs.nu_t()(i, j, k) - expected) / expected);
@@ -178,8 +179,8 @@ TEST(Channel, WaleViscosityGrowsAsYCubedAtTheWall) {
   }
   const double slope = std::log(mean[3] / mean[0]) / std::log(g.yc(3) / g.yc(0));
   if (c.is_root())
-    std::printf("[ wale ] nu_t/(C_w Delta)^2 at y = %.2e..%.2e: %.3e..%.3e, slope %.3f\n",
-                g.yc(0), g.yc(3), mean[0], mean[3], slope);
+    std::printf("[ wale ] nu_t/(C_w Delta)^2 at y = %.2e..%.2e: %.3e..%.3e, slope %.3f\n", g.yc(0),
+                g.yc(3), mean[0], mean[3], slope);
   EXPECT_NEAR(slope, 3.0, 0.1);
 }
 

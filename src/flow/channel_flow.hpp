@@ -11,11 +11,11 @@
 #include "core/case_file.hpp"
 #include "core/grid.hpp"
 #include "core/phase_timers.hpp"
+#include "flow/eddy_viscosity.hpp"
 #include "flow/flow_state.hpp"
 #include "flow/momentum_terms.hpp"
 #include "flow/pressure_solver.hpp"
 #include "flow/roughness_forcing.hpp"
-#include "flow/eddy_viscosity.hpp"
 #include "flow/wall_normal_diffusion.hpp"
 
 namespace salto {
@@ -30,7 +30,7 @@ struct FlowParams {
   Driving driving = Driving::PressureGradient;
   double u_bulk_target = 0.0;
   bool sgs = true;
-  SgsParams eddy_viscosity; // when sgs
+  SgsParams eddy_viscosity;  // when sgs
   RoughnessParams roughness; // the bed's parametric roughness layer (off by default)
   std::string pressure_solver = "fft";
   std::string petsc_options;

@@ -129,11 +129,15 @@ void EddyViscosity::wale_row(const FlowState& s, int j, int k, double* nu_t_row)
     g[0][1] = 0.25 * ((u[i] - u[i - sy] + u[i + 1] - u[i + 1 - sy]) * idy_lo +
                       (u[i + sy] - u[i] + u[i + 1 + sy] - u[i + 1]) * idy_hi);
     g[1][0] = 0.25 * (v[i + 1] - v[i - 1] + v[i + 1 + sy] - v[i - 1 + sy]) * idx;
-    g[0][2] = 0.25 * (u[i] - u[i - sz] + u[i + 1] - u[i + 1 - sz] + u[i + sz] - u[i] +
-                      u[i + 1 + sz] - u[i + 1]) * idz;
+    g[0][2] = 0.25 *
+              (u[i] - u[i - sz] + u[i + 1] - u[i + 1 - sz] + u[i + sz] - u[i] + u[i + 1 + sz] -
+               u[i + 1]) *
+              idz;
     g[2][0] = 0.25 * (w[i + 1] - w[i - 1] + w[i + 1 + sz] - w[i - 1 + sz]) * idx;
-    g[1][2] = 0.25 * (v[i] - v[i - sz] + v[i + sy] - v[i + sy - sz] + v[i + sz] - v[i] +
-                      v[i + sy + sz] - v[i + sy]) * idz;
+    g[1][2] = 0.25 *
+              (v[i] - v[i - sz] + v[i + sy] - v[i + sy - sz] + v[i + sz] - v[i] + v[i + sy + sz] -
+               v[i + sy]) *
+              idz;
     g[2][1] = 0.25 * ((w[i] - w[i - sy] + w[i + sz] - w[i + sz - sy]) * idy_lo +
                       (w[i + sy] - w[i] + w[i + sz + sy] - w[i + sz]) * idy_hi);
     double g2[3][3]; // g_ik g_kj
@@ -157,7 +161,7 @@ void EddyViscosity::wale_row(const FlowState& s, int j, int k, double* nu_t_row)
 }
 
 void EddyViscosity::add_stress_divergence_row(const FlowState& s, int j, int k,
-                                            MomentumRhs& rhs) const {
+                                              MomentumRhs& rhs) const {
   const int nx = g_.nx;
   const double idx = 1.0 / g_.dx, idz = 1.0 / g_.dz;
   const std::ptrdiff_t sy = s.u.stride_y(), sz = s.u.stride_z();

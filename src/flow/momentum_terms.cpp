@@ -7,7 +7,8 @@
 namespace salto {
 
 void convection_and_diffusion(const ChannelGrid& g, const FlowState& s, double nu,
-                              bool include_y_diffusion, MomentumRhs& out, const EddyViscosity* sgs) {
+                              bool include_y_diffusion, MomentumRhs& out,
+                              const EddyViscosity* sgs) {
   const int nx = g.nx, ny = g.ny, nzl = g.nz_local;
   const std::ptrdiff_t sy = s.u.stride_y(), sz = s.u.stride_z();
   const double idx = 1.0 / g.dx, idz = 1.0 / g.dz;
