@@ -70,9 +70,32 @@ def validation_figure(d, rows):
     print("\n".join(table))
 
 
+def concentration_table(d, rows, counts, stresses):
+    """The README's table: H, L and collisions per grain by stress and grain count."""
+    def cell(s, n, key, fmt):
+        for r in rows:
+            if float(r["particles.tau_ratio"]) == s and int(float(r["particles.count"])) == n:
+                return fmt.format(float(r[key]))
+        return "-"
+    head = ["tau*/tau*c"] + [f"H/d ({n})" for n in counts] + [f"L/d ({n})" for n in counts] + \
+           [f"collisions/grain ({n})" for n in counts] + \
+           [f"gamma_x inter. ({counts[0]} / {counts[-1]})"]
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for s in stresses:
+        row = [f"{s:.2f}"] + [cell(s, n, "H_mean", "{:.2f}") for n in counts] + \
+              [cell(s, n, "L_mean", "{:.1f}") for n in counts] + \
+              [cell(s, n, "collisions_per_particle", "{:.0f}") for n in counts] + \
+              [cell(s, counts[0], "gamma_x_inter", "{:.2f}") + " / " +
+               cell(s, counts[-1], "gamma_x_inter", "{:.2f}")]
+        lines.append("| " + " | ".join(row) + " |")
+    (d / "concentration_table.md").write_text("\n".join(lines) + "\n")
+
+
 def concentration_figures(d, rows):
     counts = sorted({int(float(r["particles.count"])) for r in rows})
     stresses = sorted({float(r.get("particles.tau_ratio", "nan")) for r in rows})
+    if "particles.tau_ratio" in rows[0]:
+        concentration_table(d, rows, counts, stresses)
     fig, ax = plt.subplots(1, 3, figsize=(13, 4))
     for s in stresses:
         sel = sorted([r for r in rows if float(r.get("particles.tau_ratio", "nan")) == s or np.isnan(s)],
