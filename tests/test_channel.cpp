@@ -185,6 +185,76 @@ TEST(Channel, WaleViscosityGrowsAsYCubedAtTheWall) {
 }
 
 namespace {
+GridSpec small_stretched_grid();
+} // namespace
+
+TEST(Channel, DynamicCoefficientVanishesForAParallelShearFlow) {
+  // u = u(y) only: the x-z test filter leaves it unchanged, so L = 0 while
+  // M != 0, and C = 0 (Smagorinsky would give (C_s Delta)^2 |S|).
+  const Comm c;
+  GridSpec s;
+  s.nx = 8, s.ny = 16, s.nz = 8, s.stretching = 1.5;
+  const ChannelGrid g(s, c.rank(), c.size());
+  FlowParams p;
+  p.re_tau = 100.0;
+  p.eddy_viscosity.model = SgsModel::Dynamic;
+  ChannelFlow flow(g, p, MPI_COMM_WORLD);
+  for (int k = 0; k < g.nz_local; ++k)
+    for (int j = 0; j < g.ny; ++j)
+      for (int i = 0; i < g.nx; ++i)
+        flow.state().u(i, j, k) = g.yc(j) * (2.0 - g.yc(j)) * (1.0 + g.yc(j));
+  flow.apply_boundary_conditions();
+  EddyViscosity sgs(g, p.eddy_viscosity);
+  sgs.update(flow.state(), p.nu(), 1.0, MPI_COMM_WORLD);
+  double worst = 0.0;
+  for (int k = 0; k < g.nz_local; ++k)
+    for (int j = 0; j < g.ny; ++j)
+      for (int i = 0; i < g.nx; ++i)
+        worst = std::max(worst, std::abs(sgs.nu_t()(i, j, k)));
+  EXPECT_EQ(c.max(worst), 0.0);
+}
+
+TEST(Channel, DynamicCoefficientIsAmplitudeFreeAndPositiveInTurbulence) {
+  // L and M are both quadratic in u, so C(y) is the same for u and 3 u, and
+  // nu_t = C Delta^2 |S| triples; on the turbulent initial field C > 0 in the
+  // core, of the order of C_s^2 = 0.01.
+  const Comm c;
+  const ChannelGrid g(small_stretched_grid(), c.rank(), c.size());
+  FlowParams p;
+  p.re_tau = 180.0;
+  p.eddy_viscosity.model = SgsModel::Dynamic;
+  ChannelFlow flow(g, p, MPI_COMM_WORLD);
+  set_initial_condition(flow, {"turbulent", 0.5, 7});
+  EddyViscosity sgs(g, p.eddy_viscosity);
+  sgs.update(flow.state(), p.nu(), 1.0, MPI_COMM_WORLD);
+  const std::vector<double> c1 = sgs.dynamic_coefficient();
+  const Field3 nu1 = sgs.nu_t();
+  for (Field3* f : {&flow.state().u, &flow.state().v, &flow.state().w})
+    for (std::size_t q = 0; q < f->size(); ++q)
+      f->data()[q] *= 3.0;
+  sgs.update(flow.state(), p.nu(), 1.0, MPI_COMM_WORLD);
+  double worst_c = 0.0, worst_nu = 0.0, core = 0.0;
+  for (int j = 0; j < g.ny; ++j) {
+    worst_c = std::max(worst_c, std::abs(sgs.dynamic_coefficient()[j] - c1[j]));
+    if (std::abs(g.yc(j) - 1.0) < 0.5) core = std::max(core, c1[j]);
+  }
+  for (int k = 0; k < g.nz_local; ++k)
+    for (int j = 0; j < g.ny; ++j)
+      for (int i = 0; i < g.nx; ++i)
+        worst_nu = std::max(worst_nu, std::abs(sgs.nu_t()(i, j, k) - 3.0 * nu1(i, j, k)) /
+                                          std::max(nu1(i, j, k), 1e-300));
+  worst_nu = c.max(worst_nu);
+  if (c.is_root())
+    std::printf("[ dynamic ] largest C in the core %.4f; C(3u) - C(u) %.1e; nu_t(3u)/3 nu_t(u) - 1 "
+                "%.1e\n",
+                core, worst_c, worst_nu);
+  EXPECT_LT(worst_c, 1e-12);
+  EXPECT_LT(worst_nu, 1e-10);
+  EXPECT_GT(core, 1e-3);
+  EXPECT_LT(core, 0.1);
+}
+
+namespace {
 GridSpec small_stretched_grid() {
   GridSpec s;
   s.nx = 16, s.ny = 24, s.nz = 16, s.stretching = 2.0;

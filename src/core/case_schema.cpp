@@ -59,8 +59,9 @@ const std::vector<KeySpec>& case_schema() {
            "constant mean pressure gradient (fixes Re_tau) or constant flow rate"),
       real("flow.driving.u_bulk", 0.0, 0, inf,
            "bulk velocity target for flow_rate, in u_tau (0: Dean's correlation)"),
-      text("flow.sgs.model", "smagorinsky", {"smagorinsky", "wale", "none"},
-           "subgrid-scale model (Smagorinsky with van Driest damping, or WALE)"),
+      text("flow.sgs.model", "smagorinsky", {"smagorinsky", "wale", "dynamic", "none"},
+           "subgrid-scale model: Smagorinsky with van Driest damping, WALE, or dynamic "
+           "Smagorinsky (Germano-Lilly, averaged over wall-parallel planes)"),
       real("flow.sgs.cs", 0.1, 0, 1, "Smagorinsky constant"),
       real("flow.sgs.cw", 0.325, 0, 2, "WALE constant C_w"),
       real("flow.sgs.a_plus", 26.0, 1e-6, inf, "van Driest damping constant A+"),

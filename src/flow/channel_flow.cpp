@@ -41,7 +41,9 @@ FlowParams flow_params_from_case(const CaseFile& c) {
     p.u_bulk_target = dean_bulk_velocity(p.re_tau);
   const std::string sgs = c.text("flow.sgs.model");
   p.sgs = sgs != "none";
-  p.eddy_viscosity.model = sgs == "wale" ? SgsModel::Wale : SgsModel::Smagorinsky;
+  p.eddy_viscosity.model = sgs == "wale"      ? SgsModel::Wale
+                           : sgs == "dynamic" ? SgsModel::Dynamic
+                                              : SgsModel::Smagorinsky;
   p.eddy_viscosity.cs = c.real("flow.sgs.cs");
   p.eddy_viscosity.a_plus = c.real("flow.sgs.a_plus");
   p.eddy_viscosity.cw = c.real("flow.sgs.cw");

@@ -4,12 +4,21 @@
 #include <cmath>
 
 #include "core/halo.hpp"
+#include "core/mpi_comm.hpp"
 
 namespace salto {
 
 EddyViscosity::EddyViscosity(const ChannelGrid& g, SgsParams params)
     : g_(g), params_(params), nu_t_(g.nx, g.ny, g.nz_local), s12_(g.nx, g.ny, g.nz_local),
-      s13_(g.nx, g.ny, g.nz_local), s23_(g.nx, g.ny, g.nz_local) {}
+      s13_(g.nx, g.ny, g.nz_local), s23_(g.nx, g.ny, g.nz_local) {
+  if (params.model == SgsModel::Dynamic) {
+    dyn_ = std::make_unique<DynamicWork>();
+    for (Field3& f : dyn_->u)
+      f = Field3(g.nx, g.ny, g.nz_local);
+    for (Field3& f : dyn_->s)
+      f = Field3(g.nx, g.ny, g.nz_local);
+  }
+}
 
 void EddyViscosity::update(const FlowState& s, double nu, double u_tau, MPI_Comm comm) {
   const int nx = g_.nx, ny = g_.ny, nzl = g_.nz_local;
@@ -44,7 +53,8 @@ void EddyViscosity::update(const FlowState& s, double nu, double u_tau, MPI_Comm
       const double y_plus = wall_distance * u_tau / nu;
       const double damping = 1.0 - std::exp(-y_plus / params_.a_plus);
       const double delta = std::cbrt(g_.dx * g_.dyc(j) * g_.dz);
-      const double length2 = std::pow(params_.cs * delta * damping, 2);
+      const bool dynamic = params_.model == SgsModel::Dynamic; // |S| now, C Delta^2 later
+      const double length2 = dynamic ? 1.0 : std::pow(params_.cs * delta * damping, 2);
       const double rate = idx * idx + idyc * idyc + idz * idz;
       const auto o = s.u.index(0, j, k);
       const double* u = s.u.data() + o;
@@ -73,9 +83,24 @@ void EddyViscosity::update(const FlowState& s, double nu, double u_tau, MPI_Comm
             s11 * s11 + s22 * s22 + s33 * s33 + 2.0 * (a12 * a12 + a13 * a13 + a23 * a23);
         nt[i] = length2 * std::sqrt(2.0 * s2);
         row_max = std::max(row_max, nt[i]);
+        if (dynamic) {
+          const double parts[6] = {s11, s22, s33, a12, a13, a23};
+          for (int c = 0; c < 6; ++c)
+            dyn_->s[c](i, j, k) = parts[c];
+        }
       }
       max_rate = std::max(max_rate, row_max * rate);
     }
+  if (params_.model == SgsModel::Dynamic) {
+    apply_dynamic_coefficient(s, comm);
+    max_rate = 0.0;
+    for (int k = 0; k < nzl; ++k)
+      for (int j = 0; j < ny; ++j) {
+        const double idyc = 1.0 / g_.dyc(j), rate = idx * idx + idyc * idyc + idz * idz;
+        for (int i = 0; i < nx; ++i)
+          max_rate = std::max(max_rate, nu_t_(i, j, k) * rate);
+      }
+  }
   max_rate_ = max_rate;
   // nu_t vanishes on the walls, so the stresses on wall edges are zero.
   exchange_halo(nu_t_, comm);
@@ -158,6 +183,78 @@ void EddyViscosity::wale_row(const FlowState& s, int j, int k, double* nu_t_row)
     const double denominator = ss * ss * std::sqrt(ss) + sd2 * std::sqrt(root_sd2);
     nu_t_row[i] = denominator > 0.0 ? length2 * sd2 * root_sd2 / denominator : 0.0;
   }
+}
+
+void EddyViscosity::apply_dynamic_coefficient(const FlowState& s, MPI_Comm comm) {
+  const int nx = g_.nx, ny = g_.ny, nzl = g_.nz_local;
+  DynamicWork& d = *dyn_;
+  for (int k = 0; k < nzl; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        d.u[0](i, j, k) = 0.5 * (s.u(i, j, k) + s.u(i + 1, j, k));
+        d.u[1](i, j, k) = 0.5 * (s.v(i, j, k) + s.v(i, j + 1, k));
+        d.u[2](i, j, k) = 0.5 * (s.w(i, j, k) + s.w(i, j, k + 1));
+      }
+  // The test filter reaches one cell in x and z.
+  for (Field3& f : d.u)
+    exchange_halo(f, comm);
+  for (Field3& f : d.s)
+    exchange_halo(f, comm);
+  exchange_halo(nu_t_, comm); // |S|
+  constexpr double w[3] = {0.25, 0.5, 0.25};
+  const double a2 = std::cbrt(16.0); // (test width / grid width)^2 = 4^(2/3)
+  constexpr int pair[6][2] = {{0, 0}, {1, 1}, {2, 2}, {0, 1}, {0, 2}, {1, 2}};
+  constexpr double weight[6] = {1, 1, 1, 2, 2, 2}; // off-diagonals count twice in L:M
+  std::vector<double> sums(2 * static_cast<std::size_t>(ny), 0.0); // <L M>, <M M> per row
+  for (int k = 0; k < nzl; ++k)
+    for (int j = 0; j < ny; ++j) {
+      const double delta2 = std::pow(g_.dx * g_.dyc(j) * g_.dz, 2.0 / 3.0);
+      for (int i = 0; i < nx; ++i) {
+        double uf[3] = {0, 0, 0}, uuf[6] = {0, 0, 0, 0, 0, 0}, sf[6] = {0, 0, 0, 0, 0, 0},
+               ssf[6] = {0, 0, 0, 0, 0, 0};
+        for (int b = -1; b <= 1; ++b)
+          for (int a = -1; a <= 1; ++a) {
+            const double q = w[a + 1] * w[b + 1];
+            const double mag = nu_t_(i + a, j, k + b);
+            double uc[3];
+            for (int c = 0; c < 3; ++c) {
+              uc[c] = d.u[c](i + a, j, k + b);
+              uf[c] += q * uc[c];
+            }
+            for (int c = 0; c < 6; ++c) {
+              const double sc = d.s[c](i + a, j, k + b);
+              uuf[c] += q * uc[pair[c][0]] * uc[pair[c][1]];
+              sf[c] += q * sc;
+              ssf[c] += q * mag * sc;
+            }
+          }
+        double sf2 = 0.0;
+        for (int c = 0; c < 6; ++c)
+          sf2 += weight[c] * sf[c] * sf[c];
+        const double mag_f = std::sqrt(2.0 * sf2);
+        double lm = 0.0, mm = 0.0;
+        for (int c = 0; c < 6; ++c) {
+          const double l = uuf[c] - uf[pair[c][0]] * uf[pair[c][1]];
+          const double m = 2.0 * delta2 * (ssf[c] - a2 * mag_f * sf[c]);
+          lm += weight[c] * l * m;
+          mm += weight[c] * m * m;
+        }
+        sums[2 * j] += lm;
+        sums[2 * j + 1] += mm;
+      }
+    }
+  Comm(comm).sum_in_place(sums);
+  coefficient_.assign(ny, 0.0);
+  for (int j = 0; j < ny; ++j) {
+    const double c = sums[2 * j + 1] > 0.0 ? sums[2 * j] / sums[2 * j + 1] : 0.0;
+    coefficient_[j] = std::max(c, 0.0); // no backscatter: nu_t >= 0
+  }
+  for (int k = 0; k < nzl; ++k)
+    for (int j = 0; j < ny; ++j) {
+      const double scale = coefficient_[j] * std::pow(g_.dx * g_.dyc(j) * g_.dz, 2.0 / 3.0);
+      for (int i = 0; i < nx; ++i)
+        nu_t_(i, j, k) *= scale;
+    }
 }
 
 void EddyViscosity::add_stress_divergence_row(const FlowState& s, int j, int k,

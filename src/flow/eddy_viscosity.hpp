@@ -6,10 +6,18 @@
 //   0 in pure shear):
 //     nu_t = (C_w Delta)^2 (Sd:Sd)^(3/2) / ((S:S)^(5/2) + (Sd:Sd)^(5/4)),
 //     Sd_ij = (g_ik g_kj + g_jk g_ki)/2 - delta_ij g_kl g_lk / 3,  g_ij = du_i/dx_j;
+//   dynamic Smagorinsky (Germano et al. 1991, Lilly 1992): nu_t = C(y) Delta^2 |S|,
+//     C = <L_ij M_ij> / <M_ij M_ij> over each wall-parallel plane, clipped at 0,
+//     L_ij = (u_i u_j)^ - u_i^ u_j^, M_ij = 2 Delta^2 ((|S| S_ij)^ - a^2 |S^| S_ij^),
+//     ^ the [1/4 1/2 1/4] test filter in x and z (width 2 dx, 2 dz: a^2 = 4^(2/3));
 // and the divergence of the SGS stress 2 nu_t S_ij added to the momentum
 // right-hand side. nu_t lives at cell centres, the off-diagonal S_ij on the
 // cell edges where the staggered differences put them.
 #include <mpi.h>
+
+#include <array>
+#include <memory>
+#include <vector>
 
 #include "core/grid.hpp"
 #include "flow/flow_state.hpp"
@@ -17,7 +25,7 @@
 
 namespace salto {
 
-enum class SgsModel { Smagorinsky, Wale };
+enum class SgsModel { Smagorinsky, Wale, Dynamic };
 
 struct SgsParams {
   SgsModel model = SgsModel::Smagorinsky;
@@ -36,14 +44,26 @@ public:
   void add_stress_divergence_row(const FlowState& s, int j, int k, MomentumRhs& rhs) const;
   [[nodiscard]] const Field3& nu_t() const { return nu_t_; }
   [[nodiscard]] double max_nu_t_over_dx2() const { return max_rate_; }
+  // C(y) per cell row of the last update (dynamic model only).
+  [[nodiscard]] const std::vector<double>& dynamic_coefficient() const { return coefficient_; }
 
 private:
   // nu_t on the cells of row (j, k) by WALE, from the staggered velocity.
   void wale_row(const FlowState& s, int j, int k, double* nu_t_row) const;
+  // Dynamic model: nu_t_ holds |S| and dyn_.s the centred S_ij on entry;
+  // multiplies each plane by C(y) Delta^2.
+  void apply_dynamic_coefficient(const FlowState& s, MPI_Comm comm);
   const ChannelGrid& g_;
   SgsParams params_;
   Field3 nu_t_, s12_, s13_, s23_; // s_ij on edges become 2 nu_t s_ij after update()
-  double max_rate_ = 0.0;         // max of nu_t (1/dx^2 + 1/dy^2 + 1/dz^2)
+  // Work fields of the dynamic model: centred velocity and strain (11 22 33 12 13 23).
+  struct DynamicWork {
+    std::array<Field3, 3> u;
+    std::array<Field3, 6> s;
+  };
+  std::unique_ptr<DynamicWork> dyn_;
+  std::vector<double> coefficient_; // C(y) of the last update (dynamic model)
+  double max_rate_ = 0.0;           // max of nu_t (1/dx^2 + 1/dy^2 + 1/dz^2)
 };
 
 } // namespace salto
