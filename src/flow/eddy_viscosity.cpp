@@ -202,7 +202,9 @@ void EddyViscosity::apply_dynamic_coefficient(const FlowState& s, MPI_Comm comm)
     exchange_halo(f, comm);
   exchange_halo(nu_t_, comm); // |S|
   constexpr double w[3] = {0.25, 0.5, 0.25};
-  const double a2 = std::cbrt(16.0); // (test width / grid width)^2 = 4^(2/3)
+  // (test width / grid width)^2: the [1/4 1/2 1/4] filter has the second
+  // moment of a box sqrt(6) cells wide (Lund 1997), in x and z only.
+  const double a2 = std::cbrt(36.0);
   constexpr int pair[6][2] = {{0, 0}, {1, 1}, {2, 2}, {0, 1}, {0, 2}, {1, 2}};
   constexpr double weight[6] = {1, 1, 1, 2, 2, 2}; // off-diagonals count twice in L:M
   std::vector<double> sums(2 * static_cast<std::size_t>(ny), 0.0); // <L M>, <M M> per row

@@ -9,7 +9,8 @@
 //   dynamic Smagorinsky (Germano et al. 1991, Lilly 1992): nu_t = C(y) Delta^2 |S|,
 //     C = <L_ij M_ij> / <M_ij M_ij> over each wall-parallel plane, clipped at 0,
 //     L_ij = (u_i u_j)^ - u_i^ u_j^, M_ij = 2 Delta^2 ((|S| S_ij)^ - a^2 |S^| S_ij^),
-//     ^ the [1/4 1/2 1/4] test filter in x and z (width 2 dx, 2 dz: a^2 = 4^(2/3));
+//     ^ the [1/4 1/2 1/4] test filter in x and z (the second moment of a box
+//     sqrt(6) cells wide, Lund 1997: a^2 = 6^(2/3));
 // and the divergence of the SGS stress 2 nu_t S_ij added to the momentum
 // right-hand side. nu_t lives at cell centres, the off-diagonal S_ij on the
 // cell edges where the staggered differences put them.
