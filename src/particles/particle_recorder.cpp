@@ -73,7 +73,12 @@ ParticleRecorder::ParticleRecorder(const RecorderParams& params, const ParticleR
 
 void ParticleRecorder::after_step(const ParticleSystem& system) {
   if (system.steps() % sample_every_ != 0) return;
-  if (fluid_samples_ == 0 || !system.flow().steady_and_uniform()) {
+  // The fluid profile every 10th sample (every one would add half the LES
+  // sampling cost of a grain run); a steady uniform flow once.
+  const bool profile_due =
+      system.flow().steady_and_uniform() ? fluid_samples_ == 0 : samples_seen_ % 10 == 0;
+  ++samples_seen_;
+  if (profile_due) {
     for (int h = 0; h < kProfileHeights; ++h)
       fluid_u_sum_[h] += system.mean_fluid_u(h * kProfileStep);
     ++fluid_samples_;

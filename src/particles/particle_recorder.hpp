@@ -59,7 +59,7 @@ private:
   static constexpr int kProfileHeights = 25;
   static constexpr double kProfileStep = 0.25;
   std::vector<double> fluid_u_sum_ = std::vector<double>(kProfileHeights, 0.0);
-  long long fluid_samples_ = 0;
+  long long fluid_samples_ = 0, samples_seen_ = 0;
   [[nodiscard]] double fluid_u_at(double height) const; // interpolated mean profile
   double channel_scale_;
   long long trace_count_;
