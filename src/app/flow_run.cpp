@@ -80,7 +80,7 @@ int run_flow_case(const PreparedRun& run, const RunOptions& options) {
   if (!rs.restart.empty()) {
     read_checkpoint(rs.restart, flow, stats);
   } else {
-    set_initial_condition(flow, {rs.init_type, rs.init_amplitude, rs.seed});
+    set_initial_condition(flow, rs.init);
   }
   // Input is valid: from here on files are written.
   if (world.is_root()) fs::create_directories(run.output);
@@ -88,7 +88,7 @@ int run_flow_case(const PreparedRun& run, const RunOptions& options) {
   const std::string checkpoint = (run.output / "checkpoint.h5").string();
   // Grains in the live flow, and snapshots for a later replay, when asked for.
   std::optional<GrainsInFlow> grains;
-  const ParticleRunSetup particles = particle_setup_from_case(scene);
+  const ParticleRunSetup& particles = run.particles;
   if (particles.count > 0)
     grains.emplace(particles, recorder_params_from_case(scene), coupling_params_from_case(scene),
                    grid, flow.params().re_tau, world.get());

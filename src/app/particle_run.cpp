@@ -62,7 +62,7 @@ int run_particle_case(const PreparedRun& run, const RunOptions& options) {
   const CaseFile& scene = run.scene;
   const RunSettings& rs = run.settings;
   const Comm world;
-  const ParticleRunSetup setup = particle_setup_from_case(scene);
+  const ParticleRunSetup& setup = run.particles;
   const auto sampler = make_sampler(rs.flow_mode, setup);
   ParticleSystem system(setup, *sampler, world.get());
   system.seed_particles();

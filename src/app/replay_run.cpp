@@ -31,8 +31,7 @@ int run_replay_case(const PreparedRun& run, const RunOptions& options) {
   const FlowParams fp = flow_params_from_case(scene);
   const std::string& file = rs.replay_file;
   const std::vector<double> times = snapshot_times(file, grid, world.get());
-  const ParticleRunSetup setup =
-      particle_setup_in_channel(particle_setup_from_case(scene), grid, fp.re_tau);
+  const ParticleRunSetup setup = particle_setup_in_channel(run.particles, grid, fp.re_tau);
   const CouplingParams coupling = coupling_params_from_case(scene);
   const double d_over_h = setup.params.re_star() / fp.re_tau;
   const SampleNeeds needs = sample_needs(setup.params);

@@ -19,22 +19,23 @@ RunSettings run_settings_from_case(const CaseFile& scene) {
   r.snapshot_interval = scene.integer("run.snapshot_interval");
   r.restart = scene.text("run.restart");
   r.write_fields = scene.boolean("run.write_fields");
-  r.seed = static_cast<std::uint64_t>(scene.integer("run.seed"));
+  r.init.seed = static_cast<std::uint64_t>(scene.integer("run.seed"));
   r.stats_start = scene.real("flow.stats.start_time");
   r.stats_interval = scene.integer("flow.stats.interval");
-  r.init_type = scene.text("flow.init.type");
-  r.init_amplitude = scene.real("flow.init.amplitude");
+  r.init.type = scene.text("flow.init.type");
+  r.init.amplitude = scene.real("flow.init.amplitude");
   r.replay_file = scene.text("flow.replay.file");
   return r;
 }
 
 PreparedRun prepare(const RunOptions& options) {
-  PreparedRun r{CaseFile::load(options.case_path, options.overrides), {}, {}};
+  PreparedRun r{CaseFile::load(options.case_path, options.overrides), {}, {}, {}};
   r.settings = run_settings_from_case(r.scene);
   r.output = options.output_dir.empty() ? fs::path("output") / r.scene.name()
                                         : fs::path(options.output_dir);
   const std::string& mode = r.settings.flow_mode;
-  const ParticleRunSetup particles = particle_setup_from_case(r.scene);
+  r.particles = particle_setup_from_case(r.scene);
+  const ParticleRunSetup& particles = r.particles;
   const bool in_channel = mode == "les" || mode == "replay";
   if (!in_channel || particles.count > 0) check_particle_setup(particles, r.scene.origin());
   if (mode == "replay" && r.settings.replay_file.empty())

@@ -7,7 +7,9 @@
 
 #include "app/commands.hpp"
 #include "core/case_file.hpp"
+#include "flow/initial_condition.hpp"
 #include "particles/particle_recorder.hpp"
+#include "particles/particle_system.hpp"
 
 namespace salto {
 
@@ -21,11 +23,9 @@ struct RunSettings {
   long long snapshot_interval = 0;   // steps between stored snapshots (0: none)
   std::string restart;               // checkpoint to start from
   bool write_fields = true;
-  std::uint64_t seed = 12345; // of the initial perturbations
-  double stats_start = 0.0;   // h/u_tau: flow statistics from here
+  double stats_start = 0.0; // h/u_tau: flow statistics from here
   long long stats_interval = 1;
-  std::string init_type = "turbulent";
-  double init_amplitude = 0.15;
+  InitialCondition init;   // flow.init.* and run.seed
   std::string replay_file; // snapshots.h5 of an earlier run (replay)
 };
 RunSettings run_settings_from_case(const CaseFile& scene);
@@ -34,6 +34,7 @@ struct PreparedRun {
   CaseFile scene;
   std::filesystem::path output;
   RunSettings settings;
+  ParticleRunSetup particles; // particles.* of the scene, read once
 };
 
 // Loads and checks the scene (throws InputError naming the key); writes nothing.
