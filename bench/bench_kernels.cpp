@@ -3,6 +3,7 @@
 #include <mpi.h>
 
 #include "core/grid.hpp"
+#include "core/mpi_comm.hpp"
 #include "coupling/analytic_samplers.hpp"
 #include "flow/channel_flow.hpp"
 #include "flow/initial_condition.hpp"
@@ -90,13 +91,12 @@ BENCHMARK(BM_FreeFlight)->DenseRange(0, 4)->Unit(benchmark::kMicrosecond);
 } // namespace
 
 int main(int argc, char** argv) {
-  MPI_Init(&argc, &argv);
+  salto::MpiSession mpi(&argc, &argv);
   {
     salto::PetscSession petsc;
     benchmark::Initialize(&argc, argv);
     benchmark::RunSpecifiedBenchmarks();
     benchmark::Shutdown();
   }
-  MPI_Finalize();
   return 0;
 }

@@ -12,6 +12,8 @@ target_compile_options(salto_tests PRIVATE ${SALTO_WARNINGS})
 
 add_executable(compare_checkpoints compare_checkpoints.cpp)
 target_link_libraries(compare_checkpoints PRIVATE salto_lib)
+add_executable(hold_file_semaphore hold_file_semaphore.cpp)
+target_link_libraries(hold_file_semaphore PRIVATE pthread)
 
 # Labels: `ctest -L unit` (seconds: single models, by hand or exact values),
 # `-L verification` (convergence orders, solver agreement, conservation),
@@ -34,6 +36,7 @@ file(GLOB INTEGRATION_SCRIPTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/inte
 foreach(script ${INTEGRATION_SCRIPTS})
   get_filename_component(name ${script} NAME_WE)
   add_test(NAME ${name} COMMAND bash ${script} $<TARGET_FILE:salto>
-           $<TARGET_FILE:compare_checkpoints> ${CMAKE_SOURCE_DIR})
-  set_tests_properties(${name} PROPERTIES TIMEOUT 600 PROCESSORS 2 LABELS integration)
+           $<TARGET_FILE:compare_checkpoints> ${CMAKE_SOURCE_DIR}
+           $<TARGET_FILE:hold_file_semaphore>)
+  set_tests_properties(${name} PROPERTIES TIMEOUT 300 PROCESSORS 2 LABELS integration)
 endforeach()

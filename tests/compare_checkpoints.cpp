@@ -6,9 +6,10 @@
 #include <string>
 
 #include "core/hdf5_file.hpp"
+#include "core/mpi_comm.hpp"
 
 int main(int argc, char** argv) {
-  MPI_Init(&argc, &argv);
+  salto::MpiSession mpi(&argc, &argv);
   if (argc != 4) {
     std::fprintf(stderr, "usage: compare_checkpoints A.h5 B.h5 TOL\n");
     return 2;
@@ -57,6 +58,5 @@ int main(int argc, char** argv) {
       std::printf("OK: relative difference %.3e within %.1e\n", worst, tol);
     }
   }
-  MPI_Finalize();
   return rc;
 }

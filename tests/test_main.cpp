@@ -2,10 +2,11 @@
 #include <gtest/gtest.h>
 #include <mpi.h>
 
+#include "core/mpi_comm.hpp"
 #include "flow/poisson_petsc.hpp"
 
 int main(int argc, char** argv) {
-  MPI_Init(&argc, &argv);
+  salto::MpiSession mpi(&argc, &argv);
   int rc = 0;
   {
     salto::PetscSession petsc;
@@ -20,6 +21,5 @@ int main(int argc, char** argv) {
     // A failure on any rank fails the run.
     MPI_Allreduce(MPI_IN_PLACE, &rc, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
   }
-  MPI_Finalize();
   return rc;
 }

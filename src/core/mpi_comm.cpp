@@ -1,11 +1,19 @@
 #include "core/mpi_comm.hpp"
 
+#include <cstdlib>
+
 namespace salto {
 
 MpiSession::MpiSession(int* argc, char*** argv) {
   int initialized = 0;
   MPI_Initialized(&initialized);
   if (!initialized) {
+    // Open MPI's "sm" shared-file-pointer component keeps a named semaphore in
+    // /dev/shm per file *name* (sem.OMPIO_<basename>); a run killed inside
+    // MPI_File_open leaves it taken and every later open of that name on the
+    // machine waits forever. salto never uses shared file pointers, so the
+    // component is left out unless the user chose the components themselves.
+    setenv("OMPI_MCA_sharedfp", "^sm", 0);
     MPI_Init(argc, argv);
     owns_ = true;
   }

@@ -1,8 +1,10 @@
-# Shared setup of the integration tests: $1 salto, $2 compare_checkpoints, $3 source dir.
+# Shared setup of the integration tests: $1 salto, $2 compare_checkpoints, $3 source dir,
+# $4 hold_file_semaphore.
 set -euo pipefail
 SALTO=$1
 COMPARE=$2
 SRC=$3
+HOLD_SEMAPHORE=${4:-}
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 MPIRUN="mpirun --oversubscribe --allow-run-as-root"
 WORK=$(mktemp -d)

@@ -1,6 +1,18 @@
 # A blow-up exits 3 and keeps the last good checkpoint; a run killed at a
 # random moment never leaves a broken checkpoint.
 source "$(dirname "$0")/common.sh"
+# A run killed inside MPI_File_open leaves Open MPI's per-file-name semaphore
+# taken (/dev/shm/sem.OMPIO_checkpoint.h5.tmp); later runs must not wait on it.
+"$HOLD_SEMAPHORE" take checkpoint.h5.tmp
+trap 'rm -rf "$WORK"; "$HOLD_SEMAPHORE" release checkpoint.h5.tmp' EXIT
+for np in 1 2; do
+  set +e
+  timeout 60 $MPIRUN -np $np "$SALTO" run "$CASE" -o "$WORK/held$np" "${SMALL[@]}" \
+    --set run.steps=2 --set run.checkpoint_interval=1
+  rc=$?
+  set -e
+  [ $rc -eq 0 ] || fail "checkpoint on $np rank(s) beside a taken file semaphore: exit $rc (124: hung)"
+done
 "$SALTO" run "$CASE" -o "$WORK/blow" "${SMALL[@]}" --set run.steps=10
 good=$(md5sum < "$WORK/blow/checkpoint.h5")
 # Continue in the same folder with a time step far past the CFL limit.
