@@ -4,6 +4,7 @@
 #include <fstream>
 #include <optional>
 
+#include "app/flow_history.hpp"
 #include "app/run_support.hpp"
 #include "coupling/grains_in_flow.hpp"
 #include "coupling/snapshot_file.hpp"
@@ -86,6 +87,8 @@ int run_flow_case(const PreparedRun& run, const RunOptions& options) {
   if (world.is_root()) fs::create_directories(run.output);
   world.barrier();
   const std::string checkpoint = (run.output / "checkpoint.h5").string();
+  FlowHistory history(run.output / "history.csv", rs.history_interval, !rs.restart.empty(),
+                      world.is_root());
   // Grains in the live flow, and snapshots for a later replay, when asked for.
   std::optional<GrainsInFlow> grains;
   const ParticleRunSetup& particles = run.particles;
@@ -128,6 +131,7 @@ int run_flow_case(const PreparedRun& run, const RunOptions& options) {
     ++done;
     const long long step = flow.state().step;
     if (flow.state().time >= rs.stats_start && step % rs.stats_interval == 0) stats.sample(flow);
+    history.record(flow);
     if (RunClock::due(step, rs.checkpoint_interval)) write_checkpoint(checkpoint, flow, stats);
     if (snapshots && RunClock::due(step, rs.snapshot_interval)) snapshots->write(flow.state());
     if (grains) {
@@ -176,9 +180,10 @@ int run_flow_case(const PreparedRun& run, const RunOptions& options) {
                      flow_step_s > 0 ? 100 * t / flow_step_s : 0);
       std::fprintf(stderr, "\n");
       if (grain_result) print_particle_result(*grain_result, run.output);
-      std::fprintf(stderr,
-                   "  output: %s (summary.json, profiles.csv, fields.xdmf, checkpoint.h5%s)\n",
-                   run.output.string().c_str(), grain_result ? ", jumps.csv, dispersion.csv" : "");
+      std::fprintf(
+          stderr,
+          "  output: %s (summary.json, profiles.csv, history.csv, fields.xdmf, checkpoint.h5%s)\n",
+          run.output.string().c_str(), grain_result ? ", jumps.csv, dispersion.csv" : "");
     }
   }
   return 0;

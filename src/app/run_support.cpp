@@ -16,6 +16,7 @@ RunSettings run_settings_from_case(const CaseFile& scene) {
   r.end_time = scene.real("run.end_time");
   r.progress_interval_s = scene.real("run.progress_interval_s");
   r.checkpoint_interval = scene.integer("run.checkpoint_interval");
+  r.history_interval = scene.integer("run.history_interval");
   r.snapshot_interval = scene.integer("run.snapshot_interval");
   r.restart = scene.text("run.restart");
   r.write_fields = scene.boolean("run.write_fields");

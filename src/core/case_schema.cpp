@@ -31,6 +31,8 @@ const std::vector<KeySpec>& case_schema() {
       real("run.progress_interval_s", 1.0, 0, inf, "seconds of wall time between progress lines"),
       integer("run.checkpoint_interval", 0, 0, inf,
               "steps between checkpoints (0: only at the end)"),
+      integer("run.history_interval", 10, 0, inf,
+              "steps between rows of history.csv (bulk velocity, wall Re_tau; 0: none)"),
       text("run.restart", "", {}, "checkpoint file to start from (empty: initial condition)"),
       boolean("run.write_fields", true, "write the final velocity and pressure as HDF5 + XDMF"),
       integer("run.seed", 12345, 0, inf, "seed of the random initial perturbations"),

@@ -1,0 +1,34 @@
+#include "app/flow_history.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "core/errors.hpp"
+#include "core/run_clock.hpp"
+
+namespace salto {
+
+FlowHistory::FlowHistory(const std::filesystem::path& file, long long interval, bool append,
+                         bool is_root)
+    : interval_(interval) {
+  if (interval_ <= 0 || !is_root) return;
+  const bool fresh = !append || !std::filesystem::exists(file);
+  out_.open(file, fresh ? std::ios::trunc : std::ios::app);
+  if (!out_) throw InputError("cannot write " + file.string());
+  if (fresh) out_ << "t,step,dt,cfl,u_bulk_plus,re_tau_wall\n";
+}
+
+void FlowHistory::record(const ChannelFlow& flow) {
+  if (!RunClock::due(flow.state().step, interval_)) return;
+  const double u_bulk = flow.bulk_velocity(); // collective
+  const double tau_w = flow.wall_shear();     // collective
+  if (!out_.is_open()) return;
+  char row[160];
+  std::snprintf(row, sizeof row, "%.6f,%lld,%.6e,%.4f,%.6f,%.4f\n", flow.state().time,
+                flow.state().step, flow.last_dt(), flow.last_cfl(), u_bulk,
+                flow.params().re_tau * std::sqrt(std::max(tau_w, 0.0)));
+  out_ << row << std::flush;
+}
+
+} // namespace salto
