@@ -80,7 +80,54 @@ TEST(CaseFile, OverridesParseAsToml) {
 }
 
 TEST(CaseFile, OverrideOfUnknownKeyRejected) {
-  const auto msg = error_of("", {"flow.nonsense=1"});
+  const auto msg = error_of("[flow]\nre_tau = 180.0\n", {"flow.nonsense=1"});
   EXPECT_NE(msg.find("'flow.nonsense'"), std::string::npos) << msg;
-  EXPECT_NE(error_of("", {"novalue"}).find("key=value"), std::string::npos);
+  EXPECT_NE(msg.find("--set flow.nonsense"), std::string::npos) << msg;
+  EXPECT_NE(error_of("[flow]\nre_tau = 180.0\n", {"novalue"}).find("key=value"), std::string::npos);
+}
+
+TEST(CaseFile, EmptyCaseRefused) {
+  EXPECT_NE(error_of("").find("sets nothing"), std::string::npos);
+  EXPECT_NE(error_of("# only a comment\n\n").find("sets nothing"), std::string::npos);
+}
+
+TEST(CaseFile, FolderOrDeviceIsNotACase) {
+  for (const char* path : {"/tmp", "/dev/null"}) {
+    try {
+      CaseFile::load(path);
+      FAIL() << path << ": expected InputError";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("not a case file"), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST(CaseFile, InlineTableOverrideKeepsTheOtherKeys) {
+  const CaseFile c =
+      CaseFile::from_string("[flow.grid]\nnx = 16\nny = 24\n", "t", {"flow.grid={nx=8, nz=4}"});
+  EXPECT_EQ(c.integer("flow.grid.nx"), 8);
+  EXPECT_EQ(c.integer("flow.grid.ny"), 24); // not reset to the default 110
+  EXPECT_EQ(c.integer("flow.grid.nz"), 4);
+}
+
+TEST(CaseFile, OverrideIsTrimmedAndBlamed) {
+  const CaseFile c = CaseFile::from_string("[flow]\nre_tau = 180.0\n", "t", {"flow.re_tau = 5"});
+  EXPECT_DOUBLE_EQ(c.real("flow.re_tau"), 5.0);
+  const auto msg = error_of("[flow]\nre_tau = 180.0\n", {" flow.time.cfl = 9.0 "});
+  EXPECT_NE(msg.find("--set flow.time.cfl: key 'flow.time.cfl' is 9.0"), std::string::npos) << msg;
+}
+
+TEST(CaseFile, TypeNamesReadAsWords) {
+  EXPECT_NE(error_of("[flow]\nre_tau = [1]\n").find("is an array"), std::string::npos);
+  EXPECT_NE(error_of("[flow.grid]\nnx = 1.5\n").find("is a number"), std::string::npos);
+}
+
+TEST(CaseFile, CaseNameIsOneFolderName) {
+  for (const char* bad : {"../x", "a/b", "..", "with space"})
+    EXPECT_NE(error_of("[case]\nname = \"" + std::string(bad) + "\"\n").find("'case.name'"),
+              std::string::npos)
+        << bad;
+  EXPECT_NE(error_of("[case]\nname = \"" + std::string(300, 'a') + "\"\n").find("at most 100"),
+            std::string::npos);
+  EXPECT_EQ(error_of("[case]\nname = \"run-1.b_2\"\n"), "");
 }

@@ -6,6 +6,7 @@
 
 #include "app/flow_history.hpp"
 #include "app/run_support.hpp"
+#include "core/atomic_file.hpp"
 #include "coupling/grains_in_flow.hpp"
 #include "coupling/snapshot_file.hpp"
 
@@ -84,8 +85,7 @@ int run_flow_case(const PreparedRun& run, const RunOptions& options) {
     set_initial_condition(flow, rs.init);
   }
   // Input is valid: from here on files are written.
-  if (world.is_root()) fs::create_directories(run.output);
-  world.barrier();
+  open_output_folder(run.output);
   const std::string checkpoint = (run.output / "checkpoint.h5").string();
   FlowHistory history(run.output / "history.csv", rs.history_interval, !rs.restart.empty(),
                       world.is_root());
@@ -160,9 +160,10 @@ int run_flow_case(const PreparedRun& run, const RunOptions& options) {
   }
   if (world.is_root()) {
     stats.write_csv((run.output / "profiles.csv").string(), flow);
-    std::ofstream out(run.output / "summary.json");
-    write_json(out, summary);
-    out << "\n";
+    AtomicFile file(run.output / "summary.json");
+    write_json(file.stream(), summary);
+    file.stream() << "\n";
+    file.commit();
     const FlowSummary s = stats.summary(flow);
     if (!options.quiet) {
       std::fprintf(

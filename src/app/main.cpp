@@ -1,5 +1,6 @@
 // salto: sediment saltation over a rough bed in a turbulent channel LES.
 #include <CLI/CLI.hpp>
+#include <csignal>
 #include <cstdio>
 
 #include "app/commands.hpp"
@@ -7,18 +8,30 @@
 #include "core/mpi_comm.hpp"
 #include "flow/poisson_petsc.hpp"
 
+namespace {
+// -o "" would silently mean output/<case name>.
+std::string not_empty(const std::string& folder) {
+  return folder.empty() ? "the output folder is an empty name" : "";
+}
+} // namespace
+
 int main(int argc, char** argv) {
   salto::MpiSession mpi(&argc, &argv);
   int code = 1;
   {
     salto::PetscSession petsc;
+    // `salto run ... | head` must not kill the run: a closed pipe ends the
+    // progress lines (writes fail with EPIPE), not the simulation. Set after
+    // PETSc, whose handler pop resets the signals to their defaults.
+    std::signal(SIGPIPE, SIG_IGN);
     const bool root = salto::Comm().is_root();
     CLI::App app{"salto: channel LES coupled with a Lagrangian saltation model"};
     app.require_subcommand(1);
     salto::RunOptions opts;
     auto* run = app.add_subcommand("run", "run a case file");
     run->add_option("case", opts.case_path, "case file (TOML)")->required();
-    run->add_option("-o,--output", opts.output_dir, "output folder (default output/<case name>)");
+    run->add_option("-o,--output", opts.output_dir, "output folder (default output/<case name>)")
+        ->check(not_empty);
     run->add_option("--set", opts.overrides, "override a case key: dotted.key=value (repeatable)");
     run->add_flag("-q,--quiet", opts.quiet, "no progress lines");
     // Anything else that looks like a PETSc option (-ksp_*, -pc_*, ...) goes to PETSc.
@@ -29,9 +42,10 @@ int main(int argc, char** argv) {
     int jobs = 1;
     auto* sweep = app.add_subcommand("sweep", "run every combination of the [sweep] table");
     sweep->add_option("case", opts.case_path, "case file (TOML) with a [sweep] table")->required();
-    sweep->add_option("-o,--output", opts.output_dir, "output folder (default output/<case name>)");
+    sweep->add_option("-o,--output", opts.output_dir, "output folder (default output/<case name>)")
+        ->check(not_empty);
     sweep->add_option("--set", opts.overrides, "override a case key in every run");
-    sweep->add_option("-j,--jobs", jobs, "runs at a time")->check(CLI::PositiveNumber);
+    sweep->add_option("-j,--jobs", jobs, "runs at a time")->check(CLI::Range(1, 256));
     auto* keys = app.add_subcommand("keys", "list every case-file key as a Markdown table");
     try {
       app.parse(argc, argv);
@@ -39,12 +53,16 @@ int main(int argc, char** argv) {
       const int rc = root ? app.exit(e) : 0;
       return rc == 0 ? 0 : 2;
     }
+    // PETSc options: -name, or -name value (a word after an option is its value).
+    bool after_option = false;
     for (const auto& extra : run->remaining()) {
-      if (extra.empty() || extra[0] != '-') {
+      const bool is_option = extra.size() > 1 && extra[0] == '-';
+      if (!is_option && !after_option) {
         if (root) std::fprintf(stderr, "salto: error: unexpected argument '%s'\n", extra.c_str());
         return 2;
       }
       salto::command_line_petsc_options() += extra + " ";
+      after_option = is_option;
     }
     try {
       if (run->parsed()) code = salto::run_case(opts);

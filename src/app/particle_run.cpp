@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "app/run_support.hpp"
+#include "core/atomic_file.hpp"
 #include "core/json_writer.hpp"
 #include "core/mpi_comm.hpp"
 #include "core/progress.hpp"
@@ -41,9 +42,10 @@ void write_particle_summary(const PreparedRun& run, const RunOptions& options,
   if (d_over_h > 0.0) root["particles"].as_table()["d_over_h"] = d_over_h;
   root["timing"] = timing;
   root["status"] = "ok";
-  std::ofstream out(run.output / "summary.json");
-  write_json(out, toml::value(root));
-  out << "\n";
+  AtomicFile file(run.output / "summary.json");
+  write_json(file.stream(), toml::value(root));
+  file.stream() << "\n";
+  file.commit();
   if (!options.quiet) print_particle_result(result, run.output);
 }
 
@@ -67,8 +69,7 @@ int run_particle_case(const PreparedRun& run, const RunOptions& options) {
   ParticleSystem system(setup, *sampler, world.get());
   system.seed_particles();
   const long long count = setup.count;
-  if (world.is_root()) fs::create_directories(run.output);
-  world.barrier();
+  open_output_folder(run.output);
 
   const RunClock clock = RunClock::fixed_steps(setup.end_time, setup.dt, rs.steps);
   const long long max_steps = clock.max_steps();

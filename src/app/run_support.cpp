@@ -1,8 +1,11 @@
 #include "app/run_support.hpp"
 
+#include <fstream>
+
 #include "core/errors.hpp"
 #include "core/mpi_comm.hpp"
 #include "flow/channel_flow.hpp"
+#include "flow/poisson_petsc.hpp"
 #include "particles/particle_setup.hpp"
 
 namespace salto {
@@ -27,6 +30,27 @@ RunSettings run_settings_from_case(const CaseFile& scene) {
   r.init.amplitude = scene.real("flow.init.amplitude");
   r.replay_file = scene.text("flow.replay.file");
   return r;
+}
+
+void open_output_folder(const fs::path& folder) {
+  const Comm world;
+  std::string why;
+  if (world.is_root()) {
+    std::error_code ec;
+    fs::create_directories(folder, ec);
+    if (ec) {
+      why = ec.message();
+    } else {
+      const fs::path probe = folder / ".salto_write_probe";
+      std::ofstream(probe) << "probe\n";
+      if (!fs::exists(probe) || fs::file_size(probe, ec) == 0)
+        why = "files cannot be written there";
+      fs::remove(probe, ec);
+    }
+  }
+  if (world.sum(static_cast<long long>(why.empty() ? 0 : 1)) > 0)
+    throw InputError("output folder '" + folder.string() + "' cannot be used (" +
+                     (why.empty() ? "see rank 0" : why) + "); choose another with -o");
 }
 
 PreparedRun prepare(const RunOptions& options) {
@@ -57,7 +81,16 @@ PreparedRun prepare(const RunOptions& options) {
   (void)r.scene.sweep_entries(); // a malformed [sweep] table is an input error too
   const std::string& restart = r.settings.restart;
   if (!restart.empty() && !fs::exists(restart))
-    throw InputError(r.scene.origin() + ": key 'run.restart': file '" + restart + "' not found");
+    throw InputError(r.scene.where("run.restart") + ": key 'run.restart': file '" + restart +
+                     "' not found");
+  if (!restart.empty() && !fs::is_regular_file(restart))
+    throw InputError(r.scene.where("run.restart") + ": key 'run.restart': '" + restart +
+                     "' is not a checkpoint file (a folder or a device)");
+  if (!command_line_petsc_options().empty() &&
+      (mode != "les" || r.scene.text("flow.pressure.solver") != "petsc"))
+    throw InputError("PETSc options on the command line ('" + command_line_petsc_options() +
+                     "') act only on flow.pressure.solver = \"petsc\" in an LES; this scene "
+                     "does not use PETSc");
   if (fs::exists(r.output) && !fs::is_directory(r.output))
     throw InputError("output path '" + r.output.string() + "' exists and is not a folder");
   return r;

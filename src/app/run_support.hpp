@@ -41,6 +41,10 @@ struct PreparedRun {
 // Loads and checks the scene (throws InputError naming the key); writes nothing.
 PreparedRun prepare(const RunOptions& options);
 
+// Collective: creates the output folder and writes a probe file in it, so an
+// unwritable place fails now (InputError, exit 2), not at the first checkpoint.
+void open_output_folder(const std::filesystem::path& folder);
+
 int run_flow_case(const PreparedRun& run, const RunOptions& options);
 int run_particle_case(const PreparedRun& run, const RunOptions& options);
 int run_replay_case(const PreparedRun& run, const RunOptions& options);

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "app/run_support.hpp"
+#include "core/atomic_file.hpp"
 #include "core/errors.hpp"
 #include "core/mpi_comm.hpp"
 
@@ -123,7 +124,7 @@ int sweep_case(const RunOptions& options, int jobs) {
       o.overrides.push_back(entries[k].first + "=" + r.values[k]);
     (void)prepare(o);
   }
-  fs::create_directories(base.output);
+  open_output_folder(base.output);
   const std::vector<std::string> env = child_environment();
   std::size_t next = 0, running = 0, done = 0;
   int failures = 0;
@@ -159,7 +160,8 @@ int sweep_case(const RunOptions& options, int jobs) {
                      r.folder.filename().c_str(), r.status);
       }
   }
-  std::ofstream csv(base.output / "results.csv");
+  AtomicFile csv_file(base.output / "results.csv");
+  std::ofstream& csv = csv_file.stream();
   for (const auto& [key, values] : entries)
     csv << key << ',';
   csv << "folder";
@@ -183,6 +185,7 @@ int sweep_case(const RunOptions& options, int jobs) {
       csv << ',' << (results.count(c) ? results[c] : "");
     csv << ',' << r.status << '\n';
   }
+  csv_file.commit();
   std::fprintf(stderr, "salto sweep: results in %s\n", (base.output / "results.csv").c_str());
   return failures == 0 ? 0 : 1;
 }

@@ -1,5 +1,7 @@
 #include "core/case_file.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -56,30 +58,70 @@ toml::value& find_or_create(toml::value& root, const std::string& key, const std
   return *node;
 }
 
+// What a value is, as a message reads: "a number", "an array".
 std::string type_name(const toml::value& v) {
-  std::ostringstream ss;
-  ss << v.type();
-  return ss.str();
+  switch (v.type()) {
+  case toml::value_t::integer:
+    return "an integer";
+  case toml::value_t::floating:
+    return "a number";
+  case toml::value_t::boolean:
+    return "a boolean";
+  case toml::value_t::string:
+    return "a string";
+  case toml::value_t::array:
+    return "an array";
+  case toml::value_t::table:
+    return "a table";
+  case toml::value_t::empty:
+    return "empty";
+  default:
+    return "a date or time";
+  }
+}
+
+std::string trimmed(const std::string& s) {
+  const auto first = s.find_first_not_of(" \t");
+  if (first == std::string::npos) return "";
+  return s.substr(first, s.find_last_not_of(" \t") - first + 1);
+}
+
+// A run's name becomes a folder under output/: one path component, printable.
+void check_case_name(const std::string& name, const std::string& origin) {
+  constexpr std::size_t kMaxLength = 100;
+  const bool plain = std::all_of(name.begin(), name.end(), [](char ch) {
+    return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-' || ch == '.';
+  });
+  if (!plain || name == "." || name == ".." || name.size() > kMaxLength)
+    throw InputError(origin + ": key 'case.name' is \"" + name.substr(0, kMaxLength) +
+                     (name.size() > kMaxLength ? "...\"" : "\"") +
+                     "; expected at most 100 letters, digits, '_', '-' or '.' (it names the "
+                     "output folder)");
 }
 
 } // namespace
 
 std::pair<std::string, std::string> split_override(const std::string& text) {
   const auto eq = text.find('=');
-  if (eq == std::string::npos || eq == 0)
+  if (eq == std::string::npos || trimmed(text.substr(0, eq)).empty())
     throw InputError("--set '" + text + "': expected key=value");
-  return {text.substr(0, eq), text.substr(eq + 1)};
+  return {trimmed(text.substr(0, eq)), trimmed(text.substr(eq + 1))};
 }
 
 CaseFile CaseFile::load(const std::string& path, const std::vector<std::string>& overrides) {
   if (!std::filesystem::exists(path)) throw InputError(path + ": case file not found");
+  if (!std::filesystem::is_regular_file(path))
+    throw InputError(path + ": not a case file (a folder or a device); give a .toml file");
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot read the case file");
   std::stringstream buffer;
   buffer << in.rdbuf();
   CaseFile c = from_string(buffer.str(), path, overrides);
-  if (c.text("case.name").empty())
-    c.set("case.name", "\"" + std::filesystem::path(path).stem().string() + "\"");
+  if (c.text("case.name").empty()) {
+    const std::string stem = std::filesystem::path(path).stem().string();
+    check_case_name(stem, path + " (the file's stem names the run)");
+    find_or_create(c.root_, "case.name", path) = toml::value(stem);
+  }
   return c;
 }
 
@@ -93,11 +135,15 @@ CaseFile CaseFile::from_string(const std::string& text, const std::string& origi
   } catch (const std::exception& e) {
     throw InputError(origin + ": not valid TOML:\n" + e.what());
   }
+  if (c.root_.as_table().empty())
+    throw InputError(origin + ": the case file sets nothing; a scene names at least its flow "
+                              "(see cases/ and `salto keys`)");
   for (const auto& o : overrides) {
     const auto [key, value] = split_override(o);
     c.set(key, value);
   }
   c.validate_and_fill_defaults();
+  if (!c.text("case.name").empty()) check_case_name(c.text("case.name"), c.where("case.name"));
   return c;
 }
 
@@ -109,7 +155,22 @@ void CaseFile::set(const std::string& dotted_key, const std::string& value_text)
   } catch (const std::exception&) {
     parsed = toml::value(value_text); // a bare word is a string
   }
-  find_or_create(root_, dotted_key, origin_) = parsed;
+  set_value(dotted_key, parsed);
+}
+
+void CaseFile::set_value(const std::string& dotted_key, const toml::value& value) {
+  // An inline table sets its keys one by one: the table's other keys stay.
+  if (value.is_table() && !find_key_spec(dotted_key)) {
+    for (const auto& [k, child] : value.as_table())
+      set_value(dotted_key + "." + k, child);
+    return;
+  }
+  find_or_create(root_, dotted_key, "--set " + dotted_key) = value;
+  overridden_.insert(dotted_key);
+}
+
+std::string CaseFile::where(const std::string& key) const {
+  return overridden_.count(key) ? "--set " + key : origin_;
 }
 
 void CaseFile::validate_and_fill_defaults() {
@@ -117,31 +178,31 @@ void CaseFile::validate_and_fill_defaults() {
   flatten(root_, "", present);
   for (const auto& key : present) {
     const KeySpec* spec = find_key_spec(key);
-    if (!spec) throw InputError(origin_ + ": unknown key '" + key + "'");
+    if (!spec) throw InputError(where(key) + ": unknown key '" + key + "'");
     toml::value& v = *find_or_null(root_, key);
     const std::string expected = describe_expected(*spec);
     auto fail = [&](const std::string& got) {
-      throw InputError(origin_ + ": key '" + key + "' is " + got + "; expected " + expected);
+      throw InputError(where(key) + ": key '" + key + "' is " + got + "; expected " + expected);
     };
     switch (spec->kind) {
     case KeyKind::Integer: {
-      if (!v.is_integer()) fail("a " + type_name(v));
+      if (!v.is_integer()) fail(type_name(v));
       const auto x = static_cast<double>(v.as_integer());
       if (x < spec->min || x > spec->max) fail(std::to_string(v.as_integer()));
       break;
     }
     case KeyKind::Float: {
       if (v.is_integer()) v = toml::value(static_cast<double>(v.as_integer()));
-      if (!v.is_floating()) fail("a " + type_name(v));
+      if (!v.is_floating()) fail(type_name(v));
       const double x = v.as_floating();
       if (!std::isfinite(x) || x < spec->min || x > spec->max) fail(toml::format(v));
       break;
     }
     case KeyKind::Boolean:
-      if (!v.is_boolean()) fail("a " + type_name(v));
+      if (!v.is_boolean()) fail(type_name(v));
       break;
     case KeyKind::String: {
-      if (!v.is_string()) fail("a " + type_name(v));
+      if (!v.is_string()) fail(type_name(v));
       const auto& s = v.as_string().str;
       if (!spec->choices.empty() &&
           std::find(spec->choices.begin(), spec->choices.end(), s) == spec->choices.end())
@@ -149,9 +210,9 @@ void CaseFile::validate_and_fill_defaults() {
       break;
     }
     case KeyKind::StringList: {
-      if (!v.is_array()) fail("a " + type_name(v));
+      if (!v.is_array()) fail(type_name(v));
       for (const auto& item : v.as_array()) {
-        if (!item.is_string()) fail("a list holding a " + type_name(item));
+        if (!item.is_string()) fail("a list holding " + type_name(item));
         const auto& s = item.as_string().str;
         if (!spec->choices.empty() &&
             std::find(spec->choices.begin(), spec->choices.end(), s) == spec->choices.end())

@@ -1,6 +1,7 @@
 #pragma once
 // A scene: the case file (TOML) merged with --set overrides, checked against
 // the schema, with every default filled in so the resolved case can be echoed.
+#include <set>
 #include <string>
 #include <toml.hpp>
 #include <vector>
@@ -27,15 +28,20 @@ public:
   // The [sweep] table: each swept key with its values as TOML text, keys sorted.
   [[nodiscard]] std::vector<std::pair<std::string, std::vector<std::string>>> sweep_entries() const;
 
-  // Sets one dotted key to a TOML-parsed value (a bare word becomes a string).
+  // Sets one dotted key to a TOML-parsed value (a bare word becomes a string);
+  // an inline table sets each of its keys.
   void set(const std::string& dotted_key, const std::string& value_text);
+  // Where a key's value came from, for messages: the file, or "--set KEY".
+  [[nodiscard]] std::string where(const std::string& key) const;
 
 private:
   void validate_and_fill_defaults();
+  void set_value(const std::string& dotted_key, const toml::value& value);
   [[nodiscard]] const toml::value& lookup(const std::string& key) const;
 
   toml::value root_;
   std::string origin_;
+  std::set<std::string> overridden_; // keys given by --set
 };
 
 // Splits a "key=value" override; throws InputError when there is no '='.

@@ -1,5 +1,6 @@
 #pragma once
 // Error kinds that map to the documented exit codes of `salto`.
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -14,5 +15,12 @@ struct InputError : std::runtime_error {
 struct NumericalError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
+
+// A number as a message reads: 6 significant digits, never 300 of them.
+inline std::string short_number(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", x);
+  return text;
+}
 
 } // namespace salto

@@ -229,7 +229,7 @@ void ChannelFlow::substep(int k, double dt) {
 
 void ChannelFlow::step_with_dt(double dt) {
   if (!(dt > 0.0) || !std::isfinite(dt))
-    throw NumericalError("time step " + std::to_string(dt) + " at step " +
+    throw NumericalError("time step " + short_number(dt) + " at step " +
                          std::to_string(state_.step) + " (flow has blown up)");
   flow_rate_shift_ = 0.0;
   for (int k = 0; k < 3; ++k)
@@ -241,9 +241,10 @@ void ChannelFlow::step_with_dt(double dt) {
   last_dt_ = dt;
   last_cfl_ = cfl_number(dt);
   if (!std::isfinite(last_cfl_) || last_cfl_ > 10.0)
-    throw NumericalError("CFL " + std::to_string(last_cfl_) + " at step " +
-                         std::to_string(state_.step) + ", t = " + std::to_string(state_.time) +
-                         ": the flow has blown up");
+    throw NumericalError("CFL " + short_number(last_cfl_) + " at step " +
+                         std::to_string(state_.step) + ", t = " + short_number(state_.time) +
+                         ": the flow has blown up; lower flow.time.cfl or flow.time.fixed_dt "
+                         "(or restart from the last checkpoint with a smaller step)");
 }
 
 void ChannelFlow::step() {

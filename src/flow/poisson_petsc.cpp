@@ -1,5 +1,6 @@
 #include "flow/poisson_petsc.hpp"
 
+#include <cstdlib>
 #include <stdexcept>
 #include <string>
 
@@ -24,6 +25,10 @@ PetscSession::PetscSession() {
   if (!initialized) {
     check(PetscInitializeNoArguments(), "PetscInitialize");
     owns_ = true;
+    // salto reports its own errors and leaves signals to the system: PETSc's
+    // handler turned SIGPIPE and SIGSEGV into exit 59 even for the fft solver.
+    PetscPopSignalHandler();
+    PetscPushErrorHandler(PetscReturnErrorHandler, nullptr);
   }
 }
 
@@ -91,16 +96,49 @@ PetscPoissonSolver::PetscPoissonSolver(const ChannelGrid& grid, MPI_Comm comm,
   check(KSPGetPC(ksp_.get(), &pc), "KSPGetPC");
   check(PCSetType(pc, PCGAMG), "PCSetType");
   check(KSPSetTolerances(ksp_.get(), 1e-12, 1e-50, PETSC_DEFAULT, 10000), "KSPSetTolerances");
-  // Case-file options first; options on the command line (inserted at start-up)
-  // and in $PETSC_OPTIONS take precedence because they are inserted again after.
+  // Precedence, lowest first: the case file, $PETSC_OPTIONS, the command line.
+  const char* env = std::getenv("PETSC_OPTIONS");
+  const std::string sources = "key 'flow.pressure.petsc_options' ('" + options +
+                              "'), $PETSC_OPTIONS ('" + std::string(env ? env : "") +
+                              "') or the command line ('" + command_line_petsc_options() + "')";
   if (PetscOptionsInsertString(nullptr, options.c_str()) != 0)
-    throw InputError("flow.pressure.petsc_options: PETSc rejected '" + options + "'");
+    throw InputError("key 'flow.pressure.petsc_options': PETSc cannot read '" + options + "'");
+  if (env && PetscOptionsInsertString(nullptr, env) != 0)
+    throw InputError(std::string("$PETSC_OPTIONS: PETSc cannot read '") + env + "'");
   if (PetscOptionsInsertString(nullptr, command_line_petsc_options().c_str()) != 0)
-    throw InputError("PETSc rejected the command-line options '" + command_line_petsc_options() +
+    throw InputError("PETSc cannot read the command-line options '" + command_line_petsc_options() +
                      "'");
-  check(KSPSetFromOptions(ksp_.get()), "KSPSetFromOptions");
+  // A bad type or value shows up here: an input error naming where options come from.
+  auto check_option = [&](PetscErrorCode code) {
+    if (code == 0) return;
+    const char* text = nullptr;
+    PetscErrorMessage(code, &text, nullptr);
+    throw InputError("PETSc refused the pressure solver's options (" +
+                     std::string(text ? text : "") + "); they come from " + sources);
+  };
+  check_option(KSPSetFromOptions(ksp_.get()));
   check(KSPSetInitialGuessNonzero(ksp_.get(), PETSC_TRUE), "KSPSetInitialGuessNonzero");
-  check(KSPSetUp(ksp_.get()), "KSPSetUp");
+  check_option(KSPSetUp(ksp_.get()));
+  // An option no solver object read is a typo (-ksp_rtoll) that would otherwise pass unseen.
+  PetscInt left = 0;
+  char** names = nullptr;
+  char** values = nullptr;
+  if (PetscOptionsLeftGet(nullptr, &left, &names, &values) == 0 && left > 0) {
+    std::string unused;
+    for (PetscInt n = 0; n < left; ++n) {
+      const std::string name = names[n][0] == '-' ? names[n] + 1 : names[n];
+      // Viewers and monitors are read during the solves, after this check.
+      const bool read_later = name.find("view") != std::string::npos ||
+                              name.find("monitor") != std::string::npos ||
+                              name.find("converged_reason") != std::string::npos ||
+                              name.rfind("log", 0) == 0 || name.rfind("options_", 0) == 0;
+      if (!read_later) unused += (unused.empty() ? "-" : ", -") + name;
+    }
+    PetscOptionsLeftRestore(nullptr, &left, &names, &values);
+    if (!unused.empty())
+      throw InputError("PETSc options not used by the pressure solver: " + unused +
+                       "; they come from " + sources);
+  }
 }
 
 void PetscPoissonSolver::solve(const Field3& rhs, Field3& phi) {

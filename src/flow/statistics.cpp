@@ -3,6 +3,7 @@
 #include <cmath>
 #include <fstream>
 
+#include "core/atomic_file.hpp"
 #include "core/errors.hpp"
 #include "core/mpi_comm.hpp"
 
@@ -97,13 +98,14 @@ FlowSummary FlowStatistics::summary(const ChannelFlow& flow) const {
 }
 
 void FlowStatistics::write_csv(const std::string& path, const ChannelFlow& flow) const {
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error("cannot write " + path);
+  AtomicFile file(path);
+  std::ofstream& out = file.stream();
   out << "y_plus,U_plus,urms_plus,vrms_plus,wrms_plus,uv_plus,nut_over_nu\n";
   out.precision(10);
   for (const auto& r : folded_profiles(flow))
     out << r.y_plus << ',' << r.u_plus << ',' << r.urms_plus << ',' << r.vrms_plus << ','
         << r.wrms_plus << ',' << r.uv_plus << ',' << r.nut_over_nu << '\n';
+  file.commit();
 }
 
 } // namespace salto

@@ -1,4 +1,5 @@
 #include "particles/jump_statistics.hpp"
+#include "core/atomic_file.hpp"
 
 #include <cmath>
 #include <fstream>
@@ -40,13 +41,14 @@ JumpSummary summarise_jumps(const std::vector<Jump>& jumps, long long discard) {
 }
 
 void write_jumps_csv(const std::string& path, const std::vector<Jump>& jumps) {
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error("cannot write " + path);
+  AtomicFile file(path);
+  std::ofstream& out = file.stream();
   out << "id,jump,start_time,H_over_d,L_over_d,up_over_ustar,duration\n";
   out.precision(9);
   for (const auto& j : jumps)
     out << j.id << ',' << j.index << ',' << j.start_time << ',' << j.height << ',' << j.length
         << ',' << j.mean_u << ',' << j.duration << '\n';
+  file.commit();
 }
 
 } // namespace salto

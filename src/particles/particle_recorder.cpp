@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fstream>
 
+#include "core/atomic_file.hpp"
 #include "core/hdf5_file.hpp"
 #include "core/mpi_comm.hpp"
 
@@ -13,11 +14,13 @@ namespace fs = std::filesystem;
 
 namespace {
 void write_dispersion_csv(const std::string& path, const DispersionStats::Curve& c) {
-  std::ofstream out(path);
+  AtomicFile file(path);
+  std::ofstream& out = file.stream();
   out << "lag,var_x,var_z\n";
   out.precision(9);
   for (std::size_t i = 0; i < c.lag.size(); ++i)
     out << c.lag[i] << ',' << c.var_x[i] << ',' << c.var_z[i] << '\n';
+  file.commit();
 }
 
 // particles.h5 + particles.xdmf: the grains as points (channel coordinates when
@@ -206,8 +209,9 @@ ParticleRecorder::Result ParticleRecorder::finish(const ParticleSystem& system,
                         "gamma_x_local", "gamma_x_inter", "gamma_z_local", "gamma_z_inter"})
     flat[k] = pt.at(k);
   flat["particle_ns_per_particle_step"] = r.ns_per_particle_step;
-  std::ofstream res(output / "results.toml");
-  res << toml::value(flat);
+  AtomicFile res(output / "results.toml");
+  res.stream() << toml::value(flat);
+  res.commit();
   return r;
 }
 

@@ -27,6 +27,36 @@ expect_bad "missing restart" "run.restart" "$CASE" --set 'run.restart="/nonexist
 printf '[flow\n' > "$WORK/syntax.toml"
 expect_bad "syntax error" "not valid TOML" "$WORK/syntax.toml"
 expect_bad "odd nx" "flow.grid.nx" "$CASE" --set flow.grid.nx=15
+expect_bad "folder as case" "not a case file" "$SRC/cases"
+expect_bad "device as case" "not a case file" /dev/null
+: > "$WORK/empty.toml"
+expect_bad "empty case" "sets nothing" "$WORK/empty.toml"
+expect_bad "name leaving output/" "case.name" "$CASE" --set 'case.name="../escape"'
+expect_bad "very long name" "case.name" "$CASE" --set "case.name=\"$(printf 'n%.0s' {1..300})\""
+expect_bad "--set is blamed" "--set flow.time.cfl: key" "$CASE" --set 'flow.time.cfl = 9.0'
+expect_bad "folder as restart" "not a checkpoint file" "$CASE" --set 'run.restart="/tmp"'
+expect_bad "PETSc options, fft solver" "does not use PETSc" "$CASE" -ksp_type cg
+expect_bad "unused PETSc option" "-ksp_rtoll" "$CASE" "${SMALL[@]}" \
+  --set flow.pressure.solver=petsc -ksp_rtoll 1e-9
+expect_bad "bad PETSc type" "flow.pressure.petsc_options" "$CASE" "${SMALL[@]}" \
+  --set flow.pressure.solver=petsc --set 'flow.pressure.petsc_options="-pc_type nonsense"'
+# An option with its value (-ksp_type cg) is taken; the case's options lose to it.
+"$SALTO" run "$CASE" -o "$WORK/petsc_cli" "${SMALL[@]}" --set run.steps=2 \
+  --set flow.pressure.solver=petsc -ksp_type cg -ksp_rtol 1e-9 || fail "PETSc option with a value refused"
+# Places that are not output folders, found before the run.
+for bad_out in /proc/salto_out "$OUT/sentinel/sub" ""; do
+  set +e
+  msg=$("$SALTO" run "$CASE" -o "$bad_out" "${SMALL[@]}" --set run.steps=100000 2>&1)
+  rc=$?
+  set -e
+  [ $rc -eq 2 ] || fail "output '$bad_out': exit $rc, expected 2 ($msg)"
+  echo "ok: output '$bad_out' -> $msg"
+done
+set +e
+msg=$("$SALTO" sweep "$SRC/cases/saltation_validation.toml" -j 0 2>&1)
+rc=$?
+set -e
+[ $rc -eq 2 ] && grep -q "1 to 256" <<<"$msg" || fail "-j 0: exit $rc ($msg)"
 # check validates without writing anything
 "$SALTO" check "$CASE" | grep -q ok || fail "check rejected a good case"
 set +e; "$SALTO" check "$WORK/unknown.toml" >/dev/null 2>&1; rc=$?; set -e

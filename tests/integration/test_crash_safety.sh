@@ -41,4 +41,17 @@ for attempt in 1 2 3; do
     --set "run.restart=\"$WORK/kill$attempt/checkpoint.h5\"" ||
     fail "checkpoint left by kill $attempt is broken"
 done
+# Progress into a pipe that closes (`| head -1`): the run goes on to the end and its
+# summary replaces the earlier one whole. PETSc's signal handler once made this exit 59.
+"$SALTO" run "$CASE" -o "$WORK/pipe" "${SMALL[@]}" --set run.steps=2
+LOUD=()
+for arg in "${SMALL[@]}"; do [ "$arg" = -q ] || LOUD+=("$arg"); done
+set +e
+"$SALTO" run "$CASE" -o "$WORK/pipe" "${LOUD[@]}" --set run.steps=40 \
+  --set run.progress_interval_s=0 2>&1 | head -1 > /dev/null
+rc=${PIPESTATUS[0]}
+set -e
+[ "$rc" -eq 0 ] || fail "a closed progress pipe ended the run with exit $rc"
+grep -q '"steps": 40' "$WORK/pipe/summary.json" || fail "summary.json after a closed pipe is not the new run's"
+ls "$WORK/pipe" | grep -q '\.tmp$' && fail "a temporary file was left behind"
 echo "1 passed, 0 failed"
