@@ -10,6 +10,7 @@
 #include <fstream>
 
 #include "app/run_support.hpp"
+#include "core/errors.hpp"
 #include "core/json_writer.hpp"
 #include "core/mpi_comm.hpp"
 #include "core/progress.hpp"
@@ -35,6 +36,13 @@ int run_replay_case(const PreparedRun& run, const RunOptions& options) {
   const CouplingParams coupling = coupling_params_from_case(scene);
   const double d_over_h = setup.params.re_star() / fp.re_tau;
   const SampleNeeds needs = sample_needs(setup.params);
+  // Stored period (h/u_tau) against one grain step (d/u* -> h/u_tau): a replay
+  // loops over the period, so one shorter than a step would never advance.
+  const double stored_period = times.back() - times.front();
+  if (stored_period < setup.dt * d_over_h)
+    throw InputError("flow.replay.file: '" + file + "' spans " + short_number(stored_period) +
+                     " h/u_tau, less than one grain step (" + short_number(setup.dt * d_over_h) +
+                     " h/u_tau); store a longer period (run.snapshot_interval, run.end_time)");
 
   // All snapshots are kept in memory when they fit in a quarter of it (cheap
   // replays of short stored periods); otherwise two at a time are read in turn.

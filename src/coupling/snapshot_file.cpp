@@ -6,6 +6,7 @@
 
 #include "core/errors.hpp"
 #include "core/hdf5_file.hpp"
+#include "core/mpi_comm.hpp"
 
 namespace salto {
 
@@ -56,6 +57,15 @@ std::vector<double> snapshot_times(const std::string& path, const ChannelGrid& g
   const auto t = f.read_array("times");
   if (t.size() < 2)
     throw InputError("flow.replay.file: '" + path + "' holds fewer than 2 snapshots");
+  for (std::size_t n = 0; n < t.size(); ++n) {
+    if (!std::isfinite(t[n]))
+      throw InputError("flow.replay.file: '" + path + "': snapshot " + std::to_string(n) +
+                       " has time " + short_number(t[n]));
+    if (n > 0 && !(t[n] > t[n - 1]))
+      throw InputError("flow.replay.file: '" + path + "': snapshot times must increase; " +
+                       "snapshot " + std::to_string(n) + " is at t = " + short_number(t[n]) +
+                       " after t = " + short_number(t[n - 1]));
+  }
   return t;
 }
 
@@ -67,6 +77,14 @@ void read_snapshot(const std::string& path, int n, const ChannelGrid& g, WallCon
   f.read_field(grp + "/v", s.v, g.ny + 1, g);
   f.read_field(grp + "/w", s.w, g.ny, g);
   s.time = f.read_scalar(grp + "/time");
+  // A NaN in stored data would pass into every grain it touches: refuse it here.
+  long long bad = 0;
+  for (const Field3* c : {&s.u, &s.v, &s.w})
+    for (std::size_t q = 0; q < c->size(); ++q)
+      bad += std::isfinite(c->data()[q]) ? 0 : 1;
+  if (Comm(comm).sum(bad) > 0)
+    throw InputError("flow.replay.file: '" + path + "': snapshot " + std::to_string(n) +
+                     " holds NaN or infinite velocities");
   apply_boundary_conditions(s, bottom, top, comm);
 }
 

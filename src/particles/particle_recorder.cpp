@@ -24,15 +24,21 @@ void write_dispersion_csv(const std::string& path, const DispersionStats::Curve&
 }
 
 // particles.h5 + particles.xdmf: the grains as points (channel coordinates when
-// they live in a channel) with velocity and spin, for ParaView.
+// they live in a channel) with velocity and spin, for ParaView. Positions are
+// drawn in the periodic box (lx, lz in d), where fields.xdmf draws the flow;
+// the travelled (unwrapped) positions stay as an attribute.
 void write_particle_snapshot(const fs::path& output,
                              const std::vector<std::array<double, 10>>& rows, double scale,
-                             double time) {
-  std::vector<double> xyz, vel, spin, id;
+                             double lx, double lz, double time) {
+  std::vector<double> xyz, unwrapped, vel, spin, id;
+  auto in_box = [](double x, double length) { return x - length * std::floor(x / length); };
   for (const auto& r : rows) {
     id.push_back(r[0]);
+    xyz.push_back(in_box(r[1], lx) * scale);
+    xyz.push_back(r[2] * scale);
+    xyz.push_back(in_box(r[3], lz) * scale);
     for (int c = 0; c < 3; ++c) {
-      xyz.push_back(r[1 + c] * scale);
+      unwrapped.push_back(r[1 + c] * scale);
       vel.push_back(r[4 + c]);
       spin.push_back(r[7 + c]);
     }
@@ -40,6 +46,7 @@ void write_particle_snapshot(const fs::path& output,
   {
     H5File f((output / "particles.h5").string(), H5File::Mode::Create, MPI_COMM_SELF);
     f.write_array("xyz", xyz, 3);
+    f.write_array("xyz_unwrapped", unwrapped, 3);
     f.write_array("velocity", vel, 3);
     f.write_array("spin", spin, 3);
     f.write_array("id", id);
@@ -52,7 +59,7 @@ void write_particle_snapshot(const fs::path& output,
     << "   <Geometry GeometryType=\"XYZ\">\n    <DataItem Dimensions=\"" << n
     << " 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">particles.h5:/xyz</DataItem>\n"
     << "   </Geometry>\n";
-  for (const char* a : {"velocity", "spin"})
+  for (const char* a : {"velocity", "spin", "xyz_unwrapped"})
     x << "   <Attribute Name=\"" << a << "\" AttributeType=\"Vector\" Center=\"Node\">\n"
       << "    <DataItem Dimensions=\"" << n << " 3\" NumberType=\"Float\" Precision=\"8\" "
       << "Format=\"HDF\">particles.h5:/" << a << "</DataItem>\n   </Attribute>\n";
@@ -152,7 +159,8 @@ ParticleRecorder::Result ParticleRecorder::finish(const ParticleSystem& system,
   const auto fz_i = DispersionStats::fit(curve, true, inter_min, t_end);
   write_jumps_csv((output / "jumps.csv").string(), jumps);
   if (trace_.is_open()) trace_.close();
-  write_particle_snapshot(output, final_states, channel_scale_, system.time());
+  write_particle_snapshot(output, final_states, channel_scale_, setup_.lx, setup_.lz,
+                          system.time());
   write_dispersion_csv((output / "dispersion.csv").string(), curve);
 
   toml::table& pt = r.particles;

@@ -34,4 +34,30 @@ print(f"1 vs 2 ranks: {len(early)} jumps starting before t = 5 d/u*, largest rel
 assert len(early) >= 10 and worst < 1e-8
 assert abs(len(a) - len(b)) <= 0.1 * len(a)
 PY
+# Broken stored data stops a replay at once with exit 2: equal times (a zero
+# period once hung at step 0), times going back, a NaN velocity.
+for damage in equal backwards nan; do
+  cp "$WORK/live/snapshots.h5" "$WORK/$damage.h5"
+  /usr/bin/python3 - "$WORK/$damage.h5" "$damage" <<'PY'
+import sys, h5py, numpy as np
+with h5py.File(sys.argv[1], "r+") as f:
+    t = f["times"]
+    if sys.argv[2] == "equal":
+        t[...] = np.full(t.shape, t[0])
+    elif sys.argv[2] == "backwards":
+        t[...] = t[...][::-1]
+    else:
+        u = f["s000003/u"]
+        a = u[...]
+        a.flat[a.size // 2] = np.nan
+        u[...] = a
+PY
+  set +e
+  msg=$(timeout 60 "$SALTO" run "$QS" -o "$WORK/bad_$damage" "${GRID[@]}" --set flow.mode=replay \
+    --set "flow.replay.file=\"$WORK/$damage.h5\"" --set particles.end_time=$t_end 2>&1)
+  rc=$?
+  set -e
+  [ $rc -eq 2 ] || fail "replay of $damage snapshots: exit $rc, expected 2 ($msg)"
+  echo "ok: $damage snapshots -> $msg"
+done
 echo "1 passed, 0 failed"

@@ -20,5 +20,16 @@ jumps=$(($(wc -l < "$WORK/qs/jumps.csv") - 1))
   --set "flow.replay.file=\"$WORK/qs/snapshots.h5\"" --set particles.end_time=200.0 ||
   fail "thesis_validation in replay of the quickstart snapshots"
 grep -q '"jumps"' "$WORK/tv/summary.json" || fail "no jump statistics in the replay"
+# particles.xdmf draws the grains inside the box that fields.xdmf draws (2 pi x 2 x pi h).
+/usr/bin/python3 - "$WORK/tv/particles.h5" <<'PY' || fail "grains drawn outside the periodic box"
+import sys, math, h5py
+with h5py.File(sys.argv[1], "r") as f:
+    xyz, far = f["xyz"][...], f["xyz_unwrapped"][...]
+assert far[:, 0].max() > 2 * math.pi, "no grain crossed the box: the test would not see a difference"
+assert xyz[:, 0].min() >= 0 and xyz[:, 0].max() < 2 * math.pi, (xyz[:, 0].min(), xyz[:, 0].max())
+assert xyz[:, 2].min() >= 0 and xyz[:, 2].max() < math.pi, (xyz[:, 2].min(), xyz[:, 2].max())
+assert 0 <= xyz[:, 1].min() and xyz[:, 1].max() <= 2
+print(f"grains in the box; travelled up to x = {far[:, 0].max():.1f} h")
+PY
 echo "quickstart: $jumps jumps; replayed thesis scene ran"
 echo "1 passed, 0 failed"
