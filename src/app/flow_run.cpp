@@ -14,6 +14,7 @@
 #include "core/mpi_comm.hpp"
 #include "core/progress.hpp"
 #include "core/run_clock.hpp"
+#include "core/stop_request.hpp"
 #include "flow/channel_flow.hpp"
 #include "flow/flow_output.hpp"
 #include "flow/initial_condition.hpp"
@@ -115,6 +116,7 @@ int run_flow_case(const PreparedRun& run, const RunOptions& options) {
 
   double flow_step_s = 0.0, particle_wall_s = 0.0;
   long long timed_steps = 0, done = 0;
+  int stopped = 0; // the signal that ended the run early
   flow.timers().reset();
   while (clock.running(flow.state().time, done)) {
     const auto t0 = std::chrono::steady_clock::now();
@@ -139,6 +141,7 @@ int run_flow_case(const PreparedRun& run, const RunOptions& options) {
       grains->step(flow); // release if due, advance to the flow's time, feed back
     }
     progress.update(step, flow.state().time, flow.last_dt(), flow.last_cfl());
+    if ((stopped = stop_signal(world)) != 0) break;
   }
   progress.update(flow.state().step, flow.state().time, flow.last_dt(), flow.last_cfl(), true);
 
@@ -147,6 +150,7 @@ int run_flow_case(const PreparedRun& run, const RunOptions& options) {
     write_fields((run.output / "fields.h5").string(), (run.output / "fields.xdmf").string(), flow);
   const double wall_s = seconds_since(t_start);
   toml::value summary = summary_table(run, flow, stats, wall_s, flow_step_s, timed_steps);
+  if (stopped) summary.as_table()["status"] = std::string("stopped by ") + signal_name(stopped);
   std::optional<ParticleRecorder::Result> grain_result;
   if (grains && grains->released()) {
     grain_result = grains->recorder().finish(*grains->system(), run.output, grains->step_seconds(),
@@ -186,8 +190,13 @@ int run_flow_case(const PreparedRun& run, const RunOptions& options) {
           "  output: %s (summary.json, profiles.csv, history.csv, fields.xdmf, checkpoint.h5%s)\n",
           run.output.string().c_str(), grain_result ? ", jumps.csv, dispersion.csv" : "");
     }
+    if (stopped)
+      std::fprintf(stderr,
+                   "salto: stopped by %s at step %lld, t = %.6g h/u_tau; outputs so far and the "
+                   "checkpoint are written: continue with --set 'run.restart=\"%s\"'\n",
+                   signal_name(stopped), flow.state().step, flow.state().time, checkpoint.c_str());
   }
-  return 0;
+  return stopped ? stopped_exit_code(stopped) : 0;
 }
 
 } // namespace salto

@@ -6,6 +6,7 @@
 #include "app/commands.hpp"
 #include "core/errors.hpp"
 #include "core/mpi_comm.hpp"
+#include "core/stop_request.hpp"
 #include "flow/poisson_petsc.hpp"
 
 namespace {
@@ -24,6 +25,7 @@ int main(int argc, char** argv) {
     // progress lines (writes fail with EPIPE), not the simulation. Set after
     // PETSc, whose handler pop resets the signals to their defaults.
     std::signal(SIGPIPE, SIG_IGN);
+    salto::install_stop_handlers();
     const bool root = salto::Comm().is_root();
     CLI::App app{"salto: channel LES coupled with a Lagrangian saltation model"};
     app.require_subcommand(1);

@@ -12,6 +12,7 @@
 #include "core/mpi_comm.hpp"
 #include "core/progress.hpp"
 #include "core/run_clock.hpp"
+#include "core/stop_request.hpp"
 #include "coupling/analytic_samplers.hpp"
 #include "particles/dispersion.hpp"
 #include "particles/particle_recorder.hpp"
@@ -31,8 +32,8 @@ std::unique_ptr<FlowSampler> make_sampler(const std::string& mode, const Particl
 } // namespace
 
 void write_particle_summary(const PreparedRun& run, const RunOptions& options,
-                            const ParticleRecorder::Result& result, double wall_s,
-                            double d_over_h) {
+                            const ParticleRecorder::Result& result, double wall_s, double d_over_h,
+                            int stopped) {
   toml::table timing = result.timing;
   timing["wall_s"] = wall_s;
   timing["mpi_ranks"] = Comm().size();
@@ -41,12 +42,15 @@ void write_particle_summary(const PreparedRun& run, const RunOptions& options,
   root["particles"] = result.particles;
   if (d_over_h > 0.0) root["particles"].as_table()["d_over_h"] = d_over_h;
   root["timing"] = timing;
-  root["status"] = "ok";
+  root["status"] = stopped ? std::string("stopped by ") + signal_name(stopped) : "ok";
   AtomicFile file(run.output / "summary.json");
   write_json(file.stream(), toml::value(root));
   file.stream() << "\n";
   file.commit();
   if (!options.quiet) print_particle_result(result, run.output);
+  if (stopped)
+    std::fprintf(stderr, "salto: stopped by %s at t = %.6g d/u*; the outputs so far are written\n",
+                 signal_name(stopped), result.particles.at("time").as_floating());
 }
 
 void print_particle_result(const ParticleRecorder::Result& r, const fs::path& output) {
@@ -84,20 +88,21 @@ int run_particle_case(const PreparedRun& run, const RunOptions& options) {
                  scene.name().c_str(), count, sampler->name(), setup.params.re_star(),
                  setup.params.tau_star, setup.dt, max_steps, world.size());
   double step_s = 0.0;
+  int stopped = 0; // the signal that ended the run early
   while (clock.running(system.time(), system.steps())) {
     const auto t0 = std::chrono::steady_clock::now();
     system.step();
     step_s += seconds_since(t0);
     recorder.after_step(system);
     progress.update(system.steps(), system.time(), setup.dt, 0.0);
+    if ((stopped = stop_signal(world)) != 0) break;
   }
   progress.update(system.steps(), system.time(), setup.dt, 0.0, true);
 
-  const auto result = recorder.finish(system, run.output, step_s, count * max_steps);
+  const auto result = recorder.finish(system, run.output, step_s, count * system.steps());
   const double wall_s = seconds_since(t_start);
-  if (!world.is_root()) return 0;
-  write_particle_summary(run, options, result, wall_s, 0.0);
-  return 0;
+  if (world.is_root()) write_particle_summary(run, options, result, wall_s, 0.0, stopped);
+  return stopped ? stopped_exit_code(stopped) : 0;
 }
 
 } // namespace salto

@@ -15,6 +15,7 @@
 #include "core/mpi_comm.hpp"
 #include "core/progress.hpp"
 #include "core/run_clock.hpp"
+#include "core/stop_request.hpp"
 #include "coupling/grains_in_flow.hpp"
 #include "coupling/snapshot_file.hpp"
 #include "particles/particle_setup.hpp"
@@ -86,6 +87,7 @@ int run_replay_case(const PreparedRun& run, const RunOptions& options) {
                             clock.end_time());
   double step_s = 0.0;
   long long particle_steps = 0, cycle = 0;
+  int stopped = 0; // the signal that ended the run early
   std::size_t next = 1;
   while (clock.fits(system.time(), setup.dt, system.steps())) {
     if (next == times.size()) { // loop: continue in time from the first snapshot
@@ -105,18 +107,20 @@ int run_replay_case(const PreparedRun& run, const RunOptions& options) {
     ++next;
     const auto t0 = std::chrono::steady_clock::now();
     while (RunClock::fits_before(system.time(), setup.dt, target) &&
-           system.steps() < clock.max_steps()) {
+           system.steps() < clock.max_steps() && !stopped) {
       system.step();
       particle_steps += count;
       recorder.after_step(system);
+      stopped = stop_signal(world);
     }
     step_s += seconds_since(t0);
     progress.update(system.steps(), system.time(), setup.dt, 0.0);
+    if (stopped) break;
   }
   const auto result = recorder.finish(system, run.output, step_s, particle_steps);
-  if (!world.is_root()) return 0;
-  write_particle_summary(run, options, result, seconds_since(t_start), d_over_h);
-  return 0;
+  if (world.is_root())
+    write_particle_summary(run, options, result, seconds_since(t_start), d_over_h, stopped);
+  return stopped ? stopped_exit_code(stopped) : 0;
 }
 
 } // namespace salto

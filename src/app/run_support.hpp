@@ -52,7 +52,8 @@ int run_replay_case(const PreparedRun& run, const RunOptions& options);
 // summary.json of a run with grains only (no LES computed), root rank; prints
 // the account below unless quiet. d_over_h > 0 is recorded when in a channel.
 void write_particle_summary(const PreparedRun& run, const RunOptions& options,
-                            const ParticleRecorder::Result& result, double wall_s, double d_over_h);
+                            const ParticleRecorder::Result& result, double wall_s, double d_over_h,
+                            int stopped = 0);
 
 // The one-paragraph account of the grains at the end of a run (stderr).
 void print_particle_result(const ParticleRecorder::Result& r, const std::filesystem::path& output);

@@ -41,6 +41,32 @@ for attempt in 1 2 3; do
     --set "run.restart=\"$WORK/kill$attempt/checkpoint.h5\"" ||
     fail "checkpoint left by kill $attempt is broken"
 done
+# SIGTERM (1 and 2 ranks) and SIGINT (grains only) end a run with its outputs so far
+# and, for the LES, a checkpoint to continue from.
+for np in 1 2; do
+  launch=("$SALTO") # mpirun reports a rank's exit code 143 as its own 1
+  [ $np -eq 1 ] || launch=($MPIRUN -np $np "$SALTO")
+  "${launch[@]}" run "$CASE" -o "$WORK/term$np" "${SMALL[@]}" --set run.steps=1000000 &
+  pid=$!
+  sleep 3
+  kill -TERM $pid
+  set +e; wait $pid; rc=$?; set -e
+  [ $rc -eq 143 ] || [ $np -eq 2 -a $rc -ne 0 ] || fail "SIGTERM on $np rank(s): exit $rc"
+  grep -q '"status": "stopped by SIGTERM"' "$WORK/term$np/summary.json" ||
+    fail "no summary after SIGTERM on $np rank(s)"
+  [ -s "$WORK/term$np/profiles.csv" ] || fail "no profiles after SIGTERM on $np rank(s)"
+  "$SALTO" run "$CASE" -o "$WORK/term$np" "${SMALL[@]}" --set run.steps=2 \
+    --set "run.restart=\"$WORK/term$np/checkpoint.h5\"" || fail "no restart after SIGTERM"
+done
+"$SALTO" run "$SRC/cases/saltation_validation.toml" -o "$WORK/int" -q \
+  --set particles.end_time=1e7 --set particles.count=20 &
+pid=$!
+sleep 3
+kill -INT $pid
+set +e; wait $pid; rc=$?; set -e
+[ $rc -eq 130 ] || fail "SIGINT of a grain run: exit $rc, expected 130"
+grep -q '"status": "stopped by SIGINT"' "$WORK/int/summary.json" || fail "no summary after SIGINT"
+[ -s "$WORK/int/jumps.csv" ] || fail "no jumps.csv after SIGINT"
 # Progress into a pipe that closes (`| head -1`): the run goes on to the end and its
 # summary replaces the earlier one whole. PETSc's signal handler once made this exit 59.
 "$SALTO" run "$CASE" -o "$WORK/pipe" "${SMALL[@]}" --set run.steps=2
