@@ -6,6 +6,7 @@
 #include "core/case_schema.hpp"
 #include "core/errors.hpp"
 #include "core/mpi_comm.hpp"
+#include "coupling/snapshot_file.hpp"
 #include "flow/channel_flow.hpp"
 
 namespace salto {
@@ -31,12 +32,20 @@ int print_case_keys() {
 }
 
 int check_case(const RunOptions& options) {
+  // As strong as run and sweep: every sweep combination, the stored LES of a replay.
   const PreparedRun r = prepare(options);
+  const std::size_t combinations = sweep_combinations(options).size();
   const GridSpec grid = grid_spec_from_case(r.scene);
+  if (r.settings.flow_mode == "replay") {
+    const Comm world;
+    const ChannelGrid g(grid, world.rank(), world.size());
+    (void)snapshot_times(r.settings.replay_file, g, world.get());
+  }
   if (Comm().is_root())
-    std::printf("%s: ok (case '%s', %d x %d x %d cells, solver %s)\n", options.case_path.c_str(),
+    std::printf("%s: ok (case '%s', %d x %d x %d cells, solver %s%s)\n", options.case_path.c_str(),
                 r.scene.name().c_str(), grid.nx, grid.ny, grid.nz,
-                flow_params_from_case(r.scene).pressure_solver.c_str());
+                flow_params_from_case(r.scene).pressure_solver.c_str(),
+                combinations ? (", " + std::to_string(combinations) + " sweep runs").c_str() : "");
   return 0;
 }
 

@@ -17,5 +17,8 @@ int run_case(const RunOptions& options);
 int check_case(const RunOptions& options);
 int print_case_keys();
 int sweep_case(const RunOptions& options, int jobs);
+// The values of every combination of the scene's [sweep] table (none without
+// one), each combination checked as `run` would check it (throws InputError).
+std::vector<std::vector<std::string>> sweep_combinations(const RunOptions& options);
 
 } // namespace salto

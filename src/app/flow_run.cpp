@@ -86,7 +86,10 @@ int run_flow_case(const PreparedRun& run, const RunOptions& options) {
     set_initial_condition(flow, rs.init);
   }
   // Input is valid: from here on files are written.
-  open_output_folder(run.output);
+  // A continued run keeps the checkpoint it started from and extends its history.
+  std::vector<fs::path> keep;
+  if (!rs.restart.empty()) keep = {rs.restart, run.output / "history.csv"};
+  open_output_folder(run.output, keep);
   const std::string checkpoint = (run.output / "checkpoint.h5").string();
   FlowHistory history(run.output / "history.csv", rs.history_interval, !rs.restart.empty(),
                       world.is_root());
@@ -97,6 +100,12 @@ int run_flow_case(const PreparedRun& run, const RunOptions& options) {
     grains.emplace(particles, recorder_params_from_case(scene), coupling_params_from_case(scene),
                    grid, flow.params().re_tau, world.get());
   if (grains) grains->recorder().set_output(run.output);
+  if (grains && !rs.restart.empty() && world.is_root())
+    std::fprintf(stderr,
+                 "salto: warning: checkpoints hold the flow, not the grains: the %lld grains are "
+                 "seeded afresh after the restart (t = %.6g h/u_tau) and their jump and dispersion "
+                 "statistics count from there\n",
+                 particles.count, flow.state().time);
   std::optional<SnapshotWriter> snapshots;
   if (rs.snapshot_interval > 0) {
     snapshots.emplace((run.output / "snapshots.h5").string(), grid, world.get());

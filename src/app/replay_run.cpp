@@ -73,7 +73,7 @@ int run_replay_case(const PreparedRun& run, const RunOptions& options) {
   const long long count = setup.count;
   ParticleRecorder recorder(recorder_params_from_case(scene), setup, world.get(), d_over_h);
   recorder.set_output(run.output);
-  open_output_folder(run.output);
+  open_output_folder(run.output, {rs.replay_file}); // the stored LES may sit in it
 
   const RunClock clock(setup.end_time, rs.steps);
   const double period = times.back() - times.front();

@@ -1,5 +1,6 @@
 #include "app/run_support.hpp"
 
+#include <algorithm>
 #include <fstream>
 
 #include "core/errors.hpp"
@@ -32,7 +33,7 @@ RunSettings run_settings_from_case(const CaseFile& scene) {
   return r;
 }
 
-void open_output_folder(const fs::path& folder) {
+void open_output_folder(const fs::path& folder, const std::vector<fs::path>& keep) {
   const Comm world;
   std::string why;
   if (world.is_root()) {
@@ -41,6 +42,16 @@ void open_output_folder(const fs::path& folder) {
     if (ec) {
       why = ec.message();
     } else {
+      for (const char* name :
+           {"summary.json", "profiles.csv", "history.csv", "fields.h5", "fields.xdmf",
+            "checkpoint.h5", "jumps.csv", "dispersion.csv", "particles.h5", "particles.xdmf",
+            "trajectories.csv", "snapshots.h5", "results.toml", "results.csv"}) {
+        const fs::path old = folder / name;
+        const bool kept = std::any_of(keep.begin(), keep.end(), [&](const fs::path& k) {
+          return fs::exists(k) && fs::equivalent(k, old, ec);
+        });
+        if (!kept) fs::remove(old, ec);
+      }
       const fs::path probe = folder / ".salto_write_probe";
       std::ofstream(probe) << "probe\n";
       if (!fs::exists(probe) || fs::file_size(probe, ec) == 0)

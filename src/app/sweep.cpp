@@ -98,6 +98,37 @@ pid_t spawn(const std::vector<std::string>& args, const std::vector<std::string>
 
 } // namespace
 
+std::vector<std::vector<std::string>> sweep_combinations(const RunOptions& options) {
+  const auto entries = prepare(options).scene.sweep_entries();
+  // Every combination, the last key varying fastest.
+  std::vector<std::vector<std::string>> runs(1);
+  for (const auto& [key, values] : entries) {
+    std::vector<std::vector<std::string>> next;
+    for (const auto& r : runs)
+      for (const auto& v : values) {
+        next.push_back(r);
+        next.back().push_back(v);
+      }
+    runs = next;
+  }
+  if (entries.empty()) return {};
+  // Check every combination before anything runs or is written.
+  for (const auto& r : runs) {
+    RunOptions o = options;
+    for (std::size_t k = 0; k < entries.size(); ++k)
+      o.overrides.push_back(entries[k].first + "=" + r[k]);
+    try {
+      (void)prepare(o);
+    } catch (const InputError& e) {
+      std::string which;
+      for (std::size_t k = 0; k < entries.size(); ++k)
+        which += (k ? ", " : "") + entries[k].first + " = " + r[k];
+      throw InputError(std::string(e.what()) + " (in the sweep's combination " + which + ")");
+    }
+  }
+  return runs;
+}
+
 int sweep_case(const RunOptions& options, int jobs) {
   const Comm world;
   if (world.size() > 1)
@@ -105,26 +136,18 @@ int sweep_case(const RunOptions& options, int jobs) {
   const PreparedRun base = prepare(options);
   const auto entries = base.scene.sweep_entries();
   if (entries.empty()) throw InputError(options.case_path + ": no [sweep] table to expand");
-  // Every combination, the last key varying fastest.
-  std::vector<SweepRun> runs(1);
-  for (const auto& [key, values] : entries) {
-    std::vector<SweepRun> next;
-    for (const auto& r : runs)
-      for (const auto& v : values) {
-        SweepRun n = r;
-        n.values.push_back(v);
-        next.push_back(n);
-      }
-    runs = next;
-  }
-  // Check every combination before anything runs or is written.
-  for (const auto& r : runs) {
-    RunOptions o = options;
-    for (std::size_t k = 0; k < entries.size(); ++k)
-      o.overrides.push_back(entries[k].first + "=" + r.values[k]);
-    (void)prepare(o);
-  }
+  std::vector<SweepRun> runs;
+  for (auto& values : sweep_combinations(options))
+    runs.push_back(SweepRun{std::move(values), {}, -1, -1});
   open_output_folder(base.output);
+  // Folders of a larger earlier sweep here would read as this sweep's runs.
+  for (const auto& entry : fs::directory_iterator(base.output)) {
+    const std::string name = entry.path().filename().string();
+    unsigned index = 0;
+    if (entry.is_directory() && std::sscanf(name.c_str(), "run_%u", &index) == 1 &&
+        index >= runs.size())
+      fs::remove_all(entry.path());
+  }
   const std::vector<std::string> env = child_environment();
   std::size_t next = 0, running = 0, done = 0;
   int failures = 0;

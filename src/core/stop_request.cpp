@@ -6,7 +6,9 @@ namespace salto {
 
 namespace {
 volatile std::sig_atomic_t g_stop_signal = 0;
-extern "C" void remember_stop(int signal) { g_stop_signal = signal; }
+extern "C" void remember_stop(int signal) {
+  g_stop_signal = signal;
+}
 } // namespace
 
 void install_stop_handlers() {
@@ -17,13 +19,17 @@ void install_stop_handlers() {
   sigaction(SIGTERM, &action, nullptr);
 }
 
-int stop_signal_here() { return static_cast<int>(g_stop_signal); }
+int stop_signal_here() {
+  return static_cast<int>(g_stop_signal);
+}
 
 int stop_signal(const Comm& comm) {
   return static_cast<int>(comm.max(static_cast<double>(stop_signal_here())));
 }
 
-int stopped_exit_code(int signal) { return 128 + signal; }
+int stopped_exit_code(int signal) {
+  return 128 + signal;
+}
 
 const char* signal_name(int signal) {
   return signal == SIGINT ? "SIGINT" : signal == SIGTERM ? "SIGTERM" : "a signal";

@@ -62,6 +62,15 @@ GridSpec grid_spec_from_case(const CaseFile& c) {
   s.lx = c.real("flow.grid.lx");
   s.lz = c.real("flow.grid.lz");
   const double dy_plus = c.real("flow.grid.first_cell_dy_plus");
+  // Above the uniform spacing no tanh grid has that first cell: say so, do not
+  // quietly build a uniform one.
+  const double uniform_plus = 2.0 * c.real("flow.re_tau") / s.ny;
+  if (dy_plus > uniform_plus * (1.0 + 1e-9))
+    throw InputError(c.where("flow.grid.first_cell_dy_plus") +
+                     ": key 'flow.grid.first_cell_dy_plus' is " + short_number(dy_plus) +
+                     "; a grid of ny = " + std::to_string(s.ny) + " at Re_tau " +
+                     short_number(c.real("flow.re_tau")) + " has at most " +
+                     short_number(uniform_plus) + " (uniform), or 0 for uniform");
   s.stretching =
       dy_plus > 0.0 ? stretching_for_first_cell(s.ny, dy_plus / c.real("flow.re_tau")) : 0.0;
   return s;

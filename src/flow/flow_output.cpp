@@ -23,6 +23,7 @@ void write_checkpoint(const std::string& path, const ChannelFlow& flow, FlowStat
     f.write_scalar("step", static_cast<double>(s.step));
     f.write_scalar("dpdx_drive", s.dpdx_drive);
     f.write_array("grid_y_face", g.y_face);
+    f.write_array("grid_dims", {double(g.nx), double(g.ny), double(g.nz), g.lx, g.lz});
     f.write_array("stats_sums", stats.raw());
     f.write_array("stats_meta", {static_cast<double>(stats.raw_samples()), stats.raw_time_window(),
                                  stats.raw_last_time(), stats.raw_tau_sum()});
@@ -39,6 +40,16 @@ void read_checkpoint(const std::string& path, ChannelFlow& flow, FlowStatistics&
   const ChannelGrid& g = flow.grid();
   FlowState& s = flow.state();
   H5File f(path, H5File::Mode::Read, flow.comm());
+  if (f.has("grid_dims")) { // checkpoints before 2026-12 lack it
+    const auto dims = f.read_array("grid_dims");
+    const double have[5] = {double(g.nx), double(g.ny), double(g.nz), g.lx, g.lz};
+    const char* keys[5] = {"nx", "ny", "nz", "lx", "lz"};
+    for (int n = 0; n < 5 && dims.size() == 5; ++n)
+      if (std::abs(dims[n] - have[n]) > 1e-12 * std::max(1.0, std::abs(have[n])))
+        throw InputError(path + ": checkpoint has flow.grid." + keys[n] + " = " +
+                         short_number(dims[n]) + ", the case has " + short_number(have[n]) +
+                         "; a restart continues on the same grid and box");
+  }
   const auto y_face = f.read_array("grid_y_face");
   if (y_face.size() != g.y_face.size())
     throw InputError(path + ": checkpoint has ny = " + std::to_string(y_face.size() - 1) +

@@ -57,6 +57,15 @@ msg=$("$SALTO" sweep "$SRC/cases/saltation_validation.toml" -j 0 2>&1)
 rc=$?
 set -e
 [ $rc -eq 2 ] && grep -q "1 to 256" <<<"$msg" || fail "-j 0: exit $rc ($msg)"
+# check is as strong as run and sweep: a sweep value out of range is refused.
+printf '[flow.time]\ncfl = 1.0\n[sweep]\n"flow.time.cfl" = [1.0, 9.0]\n' > "$WORK/sweep_bad.toml"
+set +e; msg=$("$SALTO" check "$WORK/sweep_bad.toml" 2>&1); rc=$?; set -e
+[ $rc -eq 2 ] && grep -q "flow.time.cfl = 9.0" <<<"$msg" || fail "check of a bad sweep: exit $rc ($msg)"
+expect_bad "dy+ above uniform" "first_cell_dy_plus" "$CASE" --set flow.grid.first_cell_dy_plus=1e6
+# A restart onto another box is refused.
+"$SALTO" run "$CASE" -o "$WORK/box" "${SMALL[@]}" --set run.steps=1
+expect_bad "restart onto another lx" "flow.grid.lx" "$CASE" "${SMALL[@]}" --set flow.grid.lx=3.0 \
+  --set "run.restart=\"$WORK/box/checkpoint.h5\""
 # check validates without writing anything
 "$SALTO" check "$CASE" | grep -q ok || fail "check rejected a good case"
 set +e; "$SALTO" check "$WORK/unknown.toml" >/dev/null 2>&1; rc=$?; set -e

@@ -2,9 +2,20 @@
 # (cases/quickstart.toml) runs end to end, shortened, with its grains, and a
 # thesis scene runs in replay of the snapshots the quickstart stored.
 source "$(dirname "$0")/common.sh"
+# Replay scenes need their stored LES: without it `check` says so (exit 2); with
+# the quickstart's snapshots (and its grid) they pass, below.
+replays=()
 for c in "$SRC"/cases/*.toml; do
-  "$SALTO" check "$c" > /dev/null || fail "salto check $(basename "$c")"
+  if grep -q '^mode = "replay"' "$c"; then
+    replays+=("$c")
+    set +e; msg=$("$SALTO" check "$c" 2>&1); rc=$?; set -e
+    [ $rc -eq 2 ] && grep -q "flow.replay.file" <<<"$msg" ||
+      fail "check of $(basename "$c") without its snapshots: exit $rc ($msg)"
+  else
+    "$SALTO" check "$c" > /dev/null || fail "salto check $(basename "$c")"
+  fi
 done
+[ ${#replays[@]} -gt 0 ] || fail "no replay scene found: the check above tested nothing"
 "$SALTO" run "$SRC/cases/quickstart.toml" -o "$WORK/qs" --set run.end_time=1.5 \
   --set particles.release_time=0.5 --set run.snapshot_interval=10 2> "$WORK/qs.log" ||
   fail "quickstart: $(tail -5 "$WORK/qs.log")"
@@ -15,6 +26,11 @@ done
 grep -q "salto: grains:" "$WORK/qs.log" || fail "no grain summary in the quickstart's closing lines"
 jumps=$(($(wc -l < "$WORK/qs/jumps.csv") - 1))
 [ "$jumps" -gt 100 ] || fail "only $jumps jumps in the quickstart"
+QS_GRID=(--set flow.re_tau=180.0 --set flow.grid.nx=32 --set flow.grid.ny=48 --set flow.grid.nz=32
+         --set "flow.replay.file=\"$WORK/qs/snapshots.h5\"")
+for c in "${replays[@]}"; do
+  "$SALTO" check "$c" "${QS_GRID[@]}" > /dev/null || fail "check of $(basename "$c") with snapshots"
+done
 "$SALTO" run "$SRC/cases/thesis_validation.toml" -o "$WORK/tv" -q \
   --set flow.re_tau=180.0 --set flow.grid.nx=32 --set flow.grid.ny=48 --set flow.grid.nz=32 \
   --set "flow.replay.file=\"$WORK/qs/snapshots.h5\"" --set particles.end_time=200.0 ||
