@@ -54,6 +54,13 @@ void write_particle_summary(const PreparedRun& run, const RunOptions& options,
 }
 
 void print_particle_result(const ParticleRecorder::Result& r, const fs::path& output) {
+  if (r.jumps.jumps == 0) {
+    std::fprintf(stderr,
+                 "salto: grains: no jumps kept (of %zu): no jump statistics (null in "
+                 "summary.json); %lld grain collisions; outputs in %s\n",
+                 r.jumps_total, r.collisions, output.string().c_str());
+    return;
+  }
   std::fprintf(stderr,
                "salto: grains: %lld jumps kept (of %zu); H/d = %.2f +- %.2f, L/d = %.2f +- %.2f, "
                "u_p/u* = %.2f +- %.2f; %lld grain collisions; %.0f ns/particle/step; outputs in "

@@ -64,6 +64,52 @@ void open_output_folder(const fs::path& folder, const std::vector<fs::path>& kee
                      (why.empty() ? "see rank 0" : why) + "); choose another with -o");
 }
 
+namespace {
+// Bytes this machine can still give (MemAvailable), 0 when unknown.
+double available_memory_bytes() {
+  std::ifstream meminfo("/proc/meminfo");
+  std::string key;
+  double kib = 0.0;
+  std::string unit;
+  while (meminfo >> key >> kib >> unit)
+    if (key == "MemAvailable:") return kib * 1024.0;
+  return 0.0;
+}
+
+// The run's memory before anything is allocated, from measured footprints
+// (bench machine, 2026-12): about 180 B per LES cell, 2.7 kB per grain (its
+// Basset history), 50 MB per process (MPI, PETSc, HDF5). Refused when the
+// ranks on this machine would need more than it has available.
+void check_memory(const PreparedRun& r) {
+  const Comm world;
+  MPI_Comm node = MPI_COMM_NULL;
+  MPI_Comm_split_type(world.get(), MPI_COMM_TYPE_SHARED, 0, MPI_INFO_NULL, &node);
+  int ranks_here = 1;
+  MPI_Comm_size(node, &ranks_here);
+  MPI_Comm_free(&node);
+  const std::string& mode = r.settings.flow_mode;
+  const GridSpec g = grid_spec_from_case(r.scene);
+  const double cells = mode == "les" || mode == "replay"
+                           ? static_cast<double>(g.nx) * static_cast<double>(g.ny) * g.nz
+                           : 0.0;
+  constexpr double kBytesPerCell = 200.0, kBytesPerGrain = 3000.0, kBytesPerProcess = 50e6;
+  const double per_rank =
+      (kBytesPerCell * cells + kBytesPerGrain * static_cast<double>(r.particles.count)) /
+          world.size() +
+      kBytesPerProcess;
+  const double needed = per_rank * ranks_here;
+  const double available = available_memory_bytes();
+  if (available > 0.0 && needed > available)
+    throw InputError(r.scene.origin() + ": the scene needs about " +
+                     short_number(needed / 1073741824.0) + " GiB on this machine (" +
+                     short_number(cells) + " cells, " + std::to_string(r.particles.count) +
+                     " grains, " + std::to_string(ranks_here) + " rank(s) here); " +
+                     short_number(available / 1073741824.0) +
+                     " GiB are available: fewer cells (flow.grid.*) or grains (particles.count), "
+                     "or more machines");
+}
+} // namespace
+
 PreparedRun prepare(const RunOptions& options) {
   PreparedRun r{CaseFile::load(options.case_path, options.overrides), {}, {}, {}};
   r.settings = run_settings_from_case(r.scene);
@@ -102,6 +148,7 @@ PreparedRun prepare(const RunOptions& options) {
     throw InputError("PETSc options on the command line ('" + command_line_petsc_options() +
                      "') act only on flow.pressure.solver = \"petsc\" in an LES; this scene "
                      "does not use PETSc");
+  check_memory(r);
   if (fs::exists(r.output) && !fs::is_directory(r.output))
     throw InputError("output path '" + r.output.string() + "' exists and is not a folder");
   return r;

@@ -18,7 +18,7 @@ MeanStd mean_std(const std::vector<double>& v) {
   double q = 0.0;
   for (double x : v)
     q += (x - out.mean) * (x - out.mean);
-  out.std = v.size() > 1 ? std::sqrt(q / static_cast<double>(v.size() - 1)) : 0.0;
+  if (v.size() > 1) out.std = std::sqrt(q / static_cast<double>(v.size() - 1));
   return out;
 }
 

@@ -3,6 +3,7 @@
 // the contact level y = 1/2, i.e. the grain bottom above the bed crests),
 // length L, mean streamwise velocity and duration, all in d and u* units.
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -14,8 +15,11 @@ struct Jump {
   std::int64_t index; // 0 for the particle's first jump
 };
 
+// Mean and sample standard deviation; NaN (null in summary.json) where there
+// are no samples (and for the deviation of one), never a fake 0.
 struct MeanStd {
-  double mean = 0.0, std = 0.0;
+  double mean = std::numeric_limits<double>::quiet_NaN();
+  double std = std::numeric_limits<double>::quiet_NaN();
   long long count = 0;
 };
 MeanStd mean_std(const std::vector<double>& values);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 
 #include "core/atomic_file.hpp"
 #include "core/hdf5_file.hpp"
@@ -188,8 +189,9 @@ ParticleRecorder::Result ParticleRecorder::finish(const ParticleSystem& system,
   // the fluid's at the apex of the mean hop (centre 0.5 d + H_mean up).
   pt["u_fluid_1d"] = fluid_u_at(1.0);
   pt["u_fluid_2d"] = fluid_u_at(2.0);
-  const double u_hop = fluid_u_at(kContactLevel + js.height.mean);
-  pt["up_over_u_hop"] = u_hop > 0.0 && js.jumps > 0 ? js.mean_u.mean / u_hop : 0.0;
+  const double u_hop = js.jumps > 0 ? fluid_u_at(kContactLevel + js.height.mean) : 0.0;
+  pt["up_over_u_hop"] =
+      u_hop > 0.0 ? js.mean_u.mean / u_hop : std::numeric_limits<double>::quiet_NaN();
   pt["bed_impacts"] = counters.bed_impacts;
   pt["double_collisions"] = counters.double_collisions;
   pt["rest_events"] = counters.rest_events;

@@ -57,6 +57,10 @@ msg=$("$SALTO" sweep "$SRC/cases/saltation_validation.toml" -j 0 2>&1)
 rc=$?
 set -e
 [ $rc -eq 2 ] && grep -q "1 to 256" <<<"$msg" || fail "-j 0: exit $rc ($msg)"
+# Scenes larger than the machine are refused before anything is allocated.
+expect_bad "16384^3 cells" "GiB" "$CASE" --set flow.grid.nx=16384 --set flow.grid.ny=16384 \
+  --set flow.grid.nz=16384 --set flow.grid.first_cell_dy_plus=0.0
+expect_bad "1e8 grains" "GiB" "$SRC/cases/saltation_validation.toml" --set particles.count=100000000
 # check is as strong as run and sweep: a sweep value out of range is refused.
 printf '[flow.time]\ncfl = 1.0\n[sweep]\n"flow.time.cfl" = [1.0, 9.0]\n' > "$WORK/sweep_bad.toml"
 set +e; msg=$("$SALTO" check "$WORK/sweep_bad.toml" 2>&1); rc=$?; set -e

@@ -48,4 +48,10 @@ assert 0 <= xyz[:, 1].min() and xyz[:, 1].max() <= 2
 print(f"grains in the box; travelled up to x = {far[:, 0].max():.1f} h")
 PY
 echo "quickstart: $jumps jumps; replayed thesis scene ran"
+# A run too short for any jump reports no jump statistics (null), not H = 0.
+"$SALTO" run "$SRC/cases/saltation_validation.toml" -o "$WORK/nojump" --set particles.end_time=0.2 \
+  --set particles.count=3 2> "$WORK/nojump.log"
+grep -q '"jumps": 0' "$WORK/nojump/summary.json" || fail "the short run has jumps: the test would see nothing"
+grep -q '"H_mean": null' "$WORK/nojump/summary.json" || fail "zero jumps reported with a number for H_mean"
+grep -q "no jumps kept" "$WORK/nojump.log" || fail "zero jumps not said in the closing lines"
 echo "1 passed, 0 failed"
