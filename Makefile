@@ -7,7 +7,7 @@ APT_PACKAGES = cmake g++ make pkg-config petsc-dev libeigen3-dev libhdf5-openmpi
   libtoml11-dev libcli11-dev nlohmann-json3-dev librandom123-dev clang-format python3-numpy python3-matplotlib \
   python3-h5py
 
-.PHONY: setup build run test bench clean format format-check
+.PHONY: setup build run test bench clean format format-check developed-590
 
 setup:
 	@missing=""; for p in $(APT_PACKAGES); do \
@@ -29,6 +29,16 @@ run: build
 test: build
 	cd $(BUILD_DIR) && OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 \
 	  ctest --output-on-failure -j $(JOBS)
+
+# A developed Re_tau = 590 state on the thesis grid, for later runs to start
+# from turbulence (--set 'run.restart="build/developed/channel590.h5"'): a build
+# artefact, never committed. About 100 minutes on 2 ranks of a 2-core laptop.
+DEVELOP_TIME ?= 20.0
+developed-590: build
+	OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -np $(JOBS) \
+	  $(BUILD_DIR)/salto run cases/channel590.toml -o $(BUILD_DIR)/developed/channel590_run \
+	  --set run.end_time=$(DEVELOP_TIME) --set run.write_fields=false
+	cp $(BUILD_DIR)/developed/channel590_run/checkpoint.h5 $(BUILD_DIR)/developed/channel590.h5
 
 bench: build
 	bash bench/run_flow_bench.sh

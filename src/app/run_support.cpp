@@ -123,6 +123,15 @@ PreparedRun prepare(const RunOptions& options) {
   if (mode == "replay" && r.settings.replay_file.empty())
     throw InputError(r.scene.origin() + ": key 'flow.replay.file' must name the snapshots.h5 "
                                         "of an earlier run for flow.mode = \"replay\"");
+  if (particles.count > 0) {
+    // The bed the grains start on: the channel's floor, in d, or particles.lx x lz.
+    const double d_over_h = particles.params.re_star() / r.scene.real("flow.re_tau");
+    if (in_channel)
+      check_seeding_density(particles, r.scene.real("flow.grid.lx") / d_over_h,
+                            r.scene.real("flow.grid.lz") / d_over_h, r.scene.origin());
+    else
+      check_seeding_density(particles, particles.lx, particles.lz, r.scene.origin());
+  }
   if ((mode == "replay" || mode == "les") && particles.count > 0) {
     if (grid_spec_from_case(r.scene).nz < 2 * Comm().size())
       throw InputError(r.scene.origin() + ": key 'flow.grid.nz' must give every rank at least 2 "

@@ -52,6 +52,22 @@ ParticleRunSetup particle_setup_from_case(const CaseFile& c) {
   return s;
 }
 
+void check_seeding_density(const ParticleRunSetup& s, double lx, double lz,
+                           const std::string& origin) {
+  constexpr double kMaxSeedFraction = 0.3;
+  const double floor = std::max(s.seed_floor, 0.5);
+  const double layer = std::max(s.seed_height - floor, 0.0) + 1.0; // grain centres +- d/2
+  const double grains = static_cast<double>(s.count) * M_PI / 6.0;
+  const double fraction = grains / (lx * lz * layer);
+  if (fraction > kMaxSeedFraction)
+    throw InputError(origin + ": " + std::to_string(s.count) + " grains seeded in " +
+                     short_number(lx) + " x " + short_number(lz) + " x " + short_number(layer) +
+                     " d fill " + short_number(100 * fraction) + " % of it; at most " +
+                     short_number(100 * kMaxSeedFraction) +
+                     " % can start apart: raise particles.seed_height, the bed "
+                     "(particles.lx, particles.lz or the channel), or lower particles.count");
+}
+
 void check_particle_setup(const ParticleRunSetup& s, const std::string& origin) {
   if (s.params.tau_star <= 0.0)
     throw InputError(origin + ": key 'particles.tau_ratio' must be > 0 for a particle run");

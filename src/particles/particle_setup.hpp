@@ -9,6 +9,12 @@ namespace salto {
 
 ParticleRunSetup particle_setup_from_case(const CaseFile& c);
 // Throws InputError (naming `origin` and the key) when the grains cannot run.
+// Grains are seeded at random in the layer seed_floor..seed_height over an
+// lx x lz bed (d): past a volume fraction of 0.3 random seeds overlap faster
+// than contacts can part them (and results then depend on the rank count), so
+// such a scene is refused (InputError) with what to change.
+void check_seeding_density(const ParticleRunSetup& s, double lx, double lz,
+                           const std::string& origin);
 void check_particle_setup(const ParticleRunSetup& s, const std::string& origin);
 RecorderParams recorder_params_from_case(const CaseFile& c);
 

@@ -60,7 +60,10 @@ set -e
 # Scenes larger than the machine are refused before anything is allocated.
 expect_bad "16384^3 cells" "GiB" "$CASE" --set flow.grid.nx=16384 --set flow.grid.ny=16384 \
   --set flow.grid.nz=16384 --set flow.grid.first_cell_dy_plus=0.0
-expect_bad "1e8 grains" "GiB" "$SRC/cases/saltation_validation.toml" --set particles.count=100000000
+expect_bad "1e8 grains" "GiB" "$SRC/cases/saltation_validation.toml" --set particles.count=100000000 \
+  --set particles.lx=1e6 --set particles.lz=1e6
+expect_bad "grains past the bed's room" "particles.count" "$SRC/cases/saltation_validation.toml" \
+  --set particles.count=10000 --set particles.lx=1.0 --set particles.lz=1.0
 # check is as strong as run and sweep: a sweep value out of range is refused.
 printf '[flow.time]\ncfl = 1.0\n[sweep]\n"flow.time.cfl" = [1.0, 9.0]\n' > "$WORK/sweep_bad.toml"
 set +e; msg=$("$SALTO" check "$WORK/sweep_bad.toml" 2>&1); rc=$?; set -e
