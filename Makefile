@@ -7,7 +7,7 @@ APT_PACKAGES = cmake g++ make pkg-config petsc-dev libeigen3-dev libhdf5-openmpi
   libtoml11-dev libcli11-dev nlohmann-json3-dev librandom123-dev clang-format python3-numpy python3-matplotlib \
   python3-h5py
 
-.PHONY: setup build run test bench clean format format-check developed-590
+.PHONY: setup build run test bench clean format format-check developed-590 sanitize
 
 setup:
 	@missing=""; for p in $(APT_PACKAGES); do \
@@ -39,6 +39,16 @@ developed-590: build
 	  $(BUILD_DIR)/salto run cases/channel590.toml -o $(BUILD_DIR)/developed/channel590_run \
 	  --set run.end_time=$(DEVELOP_TIME) --set run.write_fields=false
 	cp $(BUILD_DIR)/developed/channel590_run/checkpoint.h5 $(BUILD_DIR)/developed/channel590.h5
+
+# The test suite built with AddressSanitizer + UBSan (build-sanitize/): any
+# memory error or undefined behaviour fails the test it occurs in. Leak checks
+# are off: Open MPI and PETSc keep allocations to exit by design.
+sanitize: setup
+	@cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSALTO_SANITIZE=ON > /dev/null
+	@cmake --build build-sanitize -j $(JOBS)
+	cd build-sanitize && OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 \
+	  ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
+	  ctest --output-on-failure -j $(JOBS)
 
 bench: build
 	bash bench/run_flow_bench.sh

@@ -40,6 +40,9 @@ expect_bad "unused PETSc option" "-ksp_rtoll" "$CASE" "${SMALL[@]}" \
   --set flow.pressure.solver=petsc -ksp_rtoll 1e-9
 expect_bad "bad PETSc type" "flow.pressure.petsc_options" "$CASE" "${SMALL[@]}" \
   --set flow.pressure.solver=petsc --set 'flow.pressure.petsc_options="-pc_type nonsense"'
+# $PETSC_OPTIONS wins over the case's options (the case says -ksp_type cg).
+PETSC_OPTIONS="-ksp_type nonsense" expect_bad "\$PETSC_OPTIONS over the case" "PETSC_OPTIONS" \
+  "$CASE" "${SMALL[@]}" --set flow.pressure.solver=petsc
 # An option with its value (-ksp_type cg) is taken; the case's options lose to it.
 "$SALTO" run "$CASE" -o "$WORK/petsc_cli" "${SMALL[@]}" --set run.steps=2 \
   --set flow.pressure.solver=petsc -ksp_type cg -ksp_rtol 1e-9 || fail "PETSc option with a value refused"
