@@ -35,17 +35,23 @@ int check_case(const RunOptions& options) {
   // As strong as run and sweep: every sweep combination, the stored LES of a replay.
   const PreparedRun r = prepare(options);
   const std::size_t combinations = sweep_combinations(options).size();
-  const GridSpec grid = grid_spec_from_case(r.scene);
-  if (r.settings.flow_mode == "replay") {
-    const Comm world;
-    const ChannelGrid g(grid, world.rank(), world.size());
-    (void)snapshot_times(r.settings.replay_file, g, world.get());
+  const std::string& mode = r.settings.flow_mode;
+  std::string what = mode + " flow, " + std::to_string(r.particles.count) + " grains";
+  if (mode == "les" || mode == "replay") {
+    const GridSpec grid = grid_spec_from_case(r.scene);
+    what += ", " + std::to_string(grid.nx) + " x " + std::to_string(grid.ny) + " x " +
+            std::to_string(grid.nz) + " cells";
+    if (mode == "les") what += ", solver " + flow_params_from_case(r.scene).pressure_solver;
+    if (mode == "replay") {
+      const Comm world;
+      const ChannelGrid g(grid, world.rank(), world.size());
+      (void)snapshot_times(r.settings.replay_file, g, world.get());
+    }
   }
+  if (combinations) what += ", " + std::to_string(combinations) + " sweep runs";
   if (Comm().is_root())
-    std::printf("%s: ok (case '%s', %d x %d x %d cells, solver %s%s)\n", options.case_path.c_str(),
-                r.scene.name().c_str(), grid.nx, grid.ny, grid.nz,
-                flow_params_from_case(r.scene).pressure_solver.c_str(),
-                combinations ? (", " + std::to_string(combinations) + " sweep runs").c_str() : "");
+    std::printf("%s: ok (case '%s', %s)\n", options.case_path.c_str(), r.scene.name().c_str(),
+                what.c_str());
   return 0;
 }
 

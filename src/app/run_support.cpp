@@ -88,10 +88,11 @@ void check_memory(const PreparedRun& r) {
   MPI_Comm_size(node, &ranks_here);
   MPI_Comm_free(&node);
   const std::string& mode = r.settings.flow_mode;
-  const GridSpec g = grid_spec_from_case(r.scene);
-  const double cells = mode == "les" || mode == "replay"
-                           ? static_cast<double>(g.nx) * static_cast<double>(g.ny) * g.nz
-                           : 0.0;
+  const bool in_channel = mode == "les" || mode == "replay";
+  const double cells = in_channel ? static_cast<double>(r.scene.integer("flow.grid.nx")) *
+                                        static_cast<double>(r.scene.integer("flow.grid.ny")) *
+                                        static_cast<double>(r.scene.integer("flow.grid.nz"))
+                                  : 0.0;
   constexpr double kBytesPerCell = 200.0, kBytesPerGrain = 3000.0, kBytesPerProcess = 50e6;
   const double per_rank =
       (kBytesPerCell * cells + kBytesPerGrain * static_cast<double>(r.particles.count)) /

@@ -76,6 +76,9 @@ expect_bad "dy+ above uniform" "first_cell_dy_plus" "$CASE" --set flow.grid.firs
 "$SALTO" run "$CASE" -o "$WORK/box" "${SMALL[@]}" --set run.steps=1
 expect_bad "restart onto another lx" "flow.grid.lx" "$CASE" "${SMALL[@]}" --set flow.grid.lx=3.0 \
   --set "run.restart=\"$WORK/box/checkpoint.h5\""
+# A grain-only scene does not build (or check) the LES grid it does not use.
+"$SALTO" check "$SRC/cases/saltation_validation.toml" --set flow.re_tau=5.0 | grep -q "loglaw flow" ||
+  fail "a log-law scene was refused for its unused grid"
 # check validates without writing anything
 "$SALTO" check "$CASE" | grep -q ok || fail "check rejected a good case"
 set +e; "$SALTO" check "$WORK/unknown.toml" >/dev/null 2>&1; rc=$?; set -e
