@@ -32,12 +32,17 @@ test: build
 
 # A developed Re_tau = 590 state on the thesis grid, for later runs to start
 # from turbulence (--set 'run.restart="build/developed/channel590.h5"'): a build
-# artefact, never committed. About 100 minutes on 2 ranks of a 2-core laptop.
-DEVELOP_TIME ?= 20.0
+# artefact, never committed. About 50 minutes on 2 ranks of a 2-core laptop.
+# The flow rate is held at the bulk velocity this LES settles at under the
+# nominal pressure gradient (U_bulk+ = 17.85, README, Re_tau 590 validation), so
+# the walls' shear is nominal and the state skips the slow (~9 h/u_tau)
+# relaxation of the bulk velocity a pressure-driven start goes through.
+DEVELOP_TIME ?= 12.0
 developed-590: build
 	OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -np $(JOBS) \
 	  $(BUILD_DIR)/salto run cases/channel590.toml -o $(BUILD_DIR)/developed/channel590_run \
-	  --set run.end_time=$(DEVELOP_TIME) --set run.write_fields=false
+	  --set run.end_time=$(DEVELOP_TIME) --set run.write_fields=false \
+	  --set 'flow.driving.mode="flow_rate"' --set flow.driving.u_bulk=17.85
 	cp $(BUILD_DIR)/developed/channel590_run/checkpoint.h5 $(BUILD_DIR)/developed/channel590.h5
 
 # The test suite built with AddressSanitizer + UBSan (build-sanitize/): any
