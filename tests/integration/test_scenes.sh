@@ -28,8 +28,11 @@ jumps=$(($(wc -l < "$WORK/qs/jumps.csv") - 1))
 [ "$jumps" -gt 100 ] || fail "only $jumps jumps in the quickstart"
 QS_GRID=(--set flow.re_tau=180.0 --set flow.grid.nx=32 --set flow.grid.ny=48 --set flow.grid.nz=32
          --set "flow.replay.file=\"$WORK/qs/snapshots.h5\"")
+# (On the Re_tau = 180 stand-in the bed is 3.3 times shorter in d: the 6500-grain
+# groups need a deeper seeding layer to start apart.)
 for c in "${replays[@]}"; do
-  "$SALTO" check "$c" "${QS_GRID[@]}" > /dev/null || fail "check of $(basename "$c") with snapshots"
+  "$SALTO" check "$c" "${QS_GRID[@]}" --set particles.seed_height=10.0 > /dev/null ||
+    fail "check of $(basename "$c") with snapshots"
 done
 "$SALTO" run "$SRC/cases/thesis_validation.toml" -o "$WORK/tv" -q \
   --set flow.re_tau=180.0 --set flow.grid.nx=32 --set flow.grid.ny=48 --set flow.grid.nz=32 \
