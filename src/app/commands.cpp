@@ -34,7 +34,7 @@ int print_case_keys() {
 int check_case(const RunOptions& options) {
   // As strong as run and sweep: every sweep combination, the stored LES of a replay.
   const PreparedRun r = prepare(options);
-  const std::size_t combinations = sweep_combinations(options).size();
+  const std::size_t combinations = sweep_combinations(options, r.scene).size();
   const std::string& mode = r.settings.flow_mode;
   std::string what = mode + " flow, " + std::to_string(r.particles.count) + " grains";
   if (mode == "les" || mode == "replay") {

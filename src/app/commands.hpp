@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "core/case_file.hpp"
+
 namespace salto {
 
 struct RunOptions {
@@ -17,8 +19,10 @@ int run_case(const RunOptions& options);
 int check_case(const RunOptions& options);
 int print_case_keys();
 int sweep_case(const RunOptions& options, int jobs);
-// The values of every combination of the scene's [sweep] table (none without
-// one), each combination checked as `run` would check it (throws InputError).
-std::vector<std::vector<std::string>> sweep_combinations(const RunOptions& options);
+// The values of every combination of the [sweep] table of `scene` (the scene
+// `options` loads; none without one), each combination checked as `run` would
+// check it (throws InputError).
+std::vector<std::vector<std::string>> sweep_combinations(const RunOptions& options,
+                                                         const CaseFile& scene);
 
 } // namespace salto

@@ -98,8 +98,9 @@ pid_t spawn(const std::vector<std::string>& args, const std::vector<std::string>
 
 } // namespace
 
-std::vector<std::vector<std::string>> sweep_combinations(const RunOptions& options) {
-  const auto entries = prepare(options).scene.sweep_entries();
+std::vector<std::vector<std::string>> sweep_combinations(const RunOptions& options,
+                                                         const CaseFile& scene) {
+  const auto entries = scene.sweep_entries();
   // Every combination, the last key varying fastest.
   std::vector<std::vector<std::string>> runs(1);
   for (const auto& [key, values] : entries) {
@@ -137,7 +138,7 @@ int sweep_case(const RunOptions& options, int jobs) {
   const auto entries = base.scene.sweep_entries();
   if (entries.empty()) throw InputError(options.case_path + ": no [sweep] table to expand");
   std::vector<SweepRun> runs;
-  for (auto& values : sweep_combinations(options))
+  for (auto& values : sweep_combinations(options, base.scene))
     runs.push_back(SweepRun{std::move(values), {}, -1, -1});
   open_output_folder(base.output);
   // Folders of a larger earlier sweep here would read as this sweep's runs.
