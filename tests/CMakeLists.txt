@@ -40,3 +40,21 @@ foreach(script ${INTEGRATION_SCRIPTS})
            $<TARGET_FILE:hold_file_semaphore>)
   set_tests_properties(${name} PROPERTIES TIMEOUT 300 PROCESSORS 2 LABELS integration)
 endforeach()
+
+# Hard cases (`ctest -L stability`): stiff, dense, long and fast scenes that
+# must stay bounded and clean (tests/stability/README.md), at reduced length.
+file(GLOB STABILITY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/stability/test_*.cpp)
+add_executable(salto_stability_tests test_main.cpp ${STABILITY_SOURCES})
+target_link_libraries(salto_stability_tests PRIVATE salto_lib GTest::gtest)
+target_compile_options(salto_stability_tests PRIVATE ${SALTO_WARNINGS})
+add_test(NAME stability_models COMMAND ${MPIEXEC_BIN} ${MPI_FLAGS} -np 1
+                                       $<TARGET_FILE:salto_stability_tests>)
+set_tests_properties(stability_models PROPERTIES TIMEOUT 300 LABELS stability)
+file(GLOB STABILITY_SCRIPTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/stability/test_*.sh)
+foreach(script ${STABILITY_SCRIPTS})
+  get_filename_component(name ${script} NAME_WE)
+  add_test(NAME stability_${name} COMMAND bash ${script} $<TARGET_FILE:salto>
+           $<TARGET_FILE:compare_checkpoints> ${CMAKE_SOURCE_DIR}
+           $<TARGET_FILE:hold_file_semaphore>)
+  set_tests_properties(stability_${name} PROPERTIES TIMEOUT 300 PROCESSORS 2 LABELS stability)
+endforeach()

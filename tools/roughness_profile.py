@@ -3,11 +3,10 @@
 
 Usage: /usr/bin/python3 tools/roughness_profile.py SMOOTH_DIR ROUGH_DIR [--png FILE]
 
-Both runs pressure-gradient driven at the same Re_tau, so the total wall
-stress (wall shear plus the roughness layer's drag) is u_tau^2 = 1 in channel
-units for both: profiles are put in these nominal wall units (salto's
-profiles.csv divides by the measured wall shear alone, which in the rough run
-misses the layer's share). Delta U+ is measured as the difference of the
+Profiles are in the wall units of each run's measured stress on the bed
+(profiles.csv and summary.json: wall shear plus the roughness layer's drag),
+so the runs may be driven either way (pressure gradient or flow rate) and sit
+at slightly different Re_tau. Delta U+ is measured as the difference of the
 centreline velocities (outer-layer similarity, free of the virtual-origin
 choice) and of the bulk velocities; it is compared with Nikuradse's Delta B
 (Cebeci-Bradshaw fit) at ks+ = the layer's crest height in wall units.
@@ -20,14 +19,10 @@ from pathlib import Path
 import numpy as np
 
 
-def nominal_profile(run_dir):
+def wall_unit_profile(run_dir):
     prof = np.genfromtxt(Path(run_dir) / "profiles.csv", delimiter=",", names=True)
     summary = json.loads((Path(run_dir) / "summary.json").read_text())
-    flow = summary["flow"]
-    u_tau = flow["u_tau"]
-    y = prof["y_plus"] / flow["re_tau"]                # channel units
-    U = prof["U_plus"] * u_tau                          # channel units = nominal U+
-    return y, U, flow["re_tau_nominal"], summary
+    return prof["y_plus"], prof["U_plus"], summary["flow"]["re_tau"], summary
 
 
 def nikuradse_delta_b(ks_plus):
@@ -47,16 +42,17 @@ def main():
     if len(argv) != 2:
         sys.exit(__doc__)
     args = argv
-    ys, Us, re_tau, _ = nominal_profile(args[0])
-    yr, Ur, _, summary = nominal_profile(args[1])
+    ys, Us, re_smooth, _ = wall_unit_profile(args[0])
+    yr, Ur, re_tau, summary = wall_unit_profile(args[1])
     h_r = summary["case"]["flow"]["roughness"]["height"]
     alpha = summary["case"]["flow"]["roughness"]["alpha"]
     ks_plus = h_r * re_tau
-    bulk = lambda y, U: float(np.trapz(U, y) / y[-1])
+    bulk = lambda y, U: float(np.trapz(U, y) / y[-1])  # over the half channel
     du_centre = Us[-1] - Ur[-1]
     du_bulk = bulk(ys, Us) - bulk(yr, Ur)
     target = nikuradse_delta_b(ks_plus)
-    print(f"roughness layer h_r = {h_r} h (ks+ = {ks_plus:.1f}), alpha = {alpha} /h")
+    print(f"roughness layer h_r = {h_r} h (ks+ = {ks_plus:.1f}), alpha = {alpha} /h; "
+          f"Re_tau smooth {re_smooth:.1f}, rough {re_tau:.1f}")
     print(f"| quantity | value |\n|---|---|")
     print(f"| U_centre+ smooth / rough | {Us[-1]:.3f} / {Ur[-1]:.3f} |")
     print(f"| Delta U+ from the centreline | {du_centre:.3f} |")
@@ -67,14 +63,14 @@ def main():
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
         fig, ax = plt.subplots(figsize=(6, 4))
-        ax.semilogx(ys * re_tau, Us, label="smooth wall")
-        ax.semilogx(yr * re_tau, Ur, label=f"roughness layer h_r+ = {ks_plus:.0f}, alpha = {alpha}")
+        ax.semilogx(ys, Us, label=f"smooth wall (Re_tau {re_smooth:.0f})")
+        ax.semilogx(yr, Ur, label=f"roughness layer h_r+ = {ks_plus:.0f}, alpha = {alpha}")
         yp = np.logspace(1, math.log10(re_tau), 50)
         ax.semilogx(yp, np.log(yp) / 0.41 + 5.2, "k--", lw=0.8, label="log law")
         ax.semilogx(yp, np.log(yp) / 0.41 + 5.2 - target, "k:", lw=0.8,
                     label=f"log law - Nikuradse Delta B ({target:.2f})")
         ax.axvline(ks_plus, color="grey", lw=0.5)
-        ax.set_xlabel("y+ (from the wall, nominal u_tau)")
+        ax.set_xlabel("y+ (from the wall)")
         ax.set_ylabel("U+")
         ax.legend(fontsize=7)
         fig.tight_layout()

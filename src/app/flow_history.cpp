@@ -16,7 +16,7 @@ FlowHistory::FlowHistory(const std::filesystem::path& file, long long interval, 
   const bool fresh = !append || !std::filesystem::exists(file);
   out_.open(file, fresh ? std::ios::trunc : std::ios::app);
   if (!out_) throw InputError("cannot write " + file.string());
-  if (fresh) out_ << "t,step,dt,cfl,u_bulk_plus,re_tau_wall\n";
+  if (fresh) out_ << "t,step,dt,cfl,u_bulk_plus,re_tau_wall,dpdx_drive\n";
 }
 
 void FlowHistory::record(const ChannelFlow& flow) {
@@ -25,9 +25,9 @@ void FlowHistory::record(const ChannelFlow& flow) {
   const double tau_w = flow.wall_shear();     // collective
   if (!out_.is_open()) return;
   char row[160];
-  std::snprintf(row, sizeof row, "%.6f,%lld,%.6e,%.4f,%.6f,%.4f\n", flow.state().time,
+  std::snprintf(row, sizeof row, "%.6f,%lld,%.6e,%.4f,%.6f,%.4f,%.6f\n", flow.state().time,
                 flow.state().step, flow.last_dt(), flow.last_cfl(), u_bulk,
-                flow.params().re_tau * std::sqrt(std::max(tau_w, 0.0)));
+                flow.params().re_tau * std::sqrt(std::max(tau_w, 0.0)), flow.state().dpdx_drive);
   out_ << row << std::flush;
 }
 

@@ -7,6 +7,7 @@
 #include "app/flow_history.hpp"
 #include "app/run_support.hpp"
 #include "core/atomic_file.hpp"
+#include "core/errors.hpp"
 #include "coupling/grains_in_flow.hpp"
 #include "coupling/snapshot_file.hpp"
 
@@ -34,6 +35,7 @@ toml::value summary_table(const PreparedRun& run, const ChannelFlow& flow,
   const ChannelGrid& g = flow.grid();
   toml::table flow_t;
   flow_t["re_tau"] = fs_.re_tau;
+  flow_t["re_tau_wall"] = fs_.re_tau_wall; // the walls' shear alone (below re_tau over a rough bed)
   flow_t["re_tau_nominal"] = flow.params().re_tau;
   flow_t["u_tau"] = fs_.u_tau;
   flow_t["u_bulk_plus"] = fs_.u_bulk_plus;
@@ -82,6 +84,16 @@ int run_flow_case(const PreparedRun& run, const RunOptions& options) {
 
   if (!rs.restart.empty()) {
     read_checkpoint(rs.restart, flow, stats);
+    // The checkpoint's averages cover this scene only from flow.stats.start_time
+    // on: a continuation onto another scene (a rough wall, another drive) that
+    // starts its statistics later begins them afresh.
+    if (stats.samples() > 0 && stats.first_time() < rs.stats_start - 1e-9) {
+      if (world.is_root() && !options.quiet)
+        std::printf("salto: the checkpoint's statistics began at t = %s h/u_tau, before "
+                    "flow.stats.start_time = %s: they start afresh\n",
+                    short_number(stats.first_time()).c_str(), short_number(rs.stats_start).c_str());
+      stats.reset();
+    }
   } else {
     set_initial_condition(flow, rs.init);
   }
@@ -125,16 +137,28 @@ int run_flow_case(const PreparedRun& run, const RunOptions& options) {
 
   double flow_step_s = 0.0, particle_wall_s = 0.0;
   long long timed_steps = 0, done = 0;
+  std::string last_good = rs.restart; // the newest checkpoint on disk
+  double last_good_time = flow.state().time;
   int stopped = 0; // the signal that ended the run early
   flow.timers().reset();
   while (clock.running(flow.state().time, done)) {
     const auto t0 = std::chrono::steady_clock::now();
     if (done == 1) flow.timers().reset(); // the first step carries start-up costs
     // The LES step (adaptive steps land exactly on the end time).
-    if (adaptive_dt && clock.has_end_time())
-      flow.step_with_dt(clock.landing_step(flow.state().time, flow.stable_dt()));
-    else
-      flow.step();
+    try {
+      if (adaptive_dt && clock.has_end_time())
+        flow.step_with_dt(clock.landing_step(flow.state().time, flow.stable_dt()));
+      else
+        flow.step();
+    } catch (const NumericalError& e) {
+      // Nothing more is written: say where the last good state is.
+      throw NumericalError(std::string(e.what()) + "; " +
+                           (last_good.empty()
+                                ? std::string("no checkpoint was written (run.checkpoint_interval)")
+                                : "the last good state, " + last_good +
+                                      " (t = " + short_number(last_good_time) +
+                                      " h/u_tau), is intact: continue from it with run.restart"));
+    }
     if (done >= 1) {
       flow_step_s += seconds_since(t0);
       ++timed_steps;
@@ -143,7 +167,11 @@ int run_flow_case(const PreparedRun& run, const RunOptions& options) {
     const long long step = flow.state().step;
     if (flow.state().time >= rs.stats_start && step % rs.stats_interval == 0) stats.sample(flow);
     history.record(flow);
-    if (RunClock::due(step, rs.checkpoint_interval)) write_checkpoint(checkpoint, flow, stats);
+    if (RunClock::due(step, rs.checkpoint_interval)) {
+      write_checkpoint(checkpoint, flow, stats);
+      last_good = checkpoint;
+      last_good_time = flow.state().time;
+    }
     if (snapshots && RunClock::due(step, rs.snapshot_interval)) snapshots->write(flow.state());
     if (grains) {
       ScopedTimer t(particle_wall_s);

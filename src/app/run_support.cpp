@@ -1,6 +1,7 @@
 #include "app/run_support.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <fstream>
 
 #include "core/errors.hpp"
@@ -127,11 +128,18 @@ PreparedRun prepare(const RunOptions& options) {
   if (particles.count > 0) {
     // The bed the grains start on: the channel's floor, in d, or particles.lx x lz.
     const double d_over_h = particles.params.re_star() / r.scene.real("flow.re_tau");
-    if (in_channel)
-      check_seeding_density(particles, r.scene.real("flow.grid.lx") / d_over_h,
-                            r.scene.real("flow.grid.lz") / d_over_h, r.scene.origin());
-    else
-      check_seeding_density(particles, particles.lx, particles.lz, r.scene.origin());
+    const double fraction =
+        in_channel
+            ? check_seeding_density(particles, r.scene.real("flow.grid.lx") / d_over_h,
+                                    r.scene.real("flow.grid.lz") / d_over_h, r.scene.origin())
+            : check_seeding_density(particles, particles.lx, particles.lz, r.scene.origin());
+    if (particles.collisions && fraction > kDiluteLimit && Comm().is_root())
+      std::fprintf(stderr,
+                   "salto: warning: %s: the grains fill %s %% of their seeding layer by volume, "
+                   "past the dilute range (%s %%) the binary collision model stands for; "
+                   "results there are the model's, not a dense granular flow's\n",
+                   r.scene.origin().c_str(), short_number(100.0 * fraction).c_str(),
+                   short_number(100.0 * kDiluteLimit).c_str());
   }
   if ((mode == "replay" || mode == "les") && particles.count > 0) {
     if (grid_spec_from_case(r.scene).nz < 2 * Comm().size())

@@ -123,6 +123,9 @@ const std::vector<KeySpec>& case_schema() {
       real("particles.rest_speed", 0.05, 0, 1e3,
            "a rebound slower than this (u*) leaves the grain resting on the bed"),
       real("particles.rest_time", 0.0, 0, 1e9, "time (d/u*) a resting grain waits to relaunch"),
+      integer("particles.audit_interval", 0, 0, 1e9,
+              "steps between integrity checks of the grains (finite, none below the bed, no "
+              "overlaps, collisions gain no energy; summary.json particles.audit); 0: none"),
       real("particles.bed.pocket_angle", 30.0, 0, 89, "largest tilt of a bed-sphere normal (deg)"),
       real("particles.bed.virtual_origin", 0.25, 0, 1,
            "depth of the log-law origin below the bed crests, in d"),

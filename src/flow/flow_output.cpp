@@ -25,8 +25,9 @@ void write_checkpoint(const std::string& path, const ChannelFlow& flow, FlowStat
     f.write_array("grid_y_face", g.y_face);
     f.write_array("grid_dims", {double(g.nx), double(g.ny), double(g.nz), g.lx, g.lz});
     f.write_array("stats_sums", stats.raw());
-    f.write_array("stats_meta", {static_cast<double>(stats.raw_samples()), stats.raw_time_window(),
-                                 stats.raw_last_time(), stats.raw_tau_sum()});
+    f.write_array("stats_meta",
+                  {static_cast<double>(stats.raw_samples()), stats.raw_time_window(),
+                   stats.raw_last_time(), stats.raw_tau_sum(), stats.raw_layer_sum()});
   }
   MPI_Barrier(flow.comm());
   int rank = 0;
@@ -66,12 +67,13 @@ void read_checkpoint(const std::string& path, ChannelFlow& flow, FlowStatistics&
   s.dpdx_drive = f.read_scalar("dpdx_drive");
   const auto sums = f.read_array("stats_sums");
   const auto meta = f.read_array("stats_meta");
-  if (sums.size() == stats.raw().size() && meta.size() == 4) {
+  if (sums.size() == stats.raw().size() && (meta.size() == 4 || meta.size() == 5)) {
     stats.raw() = sums;
     stats.raw_samples() = static_cast<long long>(meta[0]);
     stats.raw_time_window() = meta[1];
     stats.raw_last_time() = meta[2];
     stats.raw_tau_sum() = meta[3];
+    stats.raw_layer_sum() = meta.size() > 4 ? meta[4] : 0.0; // older checkpoints: smooth walls
   }
   flow.apply_boundary_conditions();
 }

@@ -1,5 +1,6 @@
 #include "flow/statistics.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 
@@ -38,6 +39,10 @@ void FlowStatistics::sample(const ChannelFlow& flow) {
   for (std::size_t q = 0; q < plane.size(); ++q)
     sums_[q] += plane[q] * inv;
   tau_sum_ += flow.wall_shear();
+  // Over a rough bed the layer carries part of the stress: u_tau is the bed's
+  // total stress, wall shear plus the layer's drag (at each of the two walls).
+  if (const RoughnessForcing* r = flow.roughness())
+    layer_sum_ += 0.5 * r->wall_parallel_drag(flow.state(), flow.comm());
   if (last_time_ >= 0.0) window_ += s.time - last_time_;
   last_time_ = s.time;
   ++samples_;
@@ -76,14 +81,24 @@ std::vector<ProfileRow> FlowStatistics::folded_profiles(const ChannelFlow& flow)
   return rows;
 }
 
+void FlowStatistics::reset() {
+  std::fill(sums_.begin(), sums_.end(), 0.0);
+  tau_sum_ = layer_sum_ = 0.0;
+  samples_ = 0;
+  window_ = 0.0;
+  last_time_ = -1.0;
+}
+
 FlowSummary FlowStatistics::summary(const ChannelFlow& flow) const {
   FlowSummary out;
   out.samples = samples_;
   out.averaging_time = window_;
   if (samples_ == 0) return out;
   const double nu = flow.params().nu();
-  out.u_tau = std::sqrt(std::max(tau_sum_ / static_cast<double>(samples_), 0.0));
+  const double n = static_cast<double>(samples_);
+  out.u_tau = std::sqrt(std::max((tau_sum_ + layer_sum_) / n, 0.0));
   out.re_tau = out.u_tau / nu;
+  out.re_tau_wall = std::sqrt(std::max(tau_sum_ / n, 0.0)) / nu;
   double bulk = 0.0;
   for (int j = 0; j < ny_; ++j)
     bulk += mean(U, j) * g_.dyc(j);

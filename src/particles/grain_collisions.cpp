@@ -106,8 +106,10 @@ void ParticleSystem::particle_collisions(const std::vector<Vec3>& start,
     for (auto [q, s, sign] : {std::tuple{ev.a, sa, -1.0}, std::tuple{ev.b, sb, 1.0}}) {
       if (q >= static_cast<int>(n_own)) continue; // a copy: its owner applies it
       const auto p = static_cast<std::size_t>(q);
-      const Vec3 xq = (q == ev.a ? xa : xb) + sign * 0.5 * overlap * n;
-      Vec3 x_end = xq + s.velocity * (h - ev.tau);
+      // The grain keeps the path it flew (bed rebounds included: the chord
+      // from start to end is not it) and adds what the collision changed over
+      // the rest of the step; at constant velocity this is xq + u' (h - tau).
+      Vec3 x_end = end[p] + (s.velocity - c[q].u) * (h - ev.tau) + sign * 0.5 * overlap * n;
       store_.set_velocity(p, s.velocity);
       store_.set_spin(p, s.spin);
       if (approaching) {

@@ -199,6 +199,18 @@ ParticleRecorder::Result ParticleRecorder::finish(const ParticleSystem& system,
   pt["collisions_per_particle"] =
       count > 0 ? static_cast<double>(counters.particle_collisions) / static_cast<double>(count)
                 : 0.0;
+  if (setup_.audit_interval > 0) {
+    const GrainAudit& a = system.audit();
+    toml::table audit;
+    audit["checks"] = a.checks;
+    audit["max_depth_below_bed"] = a.max_depth;
+    audit["max_overlap"] = a.max_overlap;
+    audit["worst_overlap_time"] = a.worst_overlap_time;
+    audit["max_speed"] = a.max_speed;
+    audit["collision_checks"] = a.collision_checks;
+    audit["max_collision_energy_gain"] = a.max_collision_gain;
+    pt["audit"] = audit;
+  }
   pt["gamma_x_local"] = fx_l.gamma;
   pt["gamma_z_local"] = fz_l.gamma;
   pt["gamma_x_inter"] = fx_i.gamma;

@@ -37,6 +37,7 @@ ParticleRunSetup particle_setup_from_case(const CaseFile& c) {
   s.basset_method =
       c.text("particles.basset.method") == "full" ? BassetMethod::Full : BassetMethod::WindowTail;
   s.rest_time = c.real("particles.rest_time");
+  s.audit_interval = c.integer("particles.audit_interval");
   s.launch_velocity = Vec3(c.real("particles.launch_u"), c.real("particles.launch_v"), 0.0);
   s.seed = static_cast<std::uint64_t>(c.integer("particles.seed"));
   s.count = c.integer("particles.count");
@@ -52,8 +53,8 @@ ParticleRunSetup particle_setup_from_case(const CaseFile& c) {
   return s;
 }
 
-void check_seeding_density(const ParticleRunSetup& s, double lx, double lz,
-                           const std::string& origin) {
+double check_seeding_density(const ParticleRunSetup& s, double lx, double lz,
+                             const std::string& origin) {
   constexpr double kMaxSeedFraction = 0.3;
   const double floor = std::max(s.seed_floor, 0.5);
   const double layer = std::max(s.seed_height - floor, 0.0) + 1.0; // grain centres +- d/2
@@ -66,6 +67,7 @@ void check_seeding_density(const ParticleRunSetup& s, double lx, double lz,
                      short_number(100 * kMaxSeedFraction) +
                      " % can start apart: raise particles.seed_height, the bed "
                      "(particles.lx, particles.lz or the channel), or lower particles.count");
+  return fraction;
 }
 
 void check_particle_setup(const ParticleRunSetup& s, const std::string& origin) {

@@ -5,8 +5,8 @@
 namespace salto {
 
 void ParticleStore::resize(std::size_t n) {
-  for (auto* a : {&x, &y, &z, &u, &v, &w, &ox, &oy, &oz, &jump_t0, &jump_x0, &jump_max_y,
-                  &jump_u_sum, &rest_until})
+  for (auto* a :
+       {&x, &y, &z, &u, &v, &w, &ox, &oy, &oz, &jump_t0, &jump_x0, &jump_max_y, &rest_until})
     a->resize(n, 0.0);
   id.resize(n, 0);
   resting.resize(n, 0);
@@ -16,8 +16,8 @@ void ParticleStore::resize(std::size_t n) {
 
 void ParticleStore::copy(std::size_t from, std::size_t to) {
   if (from == to) return;
-  for (auto* a : {&x, &y, &z, &u, &v, &w, &ox, &oy, &oz, &jump_t0, &jump_x0, &jump_max_y,
-                  &jump_u_sum, &rest_until})
+  for (auto* a :
+       {&x, &y, &z, &u, &v, &w, &ox, &oy, &oz, &jump_t0, &jump_x0, &jump_max_y, &rest_until})
     (*a)[to] = (*a)[from];
   id[to] = id[from];
   resting[to] = resting[from];
@@ -53,7 +53,6 @@ void ParticleStore::pack(std::size_t p, std::vector<double>& out) const {
                                jump_t0[p],
                                jump_x0[p],
                                jump_max_y[p],
-                               jump_u_sum[p],
                                bits_of(jump_steps[p]),
                                bits_of(jumps_done[p]),
                                bits_of(collisions[p]),
@@ -68,11 +67,11 @@ void ParticleStore::unpack(std::size_t p, const double* r) {
   ox[p] = r[6], oy[p] = r[7], oz[p] = r[8];
   id[p] = static_cast<std::uint64_t>(int_of(r[9]));
   resting[p] = static_cast<std::uint8_t>(r[10]);
-  jump_t0[p] = r[11], jump_x0[p] = r[12], jump_max_y[p] = r[13], jump_u_sum[p] = r[14];
-  jump_steps[p] = int_of(r[15]), jumps_done[p] = int_of(r[16]);
-  collisions[p] = int_of(r[17]), rest_events[p] = int_of(r[18]);
-  rest_until[p] = r[19];
-  bed_impacts[p] = int_of(r[20]);
+  jump_t0[p] = r[11], jump_x0[p] = r[12], jump_max_y[p] = r[13];
+  jump_steps[p] = int_of(r[14]), jumps_done[p] = int_of(r[15]);
+  collisions[p] = int_of(r[16]), rest_events[p] = int_of(r[17]);
+  rest_until[p] = r[18];
+  bed_impacts[p] = int_of(r[19]);
 }
 
 } // namespace salto

@@ -16,7 +16,7 @@ struct ParticleStore {
   std::vector<std::uint64_t> id;
   std::vector<std::uint8_t> resting;
   // The jump in progress: since the last bed impact.
-  std::vector<double> jump_t0, jump_x0, jump_max_y, jump_u_sum;
+  std::vector<double> jump_t0, jump_x0, jump_max_y;
   std::vector<std::int64_t> jump_steps, jumps_done;
   std::vector<std::int64_t> collisions;  // particle-particle, per particle
   std::vector<std::int64_t> rest_events; // times it came to rest
@@ -33,7 +33,7 @@ struct ParticleStore {
   void set_velocity(std::size_t p, const Vec3& r) { u[p] = r.x(), v[p] = r.y(), w[p] = r.z(); }
   void set_spin(std::size_t p, const Vec3& r) { ox[p] = r.x(), oy[p] = r.y(), oz[p] = r.z(); }
   // Flat records for MPI migration: doubles_per_particle() values each.
-  static constexpr std::size_t kRecord = 21;
+  static constexpr std::size_t kRecord = 20;
   void pack(std::size_t p, std::vector<double>& out) const;
   void unpack(std::size_t p, const double* in);
 };

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <tuple>
 
+#include "core/errors.hpp"
 #include "core/mpi_comm.hpp"
 #include "particles/drag.hpp"
 #include "particles/hydrodynamic_forces.hpp"
@@ -62,7 +63,7 @@ void ParticleSystem::record_jump_end(std::size_t p, double t_impact) {
            store_.jump_t0[p],
            store_.jump_max_y[p] - kContactLevel,
            store_.x[p] - store_.jump_x0[p],
-           store_.jump_u_sum[p] / duration,
+           (store_.x[p] - store_.jump_x0[p]) / duration, // mean u = L / T, exact at any step
            duration,
            store_.jumps_done[p]};
     jumps_.push_back(j);
@@ -99,7 +100,6 @@ void ParticleSystem::bed_impact(std::size_t p, Vec3& x, Vec3& u, Vec3& spin, dou
   store_.jump_t0[p] = t_impact;
   store_.jump_x0[p] = x.x();
   store_.jump_max_y[p] = kContactLevel;
-  store_.jump_u_sum[p] = 0.0;
   store_.jump_steps[p] = 0;
   if (u.y() < P.rest_speed) come_to_rest(p, x, u, spin);
   if (P.forces.has(Force::Basset) && P.basset_reset == BassetReset::AtCollision)
@@ -109,15 +109,18 @@ void ParticleSystem::bed_impact(std::size_t p, Vec3& x, Vec3& u, Vec3& spin, dou
 void ParticleSystem::advance_particle(std::size_t p) {
   Vec3 x = store_.position(p), u = store_.velocity(p), spin = store_.spin(p);
   if (store_.resting[p]) {
-    if (time_ + 1e-12 < store_.rest_until[p]) return;
-    // Re-entrainment: the grain is launched again from the bed.
+    // A resting grain moves again when its rest is over (launched from the
+    // bed) or when another grain struck it (it flies off with that velocity).
+    const bool struck = !u.isZero(0.0) || !spin.isZero(0.0);
+    if (!struck && time_ + 1e-12 < store_.rest_until[p]) return;
     store_.resting[p] = 0;
-    u = setup_.launch_velocity;
-    spin.setZero();
+    if (!struck) {
+      u = setup_.launch_velocity;
+      spin.setZero();
+    }
     store_.jump_t0[p] = time_;
     store_.jump_x0[p] = x.x();
     store_.jump_max_y[p] = x.y();
-    store_.jump_u_sum[p] = 0.0;
     store_.jump_steps[p] = 0;
     if (setup_.params.forces.has(Force::Basset))
       basset_.reset(p, flow_.sample(x, time_, needs_).u - u);
@@ -140,7 +143,6 @@ void ParticleSystem::advance_particle(std::size_t p) {
     slip_end = flight.slip_end;
     if (f.x.y() >= kContactLevel) {
       if (impulse_sink_) impulse += s * (f.u - u) - weight * h_left;
-      store_.jump_u_sum[p] += 0.5 * (u.x() + f.u.x()) * h_left;
       x = f.x, u = f.u, spin = f.spin;
       store_.jump_max_y[p] = std::max(store_.jump_max_y[p], x.y());
       t += h_left;
@@ -152,7 +154,6 @@ void ParticleSystem::advance_particle(std::size_t p) {
     const double lambda = dy > 0.0 ? std::clamp((x.y() - kContactLevel) / dy, 0.0, 1.0) : 0.0;
     const Vec3 xc = x + lambda * (f.x - x), uc = u + lambda * (f.u - u);
     const Vec3 sc = spin + lambda * (f.spin - spin);
-    store_.jump_u_sum[p] += 0.5 * (u.x() + uc.x()) * lambda * h_left;
     if (impulse_sink_) impulse += s * (uc - u) - weight * (lambda * h_left);
     t += lambda * h_left;
     h_left -= lambda * h_left;
@@ -185,12 +186,18 @@ void ParticleSystem::step() {
       advance_particle(p);
     timers_.slot("free_flight") += seconds_since(t0) - (timers_.slot("bed_collision") - bed_before);
   }
+  stop_on_nonfinite_grains();
+  const bool audit_due = setup_.audit_interval > 0 && (step_ + 1) % setup_.audit_interval == 0;
   if (setup_.collisions) {
-    ScopedTimer timer(timers_.slot("particle_collision"));
-    end.resize(n);
-    for (std::size_t p = 0; p < n; ++p)
-      end[p] = store_.position(p);
-    particle_collisions(start, end);
+    const double energy_before = audit_due ? kinetic_energy() : 0.0;
+    {
+      ScopedTimer timer(timers_.slot("particle_collision"));
+      end.resize(n);
+      for (std::size_t p = 0; p < n; ++p)
+        end[p] = store_.position(p);
+      particle_collisions(start, end);
+    }
+    if (audit_due) audit_collision_energy(energy_before);
   }
   time_ += setup_.dt;
   ++step_;
@@ -198,6 +205,26 @@ void ParticleSystem::step() {
     ScopedTimer timer(timers_.slot("migration"));
     exchange_.migrate(store_, basset_);
   }
+  if (audit_due) audit_step();
+}
+
+void ParticleSystem::stop_on_nonfinite_grains() const {
+  // A NaN or inf (a flow gone bad, a step far too large) would spread through
+  // the collision search and the statistics: stop now, on every rank, and say
+  // which grain and when (exit 3).
+  long long mine = 0;
+  std::uint64_t first = 0;
+  for (std::size_t p = 0; p < store_.size(); ++p)
+    if (!store_.position(p).allFinite() || !store_.velocity(p).allFinite() ||
+        !store_.spin(p).allFinite())
+      if (mine++ == 0) first = store_.id[p];
+  const long long bad = nranks_ > 1 ? Comm(comm_).sum(mine) : mine;
+  if (bad == 0) return;
+  throw NumericalError(
+      std::to_string(bad) +
+      " grain(s) with a non-finite state at t = " + short_number(time_ + setup_.dt) + " d/u*" +
+      (mine > 0 ? " (grain " + std::to_string(first) + " among them)" : std::string()) +
+      "; lower particles.dt, or check the flow the grains read");
 }
 
 ParticleSystem::Counters ParticleSystem::counters() const {

@@ -16,6 +16,7 @@
 #include "particles/cell_list.hpp"
 #include "particles/counter_rng.hpp"
 #include "particles/flow_sampler.hpp"
+#include "particles/grain_audit.hpp"
 #include "particles/grain_exchange.hpp"
 #include "particles/grain_flight.hpp"
 #include "particles/jump_statistics.hpp"
@@ -42,6 +43,9 @@ struct ParticleRunSetup {
   double end_time = 1000.0;                   // d/u*, runs without the LES
   double bed_virtual_origin = 0.25;           // d below the crests, for the log law
   BedRoughness bed_roughness;
+  // Integrity checks (grain_audit.hpp) at the end of every N-th step, with the
+  // energy balance of that step's collisions; 0: none, at no cost.
+  long long audit_interval = 0;
 };
 
 class ParticleSystem {
@@ -79,6 +83,9 @@ public:
     long long bed_impacts = 0, particle_collisions = 0, rest_events = 0, double_collisions = 0;
   };
   [[nodiscard]] Counters counters() const;
+  // The integrity checks' worst values so far (setup audit_interval); the same
+  // on every rank.
+  [[nodiscard]] const GrainAudit& audit() const { return audit_; }
   // All jumps, gathered on the root rank (empty elsewhere).
   [[nodiscard]] std::vector<Jump> gather_jumps() const;
   // Full state rows (id, x, y, z, u, v, w, ox, oy, oz) of the grains with
@@ -101,9 +108,14 @@ private:
   void bed_impact(std::size_t p, Vec3& x, Vec3& u, Vec3& spin, double t_impact);
   void record_jump_end(std::size_t p, double t_impact);
   void come_to_rest(std::size_t p, Vec3& x, Vec3& u, Vec3& spin);
+  void stop_on_nonfinite_grains() const; // throws NumericalError (collective)
   // grain_collisions.cpp
   void particle_collisions(const std::vector<Vec3>& start, const std::vector<Vec3>& end);
   void resolve_overlaps();
+  // grain_audit.cpp (collective)
+  [[nodiscard]] double kinetic_energy() const;
+  void audit_collision_energy(double energy_before);
+  void audit_step();
   // A grain in the collision search: its start, mean velocity over the step,
   // end-of-step velocity and spin (own grains first, then other ranks' copies).
   struct Candidate {
@@ -130,6 +142,7 @@ private:
   long long step_ = 0;
   std::vector<Jump> jumps_;
   Counters counters_;
+  GrainAudit audit_;
   PhaseTimers timers_;
 };
 

@@ -1,0 +1,41 @@
+# Grains faster than the bed is long (cases/hard/fast_seams.toml: 15 d per
+# step over a 6 d x 8 d bed, elastic collisions, weight only): every grain
+# kept, finite, none in the bed or overlapping, the total energy conserved to
+# 1e-4 (measured 2e-5); 1 and 2 ranks (slabs 4 d wide) give the same jumps.
+source "$(dirname "$0")/common.sh"
+for np in 1 2; do
+  $MPIRUN -np $np "$SALTO" run "$HARD/fast_seams.toml" -o "$WORK/s$np" -q \
+    --set particles.end_time=500.0
+done
+$CHECK "$WORK/s1/summary.json" "${CLEAN[@]}" 'particles.count == 12' \
+  'particles.audit.max_overlap < 0.01' 'particles.audit.max_speed > 100' \
+  'particles.audit.max_collision_energy_gain <= 1e-12' \
+  'particles.particle_collisions > 20' || fail "fast grains"
+cmp "$WORK/s1/jumps.csv" "$WORK/s2/jumps.csv" || fail "jumps differ between 1 and 2 ranks"
+cmp "$WORK/s1/particles.h5" "$WORK/s2/particles.h5" >/dev/null || \
+  /usr/bin/python3 - "$WORK/s1/particles.h5" "$WORK/s2/particles.h5" <<'PY' || fail "final states differ"
+import sys
+import h5py
+import numpy as np
+a, b = (h5py.File(f, "r") for f in sys.argv[1:3])
+assert len(a["id"]) == len(b["id"]) == 12
+ia, ib = np.argsort(a["id"][:]), np.argsort(b["id"][:])
+assert np.array_equal(a["xyz_unwrapped"][:][ia], b["xyz_unwrapped"][:][ib])
+PY
+/usr/bin/python3 - "$WORK/s1" <<'PY' || fail "energy not conserved"
+import json, sys
+import numpy as np
+run = sys.argv[1]
+s = 1.0 + json.load(open(f"{run}/summary.json"))["case"]["particles"]["r"]  # rho_s / rho
+a = np.genfromtxt(f"{run}/trajectories.csv", delimiter=",", names=True)
+energy = []
+for t in np.unique(a["time"]):
+    b = a[a["time"] == t]
+    assert len(b) == 12
+    # Per unit grain mass: kinetic + (submerged weight / s) x height.
+    energy.append(np.sum(0.5 * (b["u"]**2 + b["v"]**2 + b["w"]**2) - b["F_weight_y"] / s * (b["y"] - 0.5)))
+drift = np.max(np.abs(np.array(energy) / energy[0] - 1.0))
+print(f"  total energy over {len(energy)} samples: largest relative drift {drift:.2e}")
+assert drift < 1e-4
+PY
+echo "1 passed, 0 failed"
