@@ -15,6 +15,13 @@ if(SALTO_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# libFuzzer targets (clang only; `make fuzz`): every object instrumented for
+# coverage and checked by AddressSanitizer + UBSan.
+option(SALTO_FUZZ "build the fuzz targets for libFuzzer (clang)" OFF)
+if(SALTO_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(MPI REQUIRED COMPONENTS C CXX)
 find_package(PkgConfig REQUIRED)

@@ -7,7 +7,7 @@ APT_PACKAGES = cmake g++ make pkg-config petsc-dev libeigen3-dev libhdf5-openmpi
   libtoml11-dev libcli11-dev nlohmann-json3-dev librandom123-dev clang-format python3-numpy python3-matplotlib \
   python3-h5py
 
-.PHONY: setup build run test bench clean format format-check developed-590 sanitize
+.PHONY: setup build run test bench clean format format-check developed-590 sanitize fuzz
 
 setup:
 	@missing=""; for p in $(APT_PACKAGES); do \
@@ -54,6 +54,25 @@ sanitize: setup
 	cd build-sanitize && OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 \
 	  ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  ctest --output-on-failure -j $(JOBS)
+
+# libFuzzer on the case reader and the HDF5 readers (build-fuzz/, clang with
+# ASan + UBSan), FUZZ_SECONDS each, starting from the seed corpora in
+# tests/fuzz/corpus (copied: the repository's corpus is not grown). A crash
+# leaves its input as build-fuzz/crash-*; add it to the corpus once fixed.
+FUZZ_SECONDS ?= 60
+fuzz: setup
+	@command -v clang++ > /dev/null || { SUDO=""; [ "$$(id -u)" -ne 0 ] && SUDO=sudo; \
+	  $$SUDO apt-get install -y -qq --no-install-recommends clang; }
+	@CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSALTO_FUZZ=ON > /dev/null
+	@cmake --build build-fuzz -j $(JOBS) --target fuzz_case_file fuzz_hdf5_inputs
+	@for t in case_file hdf5_inputs; do \
+	  rm -rf build-fuzz/corpus_$$t && cp -r tests/fuzz/corpus/$$t build-fuzz/corpus_$$t; \
+	  [ $$t = case_file ] && cp cases/*.toml cases/hard/*.toml build-fuzz/corpus_$$t/; \
+	  echo "fuzz: $$t for $(FUZZ_SECONDS) s"; \
+	  (cd build-fuzz && OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 \
+	    ASAN_OPTIONS=detect_leaks=0 ./tests/fuzz_$$t -max_total_time=$(FUZZ_SECONDS) \
+	    -timeout=10 -rss_limit_mb=4096 corpus_$$t) || exit 1; \
+	done
 
 bench: build
 	bash bench/run_flow_bench.sh

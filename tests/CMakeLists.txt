@@ -58,3 +58,24 @@ foreach(script ${STABILITY_SCRIPTS})
            $<TARGET_FILE:hold_file_semaphore>)
   set_tests_properties(stability_${name} PROPERTIES TIMEOUT 300 PROCESSORS 2 LABELS stability)
 endforeach()
+
+# Fuzz targets (tests/fuzz): with SALTO_FUZZ, libFuzzer programs (`make fuzz`);
+# in every build, a driver that replays their seed corpora, as tests.
+foreach(target case_file hdf5_inputs)
+  if(SALTO_FUZZ)
+    add_executable(fuzz_${target} fuzz/fuzz_${target}.cpp)
+    target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+  else()
+    add_executable(fuzz_${target} fuzz/fuzz_${target}.cpp fuzz/corpus_main.cpp)
+  endif()
+  target_link_libraries(fuzz_${target} PRIVATE salto_lib)
+  target_compile_options(fuzz_${target} PRIVATE ${SALTO_WARNINGS})
+endforeach()
+if(NOT SALTO_FUZZ)
+  add_test(NAME fuzz_corpus_case_file
+           COMMAND fuzz_case_file ${CMAKE_SOURCE_DIR}/cases ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/case_file)
+  add_test(NAME fuzz_corpus_hdf5_inputs
+           COMMAND ${MPIEXEC_BIN} ${MPI_FLAGS} -np 1 $<TARGET_FILE:fuzz_hdf5_inputs>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/hdf5_inputs)
+  set_tests_properties(fuzz_corpus_case_file fuzz_corpus_hdf5_inputs PROPERTIES TIMEOUT 120 LABELS unit)
+endif()

@@ -131,3 +131,19 @@ TEST(CaseFile, CaseNameIsOneFolderName) {
             std::string::npos);
   EXPECT_EQ(error_of("[case]\nname = \"run-1.b_2\"\n"), "");
 }
+
+TEST(CaseFile, InvalidUtf8IsAnInputError) {
+  // Found by tests/fuzz: toml11 read past its buffer on '\x9e' in a literal key.
+  for (const char* text : {"'\x9e'", "[case]\nname = \"\xff\"\n", "x = '\xc0\xaf'\n"})
+    EXPECT_THROW((void)CaseFile::from_string(text), InputError) << text;
+  CaseFile ok = CaseFile::from_string("# caf\xc3\xa9\n[flow]\nre_tau = 180.0\n");
+  EXPECT_THROW(ok.set("case.name", "\"\xed\xa0\x80\""), InputError); // a UTF-16 surrogate
+}
+
+TEST(CaseFile, QuotedDottedKeyIsAnInputError) {
+  // Found by tests/fuzz: a top-level "particles.tau_ratio" = ... (one quoted key)
+  // matched the schema by name but not as a path, and was dereferenced as null.
+  EXPECT_THROW((void)CaseFile::from_string("\"flow.re_tau\" = 180.0\n"), InputError);
+  EXPECT_THROW((void)CaseFile::from_string("[flow]\n\"grid.nx\" = 8\n"), InputError);
+  EXPECT_THROW((void)CaseFile::from_string("\"\" = 1\n"), InputError);
+}

@@ -45,7 +45,8 @@ int check_case(const RunOptions& options) {
     if (mode == "replay") {
       const Comm world;
       const ChannelGrid g(grid, world.rank(), world.size());
-      (void)snapshot_times(r.settings.replay_file, g, world.get());
+      (void)snapshot_times(r.settings.replay_file, g, world.get(),
+                           flow_params_from_case(r.scene).roughness.height);
     }
   }
   if (combinations) what += ", " + std::to_string(combinations) + " sweep runs";

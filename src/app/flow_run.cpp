@@ -120,7 +120,8 @@ int run_flow_case(const PreparedRun& run, const RunOptions& options) {
                  particles.count, flow.state().time);
   std::optional<SnapshotWriter> snapshots;
   if (rs.snapshot_interval > 0) {
-    snapshots.emplace((run.output / "snapshots.h5").string(), grid, world.get());
+    snapshots.emplace((run.output / "snapshots.h5").string(), grid, world.get(),
+                      flow.params().roughness.height);
     snapshots->write(flow.state());
   }
   if (grains) grains->step(flow);

@@ -32,7 +32,7 @@ int run_replay_case(const PreparedRun& run, const RunOptions& options) {
   const ChannelGrid grid(grid_spec_from_case(scene), world.rank(), world.size());
   const FlowParams fp = flow_params_from_case(scene);
   const std::string& file = rs.replay_file;
-  const std::vector<double> times = snapshot_times(file, grid, world.get());
+  const std::vector<double> times = snapshot_times(file, grid, world.get(), fp.roughness.height);
   const ParticleRunSetup setup = particle_setup_in_channel(run.particles, grid, fp.re_tau);
   const CouplingParams coupling = coupling_params_from_case(scene);
   const double d_over_h = setup.params.re_star() / fp.re_tau;

@@ -28,6 +28,12 @@ void flatten(const toml::value& v, const std::string& prefix, std::vector<std::s
   for (const auto& [k, child] : v.as_table()) {
     if (prefix.empty() && k == "sweep") continue; // checked by sweep_entries()
     const std::string dotted = prefix.empty() ? k : prefix + "." + k;
+    // A quoted key holding a dot ("flow.re_tau" = 1) is one TOML key, not the
+    // dotted path it reads as (found by tests/fuzz): refuse it by name.
+    if (k.find('.') != std::string::npos || k.empty())
+      throw InputError("key '\"" + dotted + "\"' is quoted" +
+                       (k.empty() ? std::string(" and empty") : " with a dot in it") +
+                       "; write the key bare (flow.re_tau = ...) or as a [table]");
     if (child.is_table() && !find_key_spec(dotted))
       flatten(child, dotted, out);
     else
@@ -108,6 +114,44 @@ std::pair<std::string, std::string> split_override(const std::string& text) {
   return {trimmed(text.substr(0, eq)), trimmed(text.substr(eq + 1))};
 }
 
+namespace {
+// TOML is UTF-8; toml11 (Debian's 3.7) reads past the end of its buffer on some
+// invalid sequences inside strings (found by tests/fuzz: '\x9e'), so text is
+// checked here first. Returns the offset of the first bad byte, or npos.
+std::size_t invalid_utf8_at(const std::string& text) {
+  const auto* b = reinterpret_cast<const unsigned char*>(text.data());
+  const std::size_t n = text.size();
+  for (std::size_t i = 0; i < n;) {
+    const unsigned c = b[i];
+    const std::size_t len = c < 0x80           ? 1
+                            : (c >> 5) == 0x6  ? 2
+                            : (c >> 4) == 0xE  ? 3
+                            : (c >> 3) == 0x1E ? 4
+                                               : 0;
+    if (len == 0 || i + len > n) return i;
+    for (std::size_t k = 1; k < len; ++k)
+      if ((b[i + k] & 0xC0) != 0x80) return i;
+    const unsigned cp = len == 1   ? c
+                        : len == 2 ? (c & 0x1F) << 6 | (b[i + 1] & 0x3F)
+                        : len == 3 ? (c & 0x0F) << 12 | (b[i + 1] & 0x3F) << 6 | (b[i + 2] & 0x3F)
+                                   : (c & 0x07) << 18 | (b[i + 1] & 0x3F) << 12 |
+                                         (b[i + 2] & 0x3F) << 6 | (b[i + 3] & 0x3F);
+    const unsigned least[5] = {0, 0, 0x80, 0x800, 0x10000}; // no overlong forms
+    if (cp < least[len] || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) return i;
+    i += len;
+  }
+  return std::string::npos;
+}
+
+void require_utf8(const std::string& text, const std::string& what) {
+  const std::size_t at = invalid_utf8_at(text);
+  if (at == std::string::npos) return;
+  const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<long>(at), '\n');
+  throw InputError(what + ": not valid UTF-8 (line " + std::to_string(line) + ", byte " +
+                   std::to_string(at) + "); TOML files are UTF-8 text");
+}
+} // namespace
+
 CaseFile CaseFile::load(const std::string& path, const std::vector<std::string>& overrides) {
   if (!std::filesystem::exists(path)) throw InputError(path + ": case file not found");
   if (!std::filesystem::is_regular_file(path))
@@ -129,6 +173,7 @@ CaseFile CaseFile::from_string(const std::string& text, const std::string& origi
                                const std::vector<std::string>& overrides) {
   CaseFile c;
   c.origin_ = origin;
+  require_utf8(text, origin);
   try {
     std::istringstream in(text);
     c.root_ = toml::parse(in, origin);
@@ -148,6 +193,7 @@ CaseFile CaseFile::from_string(const std::string& text, const std::string& origi
 }
 
 void CaseFile::set(const std::string& dotted_key, const std::string& value_text) {
+  require_utf8(dotted_key + "=" + value_text, "--set '" + dotted_key + "'");
   toml::value parsed;
   try {
     std::istringstream in("v = " + value_text);
@@ -175,11 +221,17 @@ std::string CaseFile::where(const std::string& key) const {
 
 void CaseFile::validate_and_fill_defaults() {
   std::vector<std::string> present;
-  flatten(root_, "", present);
+  try {
+    flatten(root_, "", present);
+  } catch (const InputError& e) {
+    throw InputError(origin_ + ": " + e.what());
+  }
   for (const auto& key : present) {
     const KeySpec* spec = find_key_spec(key);
     if (!spec) throw InputError(where(key) + ": unknown key '" + key + "'");
-    toml::value& v = *find_or_null(root_, key);
+    toml::value* found = find_or_null(root_, key);
+    if (!found) throw InputError(where(key) + ": key '" + key + "' is malformed");
+    toml::value& v = *found;
     const std::string expected = describe_expected(*spec);
     auto fail = [&](const std::string& got) {
       throw InputError(where(key) + ": key '" + key + "' is " + got + "; expected " + expected);

@@ -124,7 +124,7 @@ const std::vector<KeySpec>& case_schema() {
            "a rebound slower than this (u*) leaves the grain resting on the bed"),
       real("particles.rest_time", 0.0, 0, 1e9, "time (d/u*) a resting grain waits to relaunch"),
       integer("particles.audit_interval", 0, 0, 1e9,
-              "steps between integrity checks of the grains (finite, none below the bed, no "
+              "steps between integrity checks of the grains (none below the bed, no "
               "overlaps, collisions gain no energy; summary.json particles.audit); 0: none"),
       real("particles.bed.pocket_angle", 30.0, 0, 89, "largest tilt of a bed-sphere normal (deg)"),
       real("particles.bed.virtual_origin", 0.25, 0, 1,

@@ -18,10 +18,12 @@ std::string group(int n) {
 }
 } // namespace
 
-SnapshotWriter::SnapshotWriter(std::string path, const ChannelGrid& g, MPI_Comm comm)
+SnapshotWriter::SnapshotWriter(std::string path, const ChannelGrid& g, MPI_Comm comm,
+                               double roughness_height)
     : path_(std::move(path)), g_(g), comm_(comm) {
   H5File f(path_, H5File::Mode::Create, comm_);
   f.write_array("grid_y_face", g.y_face);
+  f.write_scalar("roughness_height", roughness_height);
   f.write_array("grid_dims", {double(g.nx), double(g.ny), double(g.nz), g.lx, g.lz});
 }
 
@@ -40,7 +42,8 @@ void SnapshotWriter::write(const FlowState& s) {
   }
 }
 
-std::vector<double> snapshot_times(const std::string& path, const ChannelGrid& g, MPI_Comm comm) {
+std::vector<double> snapshot_times(const std::string& path, const ChannelGrid& g, MPI_Comm comm,
+                                   double roughness_height) {
   if (!std::filesystem::exists(path))
     throw InputError("flow.replay.file: '" + path + "' not found");
   H5File f(path, H5File::Mode::Read, comm);
@@ -54,6 +57,15 @@ std::vector<double> snapshot_times(const std::string& path, const ChannelGrid& g
   if (!same)
     throw InputError("flow.replay.file: '" + path +
                      "' was written on another grid than the case's flow.grid keys");
+  if (f.has("roughness_height")) { // files before 2026-12-15 lack it
+    const double stored = f.read_scalar("roughness_height");
+    if (!(std::abs(stored - roughness_height) <= 1e-12))
+      throw InputError("flow.replay.file: '" + path +
+                       "' was written by an LES with "
+                       "flow.roughness.height = " +
+                       short_number(stored) + ", the case has " + short_number(roughness_height) +
+                       ": the grains' bed is the LES's, set the same height");
+  }
   const auto t = f.read_array("times");
   if (t.size() < 2)
     throw InputError("flow.replay.file: '" + path + "' holds fewer than 2 snapshots");

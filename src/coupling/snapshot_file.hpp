@@ -1,7 +1,8 @@
 #pragma once
 // Velocity snapshots of an LES run for later replay (the thesis's method):
 // snapshots.h5 holds the grid's y faces and, per snapshot n, the groups
-// sNNNNNN/{u,v,w,time}; "count" and "times" index them. The file is opened
+// sNNNNNN/{u,v,w,time}; "count" and "times" index them; "roughness_height"
+// is the LES's roughness layer (the grains' crests in a replay). The file is opened
 // and closed for every snapshot, so it is readable after a crash.
 #include <mpi.h>
 
@@ -15,7 +16,8 @@ namespace salto {
 
 class SnapshotWriter {
 public:
-  SnapshotWriter(std::string path, const ChannelGrid& g, MPI_Comm comm);
+  SnapshotWriter(std::string path, const ChannelGrid& g, MPI_Comm comm,
+                 double roughness_height = 0.0);
   void write(const FlowState& s);
   [[nodiscard]] int count() const { return static_cast<int>(times_.size()); }
 
@@ -27,8 +29,9 @@ private:
 };
 
 // Times of the stored snapshots; throws InputError when the file does not
-// match the grid.
-std::vector<double> snapshot_times(const std::string& path, const ChannelGrid& g, MPI_Comm comm);
+// match the grid, or (files that record it) the case's roughness height.
+std::vector<double> snapshot_times(const std::string& path, const ChannelGrid& g, MPI_Comm comm,
+                                   double roughness_height = 0.0);
 // Reads snapshot n into the state's velocity (interior), then sets the wall
 // ghosts and halos.
 void read_snapshot(const std::string& path, int n, const ChannelGrid& g, WallCondition bottom,

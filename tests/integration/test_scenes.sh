@@ -27,7 +27,12 @@ grep -q "salto: grains:" "$WORK/qs.log" || fail "no grain summary in the quickst
 jumps=$(($(wc -l < "$WORK/qs/jumps.csv") - 1))
 [ "$jumps" -gt 100 ] || fail "only $jumps jumps in the quickstart"
 QS_GRID=(--set flow.re_tau=180.0 --set flow.grid.nx=32 --set flow.grid.ny=48 --set flow.grid.nz=32
-         --set "flow.replay.file=\"$WORK/qs/snapshots.h5\"")
+         --set "flow.replay.file=\"$WORK/qs/snapshots.h5\"" --set flow.roughness.height=0.0)
+# The thesis scenes replay a rough-walled LES: against the smooth quickstart's
+# snapshots, their own crest height is refused (the grains' bed is the LES's).
+set +e; msg=$("$SALTO" check "$SRC/cases/thesis_validation.toml" "${QS_GRID[@]:0:10}" 2>&1); rc=$?; set -e
+[ $rc -eq 2 ] && grep -q "flow.roughness.height = 0, the case has 0.033" <<<"$msg" ||
+  fail "a replay onto another roughness height: exit $rc ($msg)"
 # (On the Re_tau = 180 stand-in the bed is 3.3 times shorter in d: the 6500-grain
 # groups need a deeper seeding layer to start apart.)
 for c in "${replays[@]}"; do
@@ -36,7 +41,8 @@ for c in "${replays[@]}"; do
 done
 "$SALTO" run "$SRC/cases/thesis_validation.toml" -o "$WORK/tv" -q \
   --set flow.re_tau=180.0 --set flow.grid.nx=32 --set flow.grid.ny=48 --set flow.grid.nz=32 \
-  --set "flow.replay.file=\"$WORK/qs/snapshots.h5\"" --set particles.end_time=200.0 ||
+  --set "flow.replay.file=\"$WORK/qs/snapshots.h5\"" --set particles.end_time=200.0 \
+  --set flow.roughness.height=0.0 ||
   fail "thesis_validation in replay of the quickstart snapshots"
 grep -q '"jumps"' "$WORK/tv/summary.json" || fail "no jump statistics in the replay"
 # particles.xdmf draws the grains inside the box that fields.xdmf draws (2 pi x 2 x pi h).
