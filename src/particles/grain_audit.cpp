@@ -38,14 +38,7 @@ void ParticleSystem::audit_step() {
   double overlap = 0.0;
   if (setup_.collisions) {
     // Without grain collisions grains pass through each other by design.
-    std::vector<Candidate> c(n);
-    for (std::size_t p = 0; p < n; ++p)
-      c[p] = {store_.position(p), Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), store_.id[p]};
-    const std::vector<Candidate> ghosts = copies_near_faces(c, 1.0);
-    c.insert(c.end(), ghosts.begin(), ghosts.end());
-    std::vector<Vec3> pos(c.size());
-    for (std::size_t q = 0; q < c.size(); ++q)
-      pos[q] = c[q].x0;
+    const std::vector<Vec3> pos = start_positions(grains_with_copies(1.0));
     const PeriodicBox box{setup_.lx, setup_.lz};
     for (const auto& [i, j] : neighbour_pairs(pos, box, 1.0))
       overlap = std::max(overlap, 1.0 - box.minimum_image(pos[j] - pos[i]).norm());

@@ -38,6 +38,22 @@ ParticleSystem::copies_near_faces(const std::vector<Candidate>& own, double band
   return copies;
 }
 
+std::vector<ParticleSystem::Candidate> ParticleSystem::grains_with_copies(double band) const {
+  std::vector<Candidate> c(store_.size());
+  for (std::size_t p = 0; p < c.size(); ++p)
+    c[p] = {store_.position(p), Vec3::Zero(), store_.velocity(p), store_.spin(p), store_.id[p]};
+  const std::vector<Candidate> ghosts = copies_near_faces(c, band);
+  c.insert(c.end(), ghosts.begin(), ghosts.end());
+  return c;
+}
+
+std::vector<Vec3> ParticleSystem::start_positions(const std::vector<Candidate>& c) {
+  std::vector<Vec3> x0(c.size());
+  for (std::size_t q = 0; q < c.size(); ++q)
+    x0[q] = c[q].x0;
+  return x0;
+}
+
 void ParticleSystem::particle_collisions(const std::vector<Vec3>& start,
                                          const std::vector<Vec3>& end) {
   const ParticleParams& P = setup_.params;
@@ -56,9 +72,7 @@ void ParticleSystem::particle_collisions(const std::vector<Vec3>& start,
   // a chain of earlier events decides the same way on both sides.
   const std::vector<Candidate> ghosts = copies_near_faces(c, 3.0 * cutoff);
   c.insert(c.end(), ghosts.begin(), ghosts.end());
-  std::vector<Vec3> x0(c.size());
-  for (std::size_t q = 0; q < c.size(); ++q)
-    x0[q] = c[q].x0;
+  const std::vector<Vec3> x0 = start_positions(c);
   const PeriodicBox box{setup_.lx, setup_.lz};
   const auto pairs = neighbour_pairs(x0, box, cutoff);
   // Contact times of the straight-line paths over the step.
@@ -145,14 +159,8 @@ void ParticleSystem::resolve_overlaps() {
   const PeriodicBox box{setup_.lx, setup_.lz};
   const std::size_t n_own = store_.size();
   for (int sweep = 0; sweep < 16; ++sweep) {
-    std::vector<Candidate> c(n_own);
-    for (std::size_t p = 0; p < n_own; ++p)
-      c[p] = {store_.position(p), Vec3::Zero(), store_.velocity(p), store_.spin(p), store_.id[p]};
-    const std::vector<Candidate> ghosts = copies_near_faces(c, 1.0);
-    c.insert(c.end(), ghosts.begin(), ghosts.end());
-    std::vector<Vec3> pos(c.size());
-    for (std::size_t q = 0; q < c.size(); ++q)
-      pos[q] = c[q].x0;
+    const std::vector<Candidate> c = grains_with_copies(1.0);
+    const std::vector<Vec3> pos = start_positions(c);
     auto pairs = neighbour_pairs(pos, box, 1.0);
     const long long found = Comm(comm_).sum(static_cast<long long>(pairs.size()));
     if (found == 0) break;

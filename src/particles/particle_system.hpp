@@ -123,6 +123,10 @@ private:
     std::uint64_t id;
   };
   // Copies of the other ranks' candidates within `band` of this rank's slab faces.
+  // This rank's grains at their current state (no path), then the copies of
+  // the neighbours' within `band` of the slab faces (collective).
+  [[nodiscard]] std::vector<Candidate> grains_with_copies(double band) const;
+  [[nodiscard]] static std::vector<Vec3> start_positions(const std::vector<Candidate>& c);
   [[nodiscard]] std::vector<Candidate> copies_near_faces(const std::vector<Candidate>& own,
                                                          double band) const;
 
