@@ -36,7 +36,8 @@ int check_case(const RunOptions& options) {
   const PreparedRun r = prepare(options);
   const std::size_t combinations = sweep_combinations(options, r.scene).size();
   const std::string& mode = r.settings.flow_mode;
-  std::string what = mode + " flow, " + std::to_string(r.particles.count) + " grains";
+  std::string what = mode + " flow, " + std::to_string(r.grain_count()) + " grains";
+  if (r.scene.has_groups()) what += " in " + std::to_string(r.groups.size()) + " groups";
   if (mode == "les" || mode == "replay") {
     const GridSpec grid = grid_spec_from_case(r.scene);
     what += ", " + std::to_string(grid.nx) + " x " + std::to_string(grid.ny) + " x " +

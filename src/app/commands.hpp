@@ -18,7 +18,9 @@ struct RunOptions {
 int run_case(const RunOptions& options);
 int check_case(const RunOptions& options);
 int print_case_keys();
-int sweep_case(const RunOptions& options, int jobs);
+// A sweep of particle keys over a one-way live LES runs as one LES with a
+// grain group per combination, unless `separate`; others run as processes.
+int sweep_case(const RunOptions& options, int jobs, bool separate = false);
 // The values of every combination of the [sweep] table of `scene` (the scene
 // `options` loads; none without one), each combination checked as `run` would
 // check it (throws InputError).

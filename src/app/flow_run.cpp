@@ -107,17 +107,23 @@ int run_flow_case(const PreparedRun& run, const RunOptions& options) {
                       world.is_root());
   // Grains in the live flow, and snapshots for a later replay, when asked for.
   std::optional<GrainsInFlow> grains;
-  const ParticleRunSetup& particles = run.particles;
-  if (particles.count > 0)
-    grains.emplace(particles, recorder_params_from_case(scene), coupling_params_from_case(scene),
-                   grid, flow.params().re_tau, world.get());
-  if (grains) grains->recorder().set_output(run.output);
+  if (!run.groups.empty()) {
+    std::vector<GrainGroupSpec> specs;
+    for (const auto& g : run.groups)
+      specs.push_back(grain_group_from_case(g.name, g.scene));
+    grains.emplace(specs, grid, flow.params().re_tau, world.get());
+    for (std::size_t i = 0; i < run.groups.size(); ++i) {
+      const fs::path folder = run.groups[i].folder(run.output);
+      if (folder != run.output) open_output_folder(folder);
+      grains->groups()[i].recorder().set_output(folder);
+    }
+  }
   if (grains && !rs.restart.empty() && world.is_root())
     std::fprintf(stderr,
                  "salto: warning: checkpoints hold the flow, not the grains: the %lld grains are "
                  "seeded afresh after the restart (t = %.6g h/u_tau) and their jump and dispersion "
                  "statistics count from there\n",
-                 particles.count, flow.state().time);
+                 run.grain_count(), flow.state().time);
   std::optional<SnapshotWriter> snapshots;
   if (rs.snapshot_interval > 0) {
     snapshots.emplace((run.output / "snapshots.h5").string(), grid, world.get(),
@@ -189,23 +195,37 @@ int run_flow_case(const PreparedRun& run, const RunOptions& options) {
   const double wall_s = seconds_since(t_start);
   toml::value summary = summary_table(run, flow, stats, wall_s, flow_step_s, timed_steps);
   if (stopped) summary.as_table()["status"] = std::string("stopped by ") + signal_name(stopped);
-  std::optional<ParticleRecorder::Result> grain_result;
-  if (grains && grains->released()) {
-    grain_result = grains->recorder().finish(*grains->system(), run.output, grains->step_seconds(),
-                                             grains->particle_steps());
-    summary.as_table()["particles"] = grain_result->particles;
+  std::vector<std::pair<std::string, ParticleRecorder::Result>> grain_results;
+  if (grains) {
     auto& timing = summary.as_table()["timing"].as_table();
-    for (const auto& [k, v] : grain_result->timing)
-      timing[k] = v;
+    toml::table groups_t;
+    double particle_step_s = 0.0;
+    for (std::size_t i = 0; i < grains->groups().size(); ++i) {
+      GrainGroup& g = grains->groups()[i];
+      if (!g.released()) continue;
+      const fs::path folder = run.groups[i].folder(run.output);
+      ParticleRecorder::Result r =
+          g.recorder().finish(*g.system(), folder, g.step_seconds(), g.particle_steps());
+      r.particles["d_over_h"] = g.d_over_h();
+      particle_step_s += g.step_seconds();
+      if (g.name().empty()) {
+        summary.as_table()["particles"] = r.particles;
+        for (const auto& [k, v] : r.timing)
+          timing[k] = v;
+      } else {
+        groups_t[g.name()] = group_entry(g.name(), r);
+        if (world.is_root())
+          write_group_summary(folder, run.groups[i].scene, r, seconds_since(t_start), stopped);
+      }
+      grain_results.emplace_back(g.name(), std::move(r));
+    }
+    if (!groups_t.empty()) summary.as_table()["groups"] = groups_t;
     timing["particles_with_sampling_s"] = particle_wall_s;
-    summary.as_table()["particles"].as_table()["d_over_h"] = grains->d_over_h();
+    timing["particle_step_s_all_groups"] = particle_step_s;
   }
   if (world.is_root()) {
     stats.write_csv((run.output / "profiles.csv").string(), flow);
-    AtomicFile file(run.output / "summary.json");
-    write_json(file.stream(), summary);
-    file.stream() << "\n";
-    file.commit();
+    write_summary_json(run.output, summary);
     const FlowSummary s = stats.summary(flow);
     if (!options.quiet) {
       std::fprintf(
@@ -222,11 +242,14 @@ int run_flow_case(const PreparedRun& run, const RunOptions& options) {
         std::fprintf(stderr, " %s %.0f%%,", name.c_str(),
                      flow_step_s > 0 ? 100 * t / flow_step_s : 0);
       std::fprintf(stderr, "\n");
-      if (grain_result) print_particle_result(*grain_result, run.output);
+      for (const auto& [name, r] : grain_results) {
+        if (!name.empty()) std::fprintf(stderr, "  group %s:\n  ", name.c_str());
+        print_particle_result(r, name.empty() ? run.output : run.output / "groups" / name);
+      }
       std::fprintf(
           stderr,
           "  output: %s (summary.json, profiles.csv, history.csv, fields.xdmf, checkpoint.h5%s)\n",
-          run.output.string().c_str(), grain_result ? ", jumps.csv, dispersion.csv" : "");
+          run.output.string().c_str(), grain_results.empty() ? "" : ", jumps.csv, dispersion.csv");
     }
     if (stopped)
       std::fprintf(stderr,

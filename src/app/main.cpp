@@ -48,6 +48,10 @@ int main(int argc, char** argv) {
         ->check(not_empty);
     sweep->add_option("--set", opts.overrides, "override a case key in every run");
     sweep->add_option("-j,--jobs", jobs, "runs at a time")->check(CLI::Range(1, 256));
+    bool separate = false;
+    sweep->add_flag("--separate", separate,
+                    "run every combination as its own process, even a sweep of particle keys "
+                    "over a one-way LES (which otherwise runs as one LES with a group each)");
     auto* keys = app.add_subcommand("keys", "list every case-file key as a Markdown table");
     try {
       app.parse(argc, argv);
@@ -69,7 +73,7 @@ int main(int argc, char** argv) {
     try {
       if (run->parsed()) code = salto::run_case(opts);
       if (check->parsed()) code = salto::check_case(opts);
-      if (sweep->parsed()) code = salto::sweep_case(opts, jobs);
+      if (sweep->parsed()) code = salto::sweep_case(opts, jobs, separate);
       if (keys->parsed()) code = root ? salto::print_case_keys() : 0;
     } catch (const salto::InputError& e) {
       if (root) std::fprintf(stderr, "salto: error: %s\n", e.what());

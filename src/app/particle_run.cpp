@@ -34,23 +34,40 @@ std::unique_ptr<FlowSampler> make_sampler(const std::string& mode, const Particl
 void write_particle_summary(const PreparedRun& run, const RunOptions& options,
                             const ParticleRecorder::Result& result, double wall_s, double d_over_h,
                             int stopped) {
-  toml::table timing = result.timing;
-  timing["wall_s"] = wall_s;
-  timing["mpi_ranks"] = Comm().size();
-  toml::table root;
-  root["case"] = run.scene.resolved();
-  root["particles"] = result.particles;
-  if (d_over_h > 0.0) root["particles"].as_table()["d_over_h"] = d_over_h;
-  root["timing"] = timing;
-  root["status"] = stopped ? std::string("stopped by ") + signal_name(stopped) : "ok";
-  AtomicFile file(run.output / "summary.json");
-  write_json(file.stream(), toml::value(root));
-  file.stream() << "\n";
-  file.commit();
+  ParticleRecorder::Result r = result;
+  if (d_over_h > 0.0) r.particles["d_over_h"] = d_over_h;
+  write_group_summary(run.output, run.scene, r, wall_s, stopped);
   if (!options.quiet) print_particle_result(result, run.output);
   if (stopped)
     std::fprintf(stderr, "salto: stopped by %s at t = %.6g d/u*; the outputs so far are written\n",
                  signal_name(stopped), result.particles.at("time").as_floating());
+}
+
+void write_group_summary(const fs::path& folder, const CaseFile& scene,
+                         const ParticleRecorder::Result& result, double wall_s, int stopped) {
+  toml::table timing = result.timing;
+  timing["wall_s"] = wall_s;
+  timing["mpi_ranks"] = Comm().size();
+  toml::table root;
+  root["case"] = scene.resolved();
+  root["particles"] = result.particles;
+  root["timing"] = timing;
+  root["status"] = stopped ? std::string("stopped by ") + signal_name(stopped) : "ok";
+  write_summary_json(folder, toml::value(root));
+}
+
+void write_summary_json(const fs::path& folder, const toml::value& root) {
+  AtomicFile file(folder / "summary.json");
+  write_json(file.stream(), root);
+  file.stream() << "\n";
+  file.commit();
+}
+
+toml::table group_entry(const std::string& name, const ParticleRecorder::Result& result) {
+  toml::table entry = result.particles;
+  entry["timing"] = result.timing;
+  entry["folder"] = (fs::path("groups") / name).string();
+  return entry;
 }
 
 void print_particle_result(const ParticleRecorder::Result& r, const fs::path& output) {

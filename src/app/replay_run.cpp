@@ -33,17 +33,22 @@ int run_replay_case(const PreparedRun& run, const RunOptions& options) {
   const FlowParams fp = flow_params_from_case(scene);
   const std::string& file = rs.replay_file;
   const std::vector<double> times = snapshot_times(file, grid, world.get(), fp.roughness.height);
-  const ParticleRunSetup setup = particle_setup_in_channel(run.particles, grid, fp.re_tau);
-  const CouplingParams coupling = coupling_params_from_case(scene);
-  const double d_over_h = setup.params.re_star() / fp.re_tau;
-  const SampleNeeds needs = sample_needs(setup.params);
+  std::vector<GrainGroupSpec> specs;
+  for (const auto& g : run.groups)
+    specs.push_back(grain_group_from_case(g.name, g.scene));
+  std::vector<GrainGroup> groups = make_grain_groups(specs, grid, fp.re_tau, world.get());
+  const SampleNeeds needs = combined_needs(groups);
   // Stored period (h/u_tau) against one grain step (d/u* -> h/u_tau): a replay
   // loops over the period, so one shorter than a step would never advance.
-  const double stored_period = times.back() - times.front();
-  if (stored_period < setup.dt * d_over_h)
-    throw InputError("flow.replay.file: '" + file + "' spans " + short_number(stored_period) +
-                     " h/u_tau, less than one grain step (" + short_number(setup.dt * d_over_h) +
-                     " h/u_tau); store a longer period (run.snapshot_interval, run.end_time)");
+  const double period = times.back() - times.front();
+  for (const auto& g : groups) {
+    const double step_h = g.setup().dt * g.d_over_h();
+    if (period < step_h)
+      throw InputError("flow.replay.file: '" + file + "' spans " + short_number(period) +
+                       " h/u_tau, less than one grain step (" + short_number(step_h) + " h/u_tau" +
+                       (g.name().empty() ? "" : " in group '" + g.name() + "'") +
+                       "); store a longer period (run.snapshot_interval, run.end_time)");
+  }
 
   // All snapshots are kept in memory when they fit in a quarter of it (cheap
   // replays of short stored periods); otherwise two at a time are read in turn.
@@ -66,60 +71,95 @@ int run_replay_case(const PreparedRun& run, const RunOptions& options) {
   FlowSnapshot earlier(grid), later(grid);
   if (!cached) load(0, later);
   const FlowSnapshot* first = cached ? &cache[0] : &later;
-  SnapshotSampler sampler(grid, d_over_h, times.front(), coupling.cubic, fp.roughness.height);
-  sampler.set_levels(first, first);
-  ParticleSystem system(setup, sampler, world.get());
-  system.seed_particles();
-  const long long count = setup.count;
-  ParticleRecorder recorder(recorder_params_from_case(scene), setup, world.get(), d_over_h);
-  recorder.set_output(run.output);
+  for (auto& g : groups)
+    g.release(first, first, times.front(), fp.roughness.height);
   open_output_folder(run.output, {rs.replay_file}); // the stored LES may sit in it
+  for (std::size_t i = 0; i < groups.size(); ++i) {
+    const fs::path folder = run.groups[i].folder(run.output);
+    if (folder != run.output) open_output_folder(folder);
+    groups[i].recorder().set_output(folder);
+  }
 
-  const RunClock clock(setup.end_time, rs.steps);
-  const double period = times.back() - times.front();
-  if (world.is_root() && !options.quiet)
+  double end_time = 0.0; // the longest group's, d/u*
+  for (const auto& g : groups)
+    end_time = std::max(end_time, g.setup().end_time);
+  if (world.is_root() && !options.quiet) {
+    const GrainGroup& g = groups.front();
     std::fprintf(stderr,
-                 "salto: case '%s': %lld grains in %zu stored snapshots (%.3f h/u_tau, looped%s), "
-                 "d/h = %.4f, dt = %g d/u*\n",
-                 scene.name().c_str(), count, times.size(), period, cached ? ", in memory" : "",
-                 d_over_h, setup.dt);
-  ProgressReporter progress(world.is_root() && !options.quiet, rs.progress_interval_s, 0,
-                            clock.end_time());
-  double step_s = 0.0;
-  long long particle_steps = 0, cycle = 0;
+                 "salto: case '%s': %lld grains%s in %zu stored snapshots (%.3f h/u_tau, "
+                 "looped%s), d/h = %.4f, dt = %g d/u*\n",
+                 scene.name().c_str(), run.grain_count(),
+                 groups.size() > 1 ? (" in " + std::to_string(groups.size()) + " groups").c_str()
+                                   : "",
+                 times.size(), period, cached ? ", in memory" : "", g.d_over_h(), g.setup().dt);
+  }
+  ProgressReporter progress(world.is_root() && !options.quiet, rs.progress_interval_s, 0, end_time);
+  long long cycle = 0;
   int stopped = 0; // the signal that ended the run early
   std::size_t next = 1;
-  while (clock.fits(system.time(), setup.dt, system.steps())) {
+  std::vector<char> active(groups.size(), 1);
+  auto any_active = [&] { return std::find(active.begin(), active.end(), 1) != active.end(); };
+  for (std::size_t i = 0; i < groups.size(); ++i)
+    active[i] = RunClock(groups[i].setup().end_time, rs.steps).fits(0.0, groups[i].setup().dt, 0);
+  while (any_active()) {
     if (next == times.size()) { // loop: continue in time from the first snapshot
       next = 1;
       ++cycle;
-      sampler.set_time_origin(times.front() - static_cast<double>(cycle) * period);
+      for (auto& g : groups)
+        g.sampler().set_time_origin(times.front() - static_cast<double>(cycle) * period);
       if (!cached) load(0, later);
     }
+    const FlowSnapshot* a = &earlier;
+    const FlowSnapshot* b = &later;
     if (cached) {
-      sampler.set_levels(&cache[next - 1], &cache[next]);
+      a = &cache[next - 1];
+      b = &cache[next];
     } else {
       std::swap(earlier, later);
       load(next, later);
-      sampler.set_levels(&earlier, &later);
     }
-    const double target = std::min(sampler.to_particle_time(times[next]), clock.end_time());
+    for (std::size_t i = 0; i < groups.size(); ++i) {
+      if (!active[i]) continue;
+      groups[i].set_levels(a, b);
+      active[i] = groups[i].advance_to(times[next], groups[i].setup().end_time, rs.steps);
+    }
     ++next;
-    const auto t0 = std::chrono::steady_clock::now();
-    while (RunClock::fits_before(system.time(), setup.dt, target) &&
-           system.steps() < clock.max_steps() && !stopped) {
-      system.step();
-      particle_steps += count;
-      recorder.after_step(system);
-      stopped = stop_signal(world);
-    }
-    step_s += seconds_since(t0);
-    progress.update(system.steps(), system.time(), setup.dt, 0.0);
-    if (stopped) break;
+    const ParticleSystem& lead = *groups.front().system();
+    progress.update(lead.steps(), lead.time(), groups.front().setup().dt, 0.0);
+    if ((stopped = stop_signal(world)) != 0) break;
   }
-  const auto result = recorder.finish(system, run.output, step_s, particle_steps);
-  if (world.is_root())
-    write_particle_summary(run, options, result, seconds_since(t_start), d_over_h, stopped);
+  const double wall_s = seconds_since(t_start);
+  toml::table groups_t;
+  for (std::size_t i = 0; i < groups.size(); ++i) {
+    GrainGroup& g = groups[i];
+    const fs::path folder = run.groups[i].folder(run.output);
+    const auto result =
+        g.recorder().finish(*g.system(), folder, g.step_seconds(), g.particle_steps());
+    if (!world.is_root()) continue;
+    if (g.name().empty()) {
+      write_particle_summary(run, options, result, wall_s, g.d_over_h(), stopped);
+    } else {
+      ParticleRecorder::Result r = result;
+      r.particles["d_over_h"] = g.d_over_h();
+      write_group_summary(folder, run.groups[i].scene, r, wall_s, stopped);
+      groups_t[g.name()] = group_entry(g.name(), r);
+      if (!options.quiet) {
+        std::fprintf(stderr, "  group %s:\n  ", g.name().c_str());
+        print_particle_result(result, folder);
+      }
+    }
+  }
+  if (world.is_root() && !groups_t.empty()) {
+    toml::table timing;
+    timing["wall_s"] = wall_s;
+    timing["mpi_ranks"] = world.size();
+    toml::table root;
+    root["case"] = scene.resolved();
+    root["groups"] = groups_t;
+    root["timing"] = timing;
+    root["status"] = stopped ? std::string("stopped by ") + signal_name(stopped) : "ok";
+    write_summary_json(run.output, toml::value(root));
+  }
   return stopped ? stopped_exit_code(stopped) : 0;
 }
 

@@ -53,6 +53,14 @@ void open_output_folder(const fs::path& folder, const std::vector<fs::path>& kee
         });
         if (!kept) fs::remove(old, ec);
       }
+      // Groups of an earlier run (their names may differ from this run's).
+      const fs::path groups = folder / "groups";
+      const bool holds_kept = std::any_of(keep.begin(), keep.end(), [&](const fs::path& k) {
+        const std::string inside = fs::weakly_canonical(k, ec).string();
+        const std::string top = fs::weakly_canonical(groups, ec).string() + "/";
+        return inside.rfind(top, 0) == 0;
+      });
+      if (fs::is_directory(groups, ec) && !holds_kept) fs::remove_all(groups, ec);
       const fs::path probe = folder / ".salto_write_probe";
       std::ofstream(probe) << "probe\n";
       if (!fs::exists(probe) || fs::file_size(probe, ec) == 0)
@@ -96,7 +104,7 @@ void check_memory(const PreparedRun& r) {
                                   : 0.0;
   constexpr double kBytesPerCell = 200.0, kBytesPerGrain = 3000.0, kBytesPerProcess = 50e6;
   const double per_rank =
-      (kBytesPerCell * cells + kBytesPerGrain * static_cast<double>(r.particles.count)) /
+      (kBytesPerCell * cells + kBytesPerGrain * static_cast<double>(r.grain_count())) /
           world.size() +
       kBytesPerProcess;
   const double needed = per_rank * ranks_here;
@@ -104,7 +112,7 @@ void check_memory(const PreparedRun& r) {
   if (available > 0.0 && needed > available)
     throw InputError(r.scene.origin() + ": the scene needs about " +
                      short_number(needed / 1073741824.0) + " GiB on this machine (" +
-                     short_number(cells) + " cells, " + std::to_string(r.particles.count) +
+                     short_number(cells) + " cells, " + std::to_string(r.grain_count()) +
                      " grains, " + std::to_string(ranks_here) + " rank(s) here); " +
                      short_number(available / 1073741824.0) +
                      " GiB are available: fewer cells (flow.grid.*) or grains (particles.count), "
@@ -113,35 +121,54 @@ void check_memory(const PreparedRun& r) {
 } // namespace
 
 PreparedRun prepare(const RunOptions& options) {
-  PreparedRun r{CaseFile::load(options.case_path, options.overrides), {}, {}, {}};
+  return prepare_scene(CaseFile::load(options.case_path, options.overrides), options);
+}
+
+PreparedRun prepare_scene(const CaseFile& scene, const RunOptions& options) {
+  PreparedRun r{scene, {}, {}, {}, {}};
   r.settings = run_settings_from_case(r.scene);
   r.output = options.output_dir.empty() ? fs::path("output") / r.scene.name()
                                         : fs::path(options.output_dir);
   const std::string& mode = r.settings.flow_mode;
   r.particles = particle_setup_from_case(r.scene);
-  const ParticleRunSetup& particles = r.particles;
   const bool in_channel = mode == "les" || mode == "replay";
-  if (!in_channel || particles.count > 0) check_particle_setup(particles, r.scene.origin());
-  if (mode == "replay" && r.settings.replay_file.empty())
-    throw InputError(r.scene.origin() + ": key 'flow.replay.file' must name the snapshots.h5 "
-                                        "of an earlier run for flow.mode = \"replay\"");
-  if (particles.count > 0) {
+  if (r.scene.has_groups()) {
+    if (!in_channel)
+      throw InputError(r.scene.origin() +
+                       ": [[particles.group]] needs a flow the groups share "
+                       "(flow.mode = \"les\" or \"replay\"); over the " +
+                       mode + " flow, run each group as its own scene (salto sweep)");
+    for (auto& g : r.scene.groups()) {
+      r.groups.push_back({g.name, g.scene, particle_setup_from_case(g.scene)});
+      if (r.groups.back().particles.count == 0)
+        throw InputError(g.scene.origin() + ": key 'particles.count' is 0: a group needs grains");
+    }
+  } else if (r.particles.count > 0) {
+    r.groups.push_back({"", r.scene, r.particles});
+  }
+  if (!in_channel) check_particle_setup(r.particles, r.scene.origin());
+  for (const auto& g : r.groups) {
+    const ParticleRunSetup& particles = g.particles;
+    const std::string& origin = g.scene.origin();
+    check_particle_setup(particles, origin);
     // The bed the grains start on: the channel's floor, in d, or particles.lx x lz.
     const double d_over_h = particles.params.re_star() / r.scene.real("flow.re_tau");
     const double fraction =
-        in_channel
-            ? check_seeding_density(particles, r.scene.real("flow.grid.lx") / d_over_h,
-                                    r.scene.real("flow.grid.lz") / d_over_h, r.scene.origin())
-            : check_seeding_density(particles, particles.lx, particles.lz, r.scene.origin());
+        in_channel ? check_seeding_density(particles, r.scene.real("flow.grid.lx") / d_over_h,
+                                           r.scene.real("flow.grid.lz") / d_over_h, origin)
+                   : check_seeding_density(particles, particles.lx, particles.lz, origin);
     if (particles.collisions && fraction > kDiluteLimit && Comm().is_root())
       std::fprintf(stderr,
                    "salto: warning: %s: the grains fill %s %% of their seeding layer by volume, "
                    "past the dilute range (%s %%) the binary collision model stands for; "
                    "results there are the model's, not a dense granular flow's\n",
-                   r.scene.origin().c_str(), short_number(100.0 * fraction).c_str(),
+                   origin.c_str(), short_number(100.0 * fraction).c_str(),
                    short_number(100.0 * kDiluteLimit).c_str());
   }
-  if ((mode == "replay" || mode == "les") && particles.count > 0) {
+  if (mode == "replay" && r.settings.replay_file.empty())
+    throw InputError(r.scene.origin() + ": key 'flow.replay.file' must name the snapshots.h5 "
+                                        "of an earlier run for flow.mode = \"replay\"");
+  if (in_channel && !r.groups.empty()) {
     if (grid_spec_from_case(r.scene).nz < 2 * Comm().size())
       throw InputError(r.scene.origin() + ": key 'flow.grid.nz' must give every rank at least 2 "
                                           "z-planes when grains are in the flow");

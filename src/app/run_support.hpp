@@ -32,15 +32,38 @@ struct RunSettings {
 };
 RunSettings run_settings_from_case(const CaseFile& scene);
 
+// One group of grains of a run: a [[particles.group]] of the scene, or the
+// scene's own grains (name "", outputs in the run's folder).
+struct GroupRun {
+  std::string name;
+  CaseFile scene; // the scene with the group's particles.* keys
+  ParticleRunSetup particles;
+  // Where the group's files go: DIR/groups/NAME, or DIR for the scene's own.
+  [[nodiscard]] std::filesystem::path folder(const std::filesystem::path& output) const {
+    return name.empty() ? output : output / "groups" / name;
+  }
+};
+
 struct PreparedRun {
   CaseFile scene;
   std::filesystem::path output;
   RunSettings settings;
   ParticleRunSetup particles; // particles.* of the scene, read once
+  // The grains the run carries: the scene's groups, else its own grains when
+  // particles.count > 0, else none.
+  std::vector<GroupRun> groups;
+  [[nodiscard]] long long grain_count() const {
+    long long n = 0;
+    for (const auto& g : groups)
+      n += g.particles.count;
+    return n;
+  }
 };
 
 // Loads and checks the scene (throws InputError naming the key); writes nothing.
 PreparedRun prepare(const RunOptions& options);
+// The same for a scene already loaded (options give the output folder).
+PreparedRun prepare_scene(const CaseFile& scene, const RunOptions& options);
 
 // Collective: creates the output folder and writes a probe file in it, so an
 // unwritable place fails now (InputError, exit 2), not at the first checkpoint.
@@ -59,6 +82,17 @@ int run_replay_case(const PreparedRun& run, const RunOptions& options);
 void write_particle_summary(const PreparedRun& run, const RunOptions& options,
                             const ParticleRecorder::Result& result, double wall_s, double d_over_h,
                             int stopped = 0);
+
+// summary.json of one group of a run, in its folder (root rank): the group's
+// scene, its particles and timing tables.
+void write_group_summary(const std::filesystem::path& folder, const CaseFile& scene,
+                         const ParticleRecorder::Result& result, double wall_s, int stopped);
+
+// A group's entry in the run's summary.json `groups` table: its particles
+// table with its timing and folder.
+toml::table group_entry(const std::string& name, const ParticleRecorder::Result& result);
+// Writes `root` as DIR/summary.json, atomically (root rank).
+void write_summary_json(const std::filesystem::path& folder, const toml::value& root);
 
 // The one-paragraph account of the grains at the end of a run (stderr).
 void print_particle_result(const ParticleRecorder::Result& r, const std::filesystem::path& output);

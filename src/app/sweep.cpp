@@ -130,16 +130,109 @@ std::vector<std::vector<std::string>> sweep_combinations(const RunOptions& optio
   return runs;
 }
 
-int sweep_case(const RunOptions& options, int jobs) {
+namespace {
+
+// DIR/results.csv: a row per combination, its key results from the
+// results.toml in its folder.
+void write_results_csv(const fs::path& output,
+                       const std::vector<std::pair<std::string, std::vector<std::string>>>& entries,
+                       const std::vector<SweepRun>& runs) {
+  AtomicFile csv_file(output / "results.csv");
+  std::ofstream& csv = csv_file.stream();
+  for (const auto& [key, values] : entries)
+    csv << key << ',';
+  csv << "folder";
+  for (const char* c : kResultColumns)
+    csv << ',' << c;
+  csv << ",exit_code\n";
+  for (const auto& r : runs) {
+    for (const auto& v : r.values) {
+      std::istringstream in("v = " + v);
+      csv << short_text(toml::find(toml::parse(in, "sweep"), "v")) << ',';
+    }
+    csv << fs::relative(r.folder, output).string();
+    std::map<std::string, std::string> results;
+    const fs::path res = r.folder / "results.toml";
+    if (r.status == 0 && fs::exists(res)) {
+      const toml::value t = toml::parse(res.string());
+      for (const char* c : kResultColumns)
+        if (t.contains(c)) results[c] = short_text(t.at(c));
+    }
+    for (const char* c : kResultColumns)
+      csv << ',' << (results.count(c) ? results[c] : "");
+    csv << ',' << r.status << '\n';
+  }
+  csv_file.commit();
+}
+
+// A sweep of particle keys only over a one-way live LES needs one LES: the
+// combinations become grain groups of one run (groups/run_NNN).
+bool sweeps_groups(const PreparedRun& base,
+                   const std::vector<std::pair<std::string, std::vector<std::string>>>& entries) {
+  if (base.settings.flow_mode != "les" || base.scene.has_groups()) return false;
+  if (base.scene.boolean("particles.two_way")) return false;
+  for (const auto& [key, values] : entries)
+    if (key.rfind("particles.", 0) != 0 || key == "particles.two_way" || key == "particles.group")
+      return false;
+  return true;
+}
+
+int sweep_as_groups(const RunOptions& options, const PreparedRun& base,
+                    const std::vector<std::pair<std::string, std::vector<std::string>>>& entries,
+                    std::vector<SweepRun>& runs) {
   const Comm world;
-  if (world.size() > 1)
-    throw InputError("salto sweep runs its cases as separate processes: start it without mpirun");
+  CaseFile scene = base.scene;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    std::vector<std::pair<std::string, std::string>> keys;
+    for (std::size_t k = 0; k < entries.size(); ++k)
+      keys.emplace_back(entries[k].first.substr(std::string("particles.").size()),
+                        runs[i].values[k]);
+    char name[32];
+    std::snprintf(name, sizeof name, "run_%03zu", i);
+    scene.add_group(name, keys);
+    runs[i].folder = base.output / "groups" / name;
+  }
+  RunOptions o = options;
+  o.output_dir = base.output.string();
+  const PreparedRun run = prepare_scene(scene, o);
+  if (world.is_root())
+    std::fprintf(stderr,
+                 "salto sweep: %zu combinations of particle keys over one one-way LES: one run "
+                 "with a grain group each (%s/groups/run_NNN) on %d rank(s)\n",
+                 runs.size(), base.output.string().c_str(), world.size());
+  // Folders of an earlier sweep run as separate processes would read as this one's.
+  if (world.is_root() && fs::is_directory(base.output))
+    for (const auto& entry : fs::directory_iterator(base.output)) {
+      unsigned index = 0;
+      if (entry.is_directory() &&
+          std::sscanf(entry.path().filename().string().c_str(), "run_%u", &index) == 1)
+        fs::remove_all(entry.path());
+    }
+  const int rc = run_flow_case(run, o);
+  for (auto& r : runs)
+    r.status = rc;
+  if (world.is_root()) {
+    write_results_csv(base.output, entries, runs);
+    std::fprintf(stderr, "salto sweep: results in %s\n", (base.output / "results.csv").c_str());
+  }
+  return rc;
+}
+
+} // namespace
+
+int sweep_case(const RunOptions& options, int jobs, bool separate) {
+  const Comm world;
   const PreparedRun base = prepare(options);
   const auto entries = base.scene.sweep_entries();
   if (entries.empty()) throw InputError(options.case_path + ": no [sweep] table to expand");
   std::vector<SweepRun> runs;
   for (auto& values : sweep_combinations(options, base.scene))
     runs.push_back(SweepRun{std::move(values), {}, -1, -1});
+  if (!separate && sweeps_groups(base, entries))
+    return sweep_as_groups(options, base, entries, runs);
+  if (world.size() > 1)
+    throw InputError("salto sweep runs these cases as separate processes (only a sweep of "
+                     "particle keys over a one-way LES runs as one): start it without mpirun");
   open_output_folder(base.output);
   // Folders of a larger earlier sweep here would read as this sweep's runs.
   for (const auto& entry : fs::directory_iterator(base.output)) {
@@ -184,32 +277,7 @@ int sweep_case(const RunOptions& options, int jobs) {
                      r.folder.filename().c_str(), r.status);
       }
   }
-  AtomicFile csv_file(base.output / "results.csv");
-  std::ofstream& csv = csv_file.stream();
-  for (const auto& [key, values] : entries)
-    csv << key << ',';
-  csv << "folder";
-  for (const char* c : kResultColumns)
-    csv << ',' << c;
-  csv << ",exit_code\n";
-  for (const auto& r : runs) {
-    for (const auto& v : r.values) {
-      std::istringstream in("v = " + v);
-      csv << short_text(toml::find(toml::parse(in, "sweep"), "v")) << ',';
-    }
-    csv << r.folder.filename().string();
-    std::map<std::string, std::string> results;
-    const fs::path res = r.folder / "results.toml";
-    if (r.status == 0 && fs::exists(res)) {
-      const toml::value t = toml::parse(res.string());
-      for (const char* c : kResultColumns)
-        if (t.contains(c)) results[c] = short_text(t.at(c));
-    }
-    for (const char* c : kResultColumns)
-      csv << ',' << (results.count(c) ? results[c] : "");
-    csv << ',' << r.status << '\n';
-  }
-  csv_file.commit();
+  write_results_csv(base.output, entries, runs);
   std::fprintf(stderr, "salto sweep: results in %s\n", (base.output / "results.csv").c_str());
   return failures == 0 ? 0 : 1;
 }

@@ -26,7 +26,8 @@ std::vector<std::string> split_dots(const std::string& key) {
 // Collects the dotted names of all non-table leaves below `v`.
 void flatten(const toml::value& v, const std::string& prefix, std::vector<std::string>& out) {
   for (const auto& [k, child] : v.as_table()) {
-    if (prefix.empty() && k == "sweep") continue; // checked by sweep_entries()
+    if (prefix.empty() && k == "sweep") continue;        // checked by sweep_entries()
+    if (prefix == "particles" && k == "group") continue; // checked by groups()
     const std::string dotted = prefix.empty() ? k : prefix + "." + k;
     // A quoted key holding a dot ("flow.re_tau" = 1) is one TOML key, not the
     // dotted path it reads as (found by tests/fuzz): refuse it by name.
@@ -277,6 +278,78 @@ void CaseFile::validate_and_fill_defaults() {
   for (const auto& spec : case_schema())
     if (!find_or_null(root_, spec.key))
       find_or_create(root_, spec.key, origin_) = spec.default_value;
+  (void)groups(); // a bad group is an input error before anything runs
+}
+
+bool CaseFile::has_groups() const {
+  return find_or_null(const_cast<toml::value&>(root_), "particles.group") != nullptr;
+}
+
+std::vector<CaseFile::Group> CaseFile::groups() const {
+  std::vector<Group> out;
+  const toml::value* list = find_or_null(const_cast<toml::value&>(root_), "particles.group");
+  if (!list) return out;
+  const std::string what = origin_ + ": [[particles.group]]";
+  if (!list->is_array() || list->as_array().empty())
+    throw InputError(what + " must be a non-empty array of tables, each with a name and the "
+                            "particles.* keys it changes");
+  CaseFile base = *this;
+  base.root_.as_table()["particles"].as_table().erase("group");
+  for (std::size_t i = 0; i < list->as_array().size(); ++i) {
+    const toml::value& item = list->as_array()[i];
+    const std::string at = what + " number " + std::to_string(i + 1);
+    if (!item.is_table()) throw InputError(at + " is " + type_name(item) + "; expected a table");
+    const auto name_it = item.as_table().find("name");
+    if (name_it == item.as_table().end() || !name_it->second.is_string())
+      throw InputError(at + " has no name = \"...\" (it names the folder groups/NAME)");
+    const std::string name = name_it->second.as_string().str;
+    check_case_name(name, at + " (key 'name')");
+    for (const auto& g : out)
+      if (g.name == name) throw InputError(at + ": the name '" + name + "' is taken already");
+    Group group{name, base};
+    CaseFile& scene = group.scene;
+    scene.origin_ = origin_ + " (group '" + name + "')";
+    toml::value keys = item;
+    keys.as_table().erase("name");
+    std::vector<std::string> present;
+    try {
+      flatten(keys, "particles", present);
+    } catch (const InputError& e) {
+      throw InputError(at + ": " + e.what());
+    }
+    for (const auto& key : present) {
+      if (key == "particles.group") throw InputError(at + ": a group cannot hold groups");
+      if (!find_key_spec(key))
+        throw InputError(at + " ('" + name + "'): unknown key '" + key.substr(10) +
+                         "'; a group sets particles.* keys, written without 'particles.'");
+      find_or_create(scene.root_, key, scene.origin_) =
+          *find_or_null(keys, key.substr(std::string("particles.").size()));
+    }
+    scene.validate_and_fill_defaults();
+    out.push_back(std::move(group));
+  }
+  return out;
+}
+
+void CaseFile::add_group(const std::string& name,
+                         const std::vector<std::pair<std::string, std::string>>& keys) {
+  toml::table group;
+  group["name"] = name;
+  toml::value g(group);
+  for (const auto& [key, text] : keys) {
+    toml::value parsed;
+    try {
+      std::istringstream in("v = " + text);
+      parsed = toml::find(toml::parse(in, "group"), "v");
+    } catch (const std::exception&) {
+      parsed = toml::value(text);
+    }
+    find_or_create(g, key, origin_) = parsed;
+  }
+  toml::value& list = find_or_create(root_, "particles.group", origin_);
+  if (list.is_uninitialized()) list = toml::array{};
+  list.as_array().push_back(g);
+  validate_and_fill_defaults();
 }
 
 std::vector<std::pair<std::string, std::vector<std::string>>> CaseFile::sweep_entries() const {

@@ -25,6 +25,17 @@ public:
   [[nodiscard]] const std::string& origin() const { return origin_; }
   [[nodiscard]] std::string name() const { return text("case.name"); }
 
+  // The grain groups of the scene ([[particles.group]]): each a copy of this
+  // scene whose particles.* keys are those of the group over the scene's own,
+  // checked like any scene. Empty when the scene declares none.
+  struct Group;
+  [[nodiscard]] std::vector<Group> groups() const;
+  [[nodiscard]] bool has_groups() const;
+  // Appends a group with the given particles.* keys (relative: "tau_ratio")
+  // as TOML text, and checks the scene again (salto sweep builds groups so).
+  void add_group(const std::string& name,
+                 const std::vector<std::pair<std::string, std::string>>& keys);
+
   // The [sweep] table: each swept key with its values as TOML text, keys sorted.
   [[nodiscard]] std::vector<std::pair<std::string, std::vector<std::string>>> sweep_entries() const;
 
@@ -42,6 +53,11 @@ private:
   toml::value root_;
   std::string origin_;
   std::set<std::string> overridden_; // keys given by --set
+};
+
+struct CaseFile::Group {
+  std::string name; // names DIR/groups/NAME
+  CaseFile scene;
 };
 
 // Splits a "key=value" override; throws InputError when there is no '='.

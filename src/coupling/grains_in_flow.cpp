@@ -1,5 +1,6 @@
 #include "coupling/grains_in_flow.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <utility>
 
@@ -30,65 +31,105 @@ ParticleRunSetup particle_setup_in_channel(const ParticleRunSetup& scene_setup,
   return s;
 }
 
-GrainsInFlow::GrainsInFlow(const ParticleRunSetup& scene_setup, const RecorderParams& recording,
-                           const CouplingParams& coupling, const ChannelGrid& grid, double re_tau,
-                           MPI_Comm comm)
-    : grid_(grid), comm_(comm), coupling_(coupling),
-      setup_(particle_setup_in_channel(scene_setup, grid, re_tau)),
-      d_over_h_(setup_.params.re_star() / re_tau), needs_(sample_needs(setup_.params)),
-      earlier_(grid), later_(grid), recorder_(recording, setup_, comm, d_over_h_) {}
-
-GrainsInFlow::GrainsInFlow(const CaseFile& scene, const ChannelGrid& grid, double re_tau,
-                           MPI_Comm comm)
-    : GrainsInFlow(particle_setup_from_case(scene), recorder_params_from_case(scene),
-                   coupling_params_from_case(scene), grid, re_tau, comm) {}
-
-void GrainsInFlow::step(ChannelFlow& flow) {
-  if (!released()) {
-    if (flow.state().time >= coupling_.release_time) release(flow);
-    return;
-  }
-  capture_level(flow.state());
-  advance_to(later_.time);
-  if (source_) feed_back(flow);
+GrainGroupSpec grain_group_from_case(const std::string& name, const CaseFile& scene) {
+  return {name, particle_setup_from_case(scene), recorder_params_from_case(scene),
+          coupling_params_from_case(scene)};
 }
 
-void GrainsInFlow::release(ChannelFlow& flow) {
-  const FlowState& state = flow.state();
-  later_.capture(state, grid_, needs_, comm_);
-  earlier_ = later_;
-  const double crest = flow.params().roughness.height;
-  sampler_.emplace(grid_, d_over_h_, state.time, coupling_.cubic, crest);
-  sampler_->set_levels(&earlier_, &later_);
+GrainGroup::GrainGroup(const GrainGroupSpec& spec, const ChannelGrid& grid, double re_tau,
+                       MPI_Comm comm)
+    : name_(spec.name), grid_(grid), comm_(comm), coupling_(spec.coupling),
+      setup_(particle_setup_in_channel(spec.setup, grid, re_tau)),
+      d_over_h_(setup_.params.re_star() / re_tau), needs_(sample_needs(setup_.params)),
+      recorder_(spec.recording, setup_, comm, d_over_h_) {}
+
+void GrainGroup::release(const FlowSnapshot* earlier, const FlowSnapshot* later, double time,
+                         double crest_height) {
+  sampler_ =
+      std::make_unique<SnapshotSampler>(grid_, d_over_h_, time, coupling_.cubic, crest_height);
+  sampler_->set_levels(earlier, later);
   system_ = std::make_unique<ParticleSystem>(setup_, *sampler_, comm_);
   system_->seed_particles();
   if (coupling_.two_way) {
-    source_.emplace(grid_, d_over_h_, comm_, crest);
+    source_.emplace(grid_, d_over_h_, comm_, crest_height);
     system_->set_impulse_sink(
         [this](const Vec3& x, const Vec3& impulse) { source_->deposit(x, impulse); });
   }
 }
 
-void GrainsInFlow::capture_level(const FlowState& state) {
-  std::swap(earlier_, later_);
-  later_.capture(state, grid_, needs_, comm_);
-  sampler_->set_levels(&earlier_, &later_);
+void GrainGroup::set_levels(const FlowSnapshot* earlier, const FlowSnapshot* later) {
+  sampler_->set_levels(earlier, later);
 }
 
-void GrainsInFlow::advance_to(double flow_time) {
-  const double target = sampler_->to_particle_time(flow_time);
+bool GrainGroup::advance_to(double flow_time, double end_time, long long max_steps) {
+  const double target = std::min(sampler_->to_particle_time(flow_time), end_time);
   const auto t0 = std::chrono::steady_clock::now();
   const long long n = system_->global_count();
-  while (RunClock::fits_before(system_->time(), setup_.dt, target)) {
+  while (RunClock::fits_before(system_->time(), setup_.dt, target) &&
+         (max_steps < 0 || system_->steps() < max_steps)) {
     system_->step();
     particle_steps_ += n;
     recorder_.after_step(*system_);
   }
   step_s_ += seconds_since(t0);
+  return RunClock::fits_before(system_->time(), setup_.dt, end_time) &&
+         (max_steps < 0 || system_->steps() < max_steps);
 }
 
-void GrainsInFlow::feed_back(ChannelFlow& flow) {
-  to_fluid_ += source_->apply(flow);
+void GrainGroup::feed_back(ChannelFlow& flow) {
+  if (source_) to_fluid_ += source_->apply(flow);
+}
+
+SampleNeeds combined_needs(const std::vector<GrainGroup>& groups) {
+  SampleNeeds all{false, false, false};
+  for (const auto& g : groups) {
+    all.top_bottom = all.top_bottom || g.needs().top_bottom;
+    all.vorticity = all.vorticity || g.needs().vorticity;
+    all.dudt = all.dudt || g.needs().dudt;
+  }
+  return all;
+}
+
+std::vector<GrainGroup> make_grain_groups(const std::vector<GrainGroupSpec>& specs,
+                                          const ChannelGrid& grid, double re_tau, MPI_Comm comm) {
+  std::vector<GrainGroup> groups;
+  groups.reserve(specs.size()); // groups hold references into themselves: never moved later
+  for (const auto& spec : specs)
+    groups.emplace_back(spec, grid, re_tau, comm);
+  return groups;
+}
+
+GrainsInFlow::GrainsInFlow(const std::vector<GrainGroupSpec>& groups, const ChannelGrid& grid,
+                           double re_tau, MPI_Comm comm)
+    : grid_(grid), comm_(comm), groups_(make_grain_groups(groups, grid, re_tau, comm)),
+      needs_(combined_needs(groups_)), earlier_(grid), later_(grid) {}
+
+GrainsInFlow::GrainsInFlow(const CaseFile& scene, const ChannelGrid& grid, double re_tau,
+                           MPI_Comm comm)
+    : GrainsInFlow(std::vector<GrainGroupSpec>{grain_group_from_case("", scene)}, grid, re_tau,
+                   comm) {}
+
+void GrainsInFlow::step(ChannelFlow& flow) {
+  const FlowState& state = flow.state();
+  if (capturing_) {
+    std::swap(earlier_, later_);
+    later_.capture(state, grid_, needs_, comm_);
+  }
+  for (auto& g : groups_) {
+    if (g.released()) {
+      g.set_levels(&earlier_, &later_);
+      g.advance_to(later_.time);
+      g.feed_back(flow);
+    } else if (state.time >= g.release_time()) {
+      if (!capturing_) {
+        later_.capture(state, grid_, needs_, comm_);
+        earlier_ = later_;
+        capturing_ = true;
+      }
+      // Seeded at this level; they step from the next flow step on.
+      g.release(&later_, &later_, state.time, flow.params().roughness.height);
+    }
+  }
 }
 
 } // namespace salto

@@ -11,6 +11,11 @@
 //         (their time lags the flow's by less than dt_p);
 //      d. feed-back(flow), with two-way coupling only: the fluid gets the
 //         opposite of the grains' fluid impulses, and is projected again.
+// The flow may carry several grain groups ([[particles.group]]): one-way, they
+// do not change the flow, so one LES serves all (each with its own d/h, seed,
+// forces and outputs); they share the two captured levels, and do not collide
+// with each other. Two-way, every group feeds back (projection is linear, so
+// projecting after each group's source is projecting their sum once).
 #include <memory>
 #include <optional>
 
@@ -35,46 +40,94 @@ CouplingParams coupling_params_from_case(const CaseFile& scene);
 ParticleRunSetup particle_setup_in_channel(const ParticleRunSetup& scene_setup,
                                            const ChannelGrid& grid, double re_tau);
 
-class GrainsInFlow {
-public:
-  GrainsInFlow(const ParticleRunSetup& scene_setup, const RecorderParams& recording,
-               const CouplingParams& coupling, const ChannelGrid& grid, double re_tau,
-               MPI_Comm comm);
-  // All from the scene's keys.
-  GrainsInFlow(const CaseFile& scene, const ChannelGrid& grid, double re_tau, MPI_Comm comm);
-  // Steps 2a-2d above, after each flow step. Collective.
-  void step(ChannelFlow& flow);
+// One grain group as a scene declares it.
+struct GrainGroupSpec {
+  std::string name; // "" for a scene's own grains (outputs in the run's folder)
+  ParticleRunSetup setup;
+  RecorderParams recording;
+  CouplingParams coupling;
+};
+GrainGroupSpec grain_group_from_case(const std::string& name, const CaseFile& scene);
 
-  // Momentum given to the fluid so far (two-way coupling), channel units.
-  [[nodiscard]] const Vec3& momentum_to_fluid() const { return to_fluid_; }
+// One group in the flow: its grains, their view of the flow, their records.
+class GrainGroup {
+public:
+  GrainGroup(const GrainGroupSpec& spec, const ChannelGrid& grid, double re_tau, MPI_Comm comm);
+  [[nodiscard]] const std::string& name() const { return name_; }
   [[nodiscard]] bool released() const { return system_ != nullptr; }
+  [[nodiscard]] double release_time() const { return coupling_.release_time; }
+  [[nodiscard]] const SampleNeeds& needs() const { return needs_; }
+  // Seeds the grains in the flow at `time` (h/u_tau), sampling the given levels.
+  void release(const FlowSnapshot* earlier, const FlowSnapshot* later, double time,
+               double crest_height);
+  void set_levels(const FlowSnapshot* earlier, const FlowSnapshot* later);
+  // Particle steps up to the channel time `flow_time` (never past end_time
+  // in d/u*, when given); returns false once the group's end is reached.
+  bool advance_to(double flow_time, double end_time = 1e300, long long max_steps = -1);
+  void feed_back(ChannelFlow& flow); // two-way only
+  [[nodiscard]] SnapshotSampler& sampler() { return *sampler_; }
+
+  [[nodiscard]] const Vec3& momentum_to_fluid() const { return to_fluid_; }
   [[nodiscard]] double step_seconds() const { return step_s_; }
   [[nodiscard]] long long particle_steps() const { return particle_steps_; }
   [[nodiscard]] const ParticleSystem* system() const { return system_.get(); }
+  [[nodiscard]] ParticleSystem* system() { return system_.get(); }
   ParticleRecorder& recorder() { return recorder_; }
   [[nodiscard]] const ParticleRunSetup& setup() const { return setup_; }
   [[nodiscard]] double d_over_h() const { return d_over_h_; }
 
 private:
-  void release(ChannelFlow& flow);
-  void capture_level(const FlowState& state);
-  void advance_to(double flow_time);
-  void feed_back(ChannelFlow& flow);
-
+  std::string name_;
   const ChannelGrid& grid_;
   MPI_Comm comm_;
   CouplingParams coupling_;
   ParticleRunSetup setup_;
   double d_over_h_;
   SampleNeeds needs_;
-  FlowSnapshot earlier_, later_;
-  std::optional<SnapshotSampler> sampler_;
+  std::unique_ptr<SnapshotSampler> sampler_; // the system holds a reference to it
   std::unique_ptr<ParticleSystem> system_;
   ParticleRecorder recorder_;
   double step_s_ = 0.0;
   long long particle_steps_ = 0;
   std::optional<MomentumSource> source_;
   Vec3 to_fluid_ = Vec3::Zero();
+};
+
+// The groups, built in place (they hold references into themselves: the
+// vector must not grow afterwards).
+std::vector<GrainGroup> make_grain_groups(const std::vector<GrainGroupSpec>& specs,
+                                          const ChannelGrid& grid, double re_tau, MPI_Comm comm);
+
+// What the forces of all groups read: each level is computed once for all.
+SampleNeeds combined_needs(const std::vector<GrainGroup>& groups);
+
+class GrainsInFlow {
+public:
+  GrainsInFlow(const std::vector<GrainGroupSpec>& groups, const ChannelGrid& grid, double re_tau,
+               MPI_Comm comm);
+  // The scene's own grains as one group (tests).
+  GrainsInFlow(const CaseFile& scene, const ChannelGrid& grid, double re_tau, MPI_Comm comm);
+  // Steps 2a-2d above, after each flow step. Collective.
+  void step(ChannelFlow& flow);
+
+  [[nodiscard]] std::vector<GrainGroup>& groups() { return groups_; }
+  [[nodiscard]] const std::vector<GrainGroup>& groups() const { return groups_; }
+  // The first group (the only one of a scene without [[particles.group]]).
+  [[nodiscard]] const Vec3& momentum_to_fluid() const {
+    return groups_.front().momentum_to_fluid();
+  }
+  [[nodiscard]] bool released() const { return groups_.front().released(); }
+  [[nodiscard]] const ParticleSystem* system() const { return groups_.front().system(); }
+  [[nodiscard]] const ParticleRunSetup& setup() const { return groups_.front().setup(); }
+  [[nodiscard]] double d_over_h() const { return groups_.front().d_over_h(); }
+
+private:
+  const ChannelGrid& grid_;
+  MPI_Comm comm_;
+  std::vector<GrainGroup> groups_;
+  SampleNeeds needs_;
+  FlowSnapshot earlier_, later_;
+  bool capturing_ = false; // a level is held (some group released)
 };
 
 } // namespace salto
