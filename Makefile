@@ -7,7 +7,7 @@ APT_PACKAGES = cmake g++ make pkg-config petsc-dev libeigen3-dev libhdf5-openmpi
   libtoml11-dev libcli11-dev nlohmann-json3-dev librandom123-dev clang-format python3-numpy python3-matplotlib \
   python3-h5py
 
-.PHONY: setup build run test bench clean format format-check developed-590 sanitize fuzz
+.PHONY: setup build run test bench clean format format-check developed-590 sanitize fuzz thesis
 
 setup:
 	@missing=""; for p in $(APT_PACKAGES); do \
@@ -44,6 +44,13 @@ developed-590: build
 	  --set run.end_time=$(DEVELOP_TIME) --set run.write_fields=false \
 	  --set 'flow.driving.mode="flow_rate"' --set flow.driving.u_bulk=17.85
 	cp $(BUILD_DIR)/developed/channel590_run/checkpoint.h5 $(BUILD_DIR)/developed/channel590.h5
+
+# The thesis's studies at Re_tau = 590 in one command (tools/thesis.sh): develops
+# the rough-walled LES unless THESIS_STATE holds a developed state, runs every
+# grain group of cases/thesis.toml in the one LES, writes the figures and
+# tables into output/thesis (thesis_report.md). Hours on a 2-core laptop.
+thesis: build
+	RANKS=$(JOBS) tools/thesis.sh
 
 # The test suite built with AddressSanitizer + UBSan (build-sanitize/): any
 # memory error or undefined behaviour fails the test it occurs in. Leak checks

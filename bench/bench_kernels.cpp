@@ -5,6 +5,8 @@
 #include "core/grid.hpp"
 #include "core/mpi_comm.hpp"
 #include "coupling/analytic_samplers.hpp"
+#include "coupling/grains_in_flow.hpp"
+#include "coupling/les_sampler.hpp"
 #include "flow/channel_flow.hpp"
 #include "flow/initial_condition.hpp"
 #include "flow/poisson_fft.hpp"
@@ -88,6 +90,53 @@ void BM_FreeFlight(benchmark::State& state) {
       1000.0, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_FreeFlight)->DenseRange(0, 4)->Unit(benchmark::kMicrosecond);
+
+// Grains in the LES as cases/thesis.toml runs them: the thesis grid with a
+// turbulent initial field (two captured levels, every derived field), every
+// force, 0.69 mm sand at tau*/tau*c = 2.67 over the rough layer (crests at
+// y = 0.033 h); Arg: grains, collisions on (1) or off (0). A whole particle
+// step (flight, bed, collisions) per iteration.
+void BM_GrainsInLes(benchmark::State& state) {
+  const salto::ChannelGrid g(thesis_grid(), 0, 1);
+  salto::FlowParams fp;
+  fp.re_tau = 590.0;
+  salto::ChannelFlow flow(g, fp, MPI_COMM_WORLD);
+  salto::InitialCondition ic;
+  ic.type = "turbulent";
+  salto::set_initial_condition(flow, ic);
+  salto::ParticleRunSetup scene;
+  scene.params.forces = salto::ForceSet::from_names(
+      {"weight", "drag", "lift", "basset", "magnus", "added_mass", "fluid_acceleration"});
+  scene.params.tau_star = 2.67 * 0.032; // tau*/tau*c = 2.67, tau*c = 0.032
+  scene.count = state.range(0);
+  scene.collisions = state.range(1) != 0;
+  scene.seed_height = 3.0;
+  const salto::ParticleRunSetup setup = salto::particle_setup_in_channel(scene, g, 590.0);
+  const double d_over_h = setup.params.re_star() / 590.0;
+  const salto::SampleNeeds all;
+  salto::FlowSnapshot a(g), b(g);
+  a.capture(flow.state(), g, all, MPI_COMM_WORLD);
+  flow.step();
+  b.capture(flow.state(), g, all, MPI_COMM_WORLD);
+  salto::SnapshotSampler sampler(g, d_over_h, a.time, false, 0.033);
+  sampler.set_levels(&a, &b);
+  salto::ParticleSystem sys(setup, sampler, MPI_COMM_WORLD);
+  sys.seed_particles();
+  for (int n = 0; n < 20; ++n) // past the launch
+    sys.step();
+  for (auto _ : state)
+    sys.step();
+  state.SetLabel(scene.collisions ? "all forces, collisions" : "all forces, no collisions");
+  state.counters["ns_per_grain_step"] = benchmark::Counter(
+      static_cast<double>(scene.count),
+      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_GrainsInLes)
+    ->Args({6500, 1})
+    ->Args({6500, 0})
+    ->Args({1000, 0})
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(2.0);
 } // namespace
 
 int main(int argc, char** argv) {

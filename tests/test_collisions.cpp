@@ -111,14 +111,17 @@ TEST(ParticleCollision, ConservationLaws) {
 
 TEST(CellList, FindsExactlyTheBruteForcePairs) {
   std::mt19937_64 g(5);
-  const PeriodicBox box{40.0, 25.0};
-  for (int trial = 0; trial < 20; ++trial) {
-    std::vector<Vec3> pos(800);
+  for (int trial = 0; trial < 30; ++trial) {
+    // The last trials: boxes of exactly 3 to 4 cells across, where the
+    // periodic neighbours of a cell on both sides are one cell apart.
+    const PeriodicBox box =
+        trial < 20 ? PeriodicBox{40.0, 25.0} : PeriodicBox{3.4 + 0.1 * (trial - 20), 3.6};
+    std::vector<Vec3> pos(trial < 20 ? 800 : 60);
     for (auto& p : pos)
-      p = Vec3(std::uniform_real_distribution<double>(-40, 80)(g), // unwrapped positions
+      p = Vec3(std::uniform_real_distribution<double>(-box.lx, 2 * box.lx)(g), // unwrapped
                std::uniform_real_distribution<double>(0.5, 6)(g),
-               std::uniform_real_distribution<double>(-25, 50)(g));
-    const double cutoff = 1.0 + 0.3 * trial / 20.0;
+               std::uniform_real_distribution<double>(-box.lz, 2 * box.lz)(g));
+    const double cutoff = trial < 20 ? 1.0 + 0.3 * trial / 20.0 : 1.1;
     const auto fast = neighbour_pairs(pos, box, cutoff);
     auto slow = neighbour_pairs_brute_force(pos, box, cutoff);
     std::sort(slow.begin(), slow.end());

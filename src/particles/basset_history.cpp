@@ -120,6 +120,19 @@ void BassetHistory::copy(std::size_t from, std::size_t to) {
   if (method_ == BassetMethod::Full) full_[to] = full_[from];
 }
 
+void BassetHistory::permute(const std::vector<std::size_t>& order) {
+  std::vector<double> out(data_.size());
+  for (std::size_t q = 0; q < order.size(); ++q)
+    std::copy(state(order[q]), state(order[q]) + stride_, out.data() + q * stride_);
+  data_.swap(out);
+  if (method_ == BassetMethod::Full) {
+    std::vector<std::vector<double>> full(full_.size());
+    for (std::size_t q = 0; q < order.size(); ++q)
+      full[q] = std::move(full_[order[q]]);
+    full_.swap(full);
+  }
+}
+
 void BassetHistory::pack(std::size_t p, std::vector<double>& out) const {
   out.insert(out.end(), state(p), state(p) + stride_);
 }

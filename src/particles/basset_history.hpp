@@ -27,6 +27,8 @@ public:
   void push(std::size_t p, const Vec3& w_new);
   // Copies the whole state of particle `from` to `to` (for compaction after migration).
   void copy(std::size_t from, std::size_t to);
+  // Reorders the histories as ParticleStore::permute does the grains.
+  void permute(const std::vector<std::size_t>& order);
   [[nodiscard]] std::size_t doubles_per_particle() const { return stride_; }
   void pack(std::size_t p, std::vector<double>& out) const;
   void unpack(std::size_t p, const double* in);

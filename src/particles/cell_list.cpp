@@ -27,35 +27,54 @@ std::vector<std::pair<int, int>> neighbour_pairs(const std::vector<Vec3>& positi
     iy = std::min(ncy - 1, static_cast<int>((p.y() - y_min) / cutoff));
   };
   const std::size_t ncells = static_cast<std::size_t>(ncx) * ncy * ncz;
-  std::vector<int> head(ncells, -1), next(n, -1);
   auto flat = [&](int ix, int iy, int iz) {
     return (static_cast<std::size_t>(iz) * ncy + iy) * ncx + ix;
   };
+  // Grains sorted by cell (counting sort): each cell's grains lie together.
+  std::vector<int> start(ncells + 1, 0), cell(n), order(n);
   for (int i = 0; i < n; ++i) {
     int ix, iy, iz;
     cell_of(positions[i], ix, iy, iz);
-    const std::size_t c = flat(ix, iy, iz);
-    next[i] = head[c];
-    head[c] = i;
+    cell[i] = static_cast<int>(flat(ix, iy, iz));
+    ++start[cell[i] + 1];
+  }
+  for (std::size_t c = 0; c < ncells; ++c)
+    start[c + 1] += start[c];
+  {
+    std::vector<int> fill(start.begin(), start.end() - 1);
+    for (int i = 0; i < n; ++i)
+      order[fill[cell[i]]++] = i;
   }
   const double c2 = cutoff * cutoff;
-  for (int i = 0; i < n; ++i) {
-    int ix, iy, iz;
-    cell_of(positions[i], ix, iy, iz);
-    for (int dz = -1; dz <= 1; ++dz)
-      for (int dy = -1; dy <= 1; ++dy) {
-        const int jy = iy + dy;
-        if (jy < 0 || jy >= ncy) continue;
-        for (int dx = -1; dx <= 1; ++dx) {
-          const int jx = (ix + dx + ncx) % ncx, jz = (iz + dz + ncz) % ncz;
-          for (int j = head[flat(jx, jy, jz)]; j >= 0; j = next[j]) {
-            if (j <= i) continue;
-            if (box.minimum_image(positions[j] - positions[i]).squaredNorm() < c2)
-              pairs.emplace_back(i, j);
-          }
-        }
+  auto test = [&](int i, int j) {
+    if (box.minimum_image(positions[j] - positions[i]).squaredNorm() < c2)
+      pairs.emplace_back(std::min(i, j), std::max(i, j));
+  };
+  // Each pair of cells once: a cell with itself, and with the 13 neighbours
+  // of the forward half-shell (periodic in x and z, at least 3 cells there, so
+  // the 26 neighbours are distinct and a cell never meets another twice).
+  for (int iz = 0; iz < ncz; ++iz)
+    for (int iy = 0; iy < ncy; ++iy)
+      for (int ix = 0; ix < ncx; ++ix) {
+        const std::size_t c = flat(ix, iy, iz);
+        const int c_begin = start[c], c_end = start[c + 1];
+        if (c_begin == c_end) continue;
+        for (int a = c_begin; a < c_end; ++a)
+          for (int b2 = a + 1; b2 < c_end; ++b2)
+            test(order[a], order[b2]);
+        for (int dz = 0; dz <= 1; ++dz)
+          for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx) {
+              if (dz == 0 && (dy < 0 || (dy == 0 && dx <= 0))) continue; // the other half
+              const int jy = iy + dy;
+              if (jy < 0 || jy >= ncy) continue;
+              const int jx = (ix + dx + ncx) % ncx, jz = (iz + dz + ncz) % ncz;
+              const std::size_t d = flat(jx, jy, jz);
+              for (int a = c_begin; a < c_end; ++a)
+                for (int b2 = start[d]; b2 < start[d + 1]; ++b2)
+                  test(order[a], order[b2]);
+            }
       }
-  }
   std::sort(pairs.begin(), pairs.end());
   return pairs;
 }

@@ -26,6 +26,25 @@ void ParticleStore::copy(std::size_t from, std::size_t to) {
 }
 
 namespace {
+template <class T> void permute_array(std::vector<T>& a, const std::vector<std::size_t>& order) {
+  std::vector<T> out(a.size());
+  for (std::size_t q = 0; q < order.size(); ++q)
+    out[q] = a[order[q]];
+  a.swap(out);
+}
+} // namespace
+
+void ParticleStore::permute(const std::vector<std::size_t>& order) {
+  for (auto* a :
+       {&x, &y, &z, &u, &v, &w, &ox, &oy, &oz, &jump_t0, &jump_x0, &jump_max_y, &rest_until})
+    permute_array(*a, order);
+  permute_array(id, order);
+  permute_array(resting, order);
+  for (auto* a : {&jump_steps, &jumps_done, &collisions, &rest_events, &bed_impacts})
+    permute_array(*a, order);
+}
+
+namespace {
 double bits_of(std::int64_t i) {
   double d;
   std::memcpy(&d, &i, sizeof d);

@@ -26,6 +26,8 @@ struct ParticleStore {
   [[nodiscard]] std::size_t size() const { return x.size(); }
   void resize(std::size_t n);
   void copy(std::size_t from, std::size_t to);
+  // Reorders the grains: grain q of the new order is grain order[q] of the old.
+  void permute(const std::vector<std::size_t>& order);
   [[nodiscard]] Vec3 position(std::size_t p) const { return {x[p], y[p], z[p]}; }
   [[nodiscard]] Vec3 velocity(std::size_t p) const { return {u[p], v[p], w[p]}; }
   [[nodiscard]] Vec3 spin(std::size_t p) const { return {ox[p], oy[p], oz[p]}; }

@@ -170,7 +170,27 @@ void ParticleSystem::advance_particle(std::size_t p) {
   if (impulse_sink_) impulse_sink_(x, impulse);
 }
 
+void ParticleSystem::sort_by_place() {
+  const std::size_t n = store_.size();
+  constexpr double kCell = 2.0; // d
+  const auto ncx = static_cast<std::uint64_t>(std::ceil(setup_.lx / kCell)) + 1;
+  std::vector<std::uint64_t> key(n);
+  for (std::size_t p = 0; p < n; ++p) {
+    const double xw = store_.x[p] - setup_.lx * std::floor(store_.x[p] / setup_.lx);
+    const double zw = store_.z[p] - setup_.lz * std::floor(store_.z[p] / setup_.lz);
+    key[p] = static_cast<std::uint64_t>(zw / kCell) * ncx + static_cast<std::uint64_t>(xw / kCell);
+  }
+  std::vector<std::size_t> order(n);
+  for (std::size_t p = 0; p < n; ++p)
+    order[p] = p;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return key[a] < key[b]; });
+  store_.permute(order);
+  basset_.permute(order);
+}
+
 void ParticleSystem::step() {
+  if (step_ % kSortInterval == 0) sort_by_place();
   const std::size_t n = store_.size();
   std::vector<Vec3> start, end;
   if (setup_.collisions) {

@@ -109,6 +109,11 @@ private:
   void record_jump_end(std::size_t p, double t_impact);
   void come_to_rest(std::size_t p, Vec3& x, Vec3& u, Vec3& spin);
   void stop_on_nonfinite_grains() const; // throws NumericalError (collective)
+  // Orders this rank's grains by where they are (z, then x, in 2 d cells), so
+  // grains that sample the same flow cells follow each other through memory.
+  // Every decision is ordered by grain ids, so the order changes no result.
+  void sort_by_place();
+  static constexpr long long kSortInterval = 25; // steps
   // grain_collisions.cpp
   void particle_collisions(const std::vector<Vec3>& start, const std::vector<Vec3>& end);
   void resolve_overlaps();
