@@ -46,7 +46,7 @@ TEST(CaseFile, WrongTypeNamed) {
 TEST(CaseFile, OutOfRangeNamed) {
   const auto msg = error_of("[flow.time]\ncfl = 5.0\n");
   EXPECT_NE(msg.find("'flow.time.cfl'"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("1.7"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("[1e-06, 3]"), std::string::npos) << msg; // the allowed range
 }
 
 TEST(CaseFile, BadChoiceNamed) {

@@ -94,13 +94,14 @@ std::string trimmed(const std::string& s) {
 }
 
 // A run's name becomes a folder under output/: one path component, printable.
-void check_case_name(const std::string& name, const std::string& origin) {
+void check_case_name(const std::string& name, const std::string& origin,
+                     const std::string& key = "case.name") {
   constexpr std::size_t kMaxLength = 100;
   const bool plain = std::all_of(name.begin(), name.end(), [](char ch) {
     return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-' || ch == '.';
   });
   if (!plain || name == "." || name == ".." || name.size() > kMaxLength)
-    throw InputError(origin + ": key 'case.name' is \"" + name.substr(0, kMaxLength) +
+    throw InputError(origin + ": key '" + key + "' is \"" + name.substr(0, kMaxLength) +
                      (name.size() > kMaxLength ? "...\"" : "\"") +
                      "; expected at most 100 letters, digits, '_', '-' or '.' (it names the "
                      "output folder)");
@@ -303,7 +304,7 @@ std::vector<CaseFile::Group> CaseFile::groups() const {
     if (name_it == item.as_table().end() || !name_it->second.is_string())
       throw InputError(at + " has no name = \"...\" (it names the folder groups/NAME)");
     const std::string name = name_it->second.as_string().str;
-    check_case_name(name, at + " (key 'name')");
+    check_case_name(name, at, "name");
     for (const auto& g : out)
       if (g.name == name) throw InputError(at + ": the name '" + name + "' is taken already");
     Group group{name, base};
