@@ -35,31 +35,40 @@ def read_results(d):
     return [r for r in rows if r.get("exit_code", "0") == "0" and r.get("H_mean")]
 
 
-def validation_figure(d, rows):
-    rows = sorted(rows, key=lambda r: float(r["particles.tau_ratio"]))
-    tr = np.array([float(r["particles.tau_ratio"]) for r in rows])
+def stress_panels(tr, mean, std, label, title, png):
+    """H/d, L/d, u_p/u* against tau*/tau*c (arrays; mean and std dicts by quantity)
+    over the regression band; returns, per quantity, (value, band low, band high)."""
     grid = np.linspace(tr.min() * 0.95, tr.max() * 1.05, 100)
     vr, sd = regressions(grid)
     fig, ax = plt.subplots(1, 3, figsize=(13, 4))
-    table = ["| tau*/tau*c | H/d | band | L/d | band | u_p/u* | band |", "|---|---|---|---|---|---|---|"]
     inside = {}
     for a, q in zip(ax, ("H", "L", "up")):
-        mean = np.array([float(r[f"{q}_mean"]) for r in rows])
-        std = np.array([float(r[f"{q}_std"]) for r in rows])
         lo, hi = band(grid, q)
         a.fill_between(grid, lo, hi, color="0.85", label="regression band (+-25 %)")
         a.plot(grid, vr[q], "k--", lw=1, label="van Rijn (1984)")
         a.plot(grid, sd[q], "k:", lw=1, label="Sklar & Dietrich (2004)")
-        a.errorbar(tr, mean, yerr=std, fmt="o", color="C0", capsize=3, label="salto (mean +- std)")
+        a.errorbar(tr, mean[q], yerr=std[q], fmt="o", color="C0", capsize=3, label=label)
         a.set_xlabel(r"$\tau_*/\tau_{*c}$")
         a.set_ylabel(LABELS[q])
         a.grid(alpha=0.3)
         blo, bhi = band(tr, q)
-        inside[q] = [(m, l, h) for m, l, h in zip(mean, blo, bhi)]
+        inside[q] = list(zip(mean[q], blo, bhi))
     ax[0].legend(fontsize=7)
-    fig.suptitle("salto saltation statistics, one grain over the rough bed (cf. thesis Fig. 4-1)")
+    fig.suptitle(title)
     fig.tight_layout()
-    fig.savefig(d / "saltation_vs_stress.png", dpi=120)
+    fig.savefig(png, dpi=120)
+    return inside
+
+
+def validation_figure(d, rows):
+    rows = sorted(rows, key=lambda r: float(r["particles.tau_ratio"]))
+    tr = np.array([float(r["particles.tau_ratio"]) for r in rows])
+    table = ["| tau*/tau*c | H/d | band | L/d | band | u_p/u* | band |", "|---|---|---|---|---|---|---|"]
+    mean = {q: np.array([float(r[f"{q}_mean"]) for r in rows]) for q in ("H", "L", "up")}
+    std = {q: np.array([float(r[f"{q}_std"]) for r in rows]) for q in ("H", "L", "up")}
+    inside = stress_panels(tr, mean, std, "salto (mean +- std)",
+                           "salto saltation statistics, one grain over the rough bed "
+                           "(cf. thesis Fig. 4-1)", d / "saltation_vs_stress.png")
     for k, t in enumerate(tr):
         cells = [f"{t:.2f}"]
         for q in ("H", "L", "up"):

@@ -26,7 +26,7 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from saltation_reference import band, regressions  # noqa: E402
+from figures import LABELS, stress_panels  # noqa: E402
 
 import matplotlib  # noqa: E402
 matplotlib.use("Agg")
@@ -53,7 +53,6 @@ THESIS_GAMMA = {
 }
 TABLE_OF = {"gamma_x_local": "4-2", "gamma_x_inter": "4-3", "gamma_z_local": "4-4",
             "gamma_z_inter": "4-5"}
-LABELS = {"H": "$H/d$", "L": "$L/d$", "up": "$u_p/u_*$"}
 
 
 def tag(tau):
@@ -76,32 +75,18 @@ def fig41(d, groups, md):
     if not rows:
         return
     tr = np.array([t for t, _ in rows])
-    grid = np.linspace(tr.min() * 0.95, tr.max() * 1.05, 100)
-    vr, sd = regressions(grid)
-    fig, ax = plt.subplots(1, 3, figsize=(13, 4))
-    for a, q in zip(ax, ("H", "L", "up")):
-        mean = np.array([num(g[f"{q}_mean"]) for _, g in rows])
-        std = np.array([num(g[f"{q}_std"]) for _, g in rows])
-        lo, hi = band(grid, q)
-        a.fill_between(grid, lo, hi, color="0.85", label="regression band (+-25 %)")
-        a.plot(grid, vr[q], "k--", lw=1, label="van Rijn (1984)")
-        a.plot(grid, sd[q], "k:", lw=1, label="Sklar & Dietrich (2004)")
-        a.errorbar(tr, mean, yerr=std, fmt="o", color="C0", capsize=3, label="salto, live LES 590")
-        a.set_xlabel(r"$\tau_*/\tau_{*c}$")
-        a.set_ylabel(LABELS[q])
-        a.grid(alpha=0.3)
-    ax[0].legend(fontsize=7)
-    fig.suptitle("Fig. 4-1 at Re_tau 590: grains without grain-grain collisions over the rough bed")
-    fig.tight_layout()
-    fig.savefig(d / "thesis_fig4-1.png", dpi=120)
+    mean = {q: np.array([num(g[f"{q}_mean"]) for _, g in rows]) for q in ("H", "L", "up")}
+    std = {q: np.array([num(g[f"{q}_std"]) for _, g in rows]) for q in ("H", "L", "up")}
+    inside = stress_panels(tr, mean, std, "salto, live LES 590",
+                           "Fig. 4-1 at Re_tau 590: grains without grain-grain collisions over "
+                           "the rough bed", d / "thesis_fig4-1.png")
     md += ["## Fig. 4-1: saltation against stress (groups v_TAU, no grain-grain collisions)", "",
            "| tau*/tau*c | jumps | H/d | band | L/d | band | u_p/u* | band | U(1 d)/u* |",
            "|---|---|---|---|---|---|---|---|---|"]
-    for t, g in rows:
+    for k, (t, g) in enumerate(rows):
         cells = [f"{t:.2f}", f"{g['jumps']}"]
         for q in ("H", "L", "up"):
-            m = num(g[f"{q}_mean"])
-            lo, hi = (float(x) for x in band(np.array([t]), q))
+            m, lo, hi = inside[q][k]
             cells += [f"{m:.2f} {'in' if lo <= m <= hi else 'OUT'}", f"[{lo:.2f}, {hi:.2f}]"]
         cells.append(f"{num(g.get('u_fluid_1d')):.2f}")
         md.append("| " + " | ".join(cells) + " |")

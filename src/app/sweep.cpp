@@ -132,6 +132,17 @@ std::vector<std::vector<std::string>> sweep_combinations(const RunOptions& optio
 
 namespace {
 
+// Removes the run_NNN folders of DIR numbered `from` and up.
+void remove_run_folders(const fs::path& output, std::size_t from) {
+  for (const auto& entry : fs::directory_iterator(output)) {
+    unsigned index = 0;
+    if (entry.is_directory() &&
+        std::sscanf(entry.path().filename().string().c_str(), "run_%u", &index) == 1 &&
+        index >= from)
+      fs::remove_all(entry.path());
+  }
+}
+
 // DIR/results.csv: a row per combination, its key results from the
 // results.toml in its folder.
 void write_results_csv(const fs::path& output,
@@ -201,13 +212,7 @@ int sweep_as_groups(const RunOptions& options, const PreparedRun& base,
                  "with a grain group each (%s/groups/run_NNN) on %d rank(s)\n",
                  runs.size(), base.output.string().c_str(), world.size());
   // Folders of an earlier sweep run as separate processes would read as this one's.
-  if (world.is_root() && fs::is_directory(base.output))
-    for (const auto& entry : fs::directory_iterator(base.output)) {
-      unsigned index = 0;
-      if (entry.is_directory() &&
-          std::sscanf(entry.path().filename().string().c_str(), "run_%u", &index) == 1)
-        fs::remove_all(entry.path());
-    }
+  if (world.is_root() && fs::is_directory(base.output)) remove_run_folders(base.output, 0);
   const int rc = run_flow_case(run, o);
   for (auto& r : runs)
     r.status = rc;
@@ -235,13 +240,7 @@ int sweep_case(const RunOptions& options, int jobs, bool separate) {
                      "particle keys over a one-way LES runs as one): start it without mpirun");
   open_output_folder(base.output);
   // Folders of a larger earlier sweep here would read as this sweep's runs.
-  for (const auto& entry : fs::directory_iterator(base.output)) {
-    const std::string name = entry.path().filename().string();
-    unsigned index = 0;
-    if (entry.is_directory() && std::sscanf(name.c_str(), "run_%u", &index) == 1 &&
-        index >= runs.size())
-      fs::remove_all(entry.path());
-  }
+  remove_run_folders(base.output, runs.size());
   const std::vector<std::string> env = child_environment();
   std::size_t next = 0, running = 0, done = 0;
   int failures = 0;

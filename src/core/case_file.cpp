@@ -194,16 +194,21 @@ CaseFile CaseFile::from_string(const std::string& text, const std::string& origi
   return c;
 }
 
+namespace {
+// A value written as TOML text (--set, a sweep's combination); a bare word is a string.
+toml::value parse_value_text(const std::string& text) {
+  try {
+    std::istringstream in("v = " + text);
+    return toml::find(toml::parse(in, "--set"), "v");
+  } catch (const std::exception&) {
+    return toml::value(text);
+  }
+}
+} // namespace
+
 void CaseFile::set(const std::string& dotted_key, const std::string& value_text) {
   require_utf8(dotted_key + "=" + value_text, "--set '" + dotted_key + "'");
-  toml::value parsed;
-  try {
-    std::istringstream in("v = " + value_text);
-    parsed = toml::find(toml::parse(in, "--set"), "v");
-  } catch (const std::exception&) {
-    parsed = toml::value(value_text); // a bare word is a string
-  }
-  set_value(dotted_key, parsed);
+  set_value(dotted_key, parse_value_text(value_text));
 }
 
 void CaseFile::set_value(const std::string& dotted_key, const toml::value& value) {
@@ -337,16 +342,8 @@ void CaseFile::add_group(const std::string& name,
   toml::table group;
   group["name"] = name;
   toml::value g(group);
-  for (const auto& [key, text] : keys) {
-    toml::value parsed;
-    try {
-      std::istringstream in("v = " + text);
-      parsed = toml::find(toml::parse(in, "group"), "v");
-    } catch (const std::exception&) {
-      parsed = toml::value(text);
-    }
-    find_or_create(g, key, origin_) = parsed;
-  }
+  for (const auto& [key, text] : keys)
+    find_or_create(g, key, origin_) = parse_value_text(text);
   toml::value& list = find_or_create(root_, "particles.group", origin_);
   if (list.is_uninitialized()) list = toml::array{};
   list.as_array().push_back(g);
