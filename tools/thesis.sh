@@ -1,11 +1,14 @@
 #!/bin/bash
 # `make thesis`: the thesis's studies at Re_tau = 590 in one command.
 #  1. a developed rough-walled 590 LES: the state in THESIS_STATE when there
-#     is one, else developed here from the initial condition
+#     is one (on the thesis grid: the run continues from it), else developed
+#     here from the initial condition on a grid half as fine in each direction
 #     (cases/thesis_flow.toml at the flow rate of cases/thesis.toml,
-#     THESIS_DEVELOP_TIME h/u_tau);
-#  2. cases/thesis.toml from that state for THESIS_GRAIN_TIME h/u_tau, every
-#     grain group in the one LES;
+#     THESIS_DEVELOP_TIME h/u_tau, about 16 times cheaper per h/u_tau), whose
+#     state the thesis grid starts from (flow.init.type = "state") and grows
+#     its small scales for THESIS_SETTLE_TIME h/u_tau before the grains go in;
+#  2. cases/thesis.toml: every grain group in the one LES for
+#     THESIS_GRAIN_TIME h/u_tau, flow statistics over the same time;
 #  3. tools/thesis_report.py: figures and tables, the thesis's numbers beside.
 # Each phase's wall time is printed and kept in THESIS_DIR/thesis_timing.txt.
 set -euo pipefail
@@ -13,35 +16,50 @@ SALTO=${SALTO:-build/salto}
 RANKS=${RANKS:-2}
 THESIS_DIR=${THESIS_DIR:-output/thesis}
 THESIS_STATE=${THESIS_STATE:-output/thesis_develop/checkpoint.h5}
-THESIS_DEVELOP_TIME=${THESIS_DEVELOP_TIME:-10.0}
+THESIS_DEVELOP_TIME=${THESIS_DEVELOP_TIME:-30.0}
+THESIS_SETTLE_TIME=${THESIS_SETTLE_TIME:-2.0}
 THESIS_GRAIN_TIME=${THESIS_GRAIN_TIME:-5.0}
+THESIS_COARSE_GRID=${THESIS_COARSE_GRID:-"60 56 50"}
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 MPIRUN=(mpirun --oversubscribe -np "$RANKS")
+py() { /usr/bin/python3 "$@"; }
+state_time() {
+  py -c "import h5py, sys; print(float(h5py.File(sys.argv[1], 'r')['time'][()]))" "$1"
+}
 start=$(date +%s)
 timing=()
-if [ ! -f "$THESIS_STATE" ]; then
+start_keys=()
+if [ -f "$THESIS_STATE" ]; then
+  echo "thesis: starting from the developed state $THESIS_STATE"
+  t0=$(state_time "$THESIS_STATE")
+  start_keys=(--set "run.restart=\"$THESIS_STATE\"")
+  settle=0
+else
+  read -r cnx cny cnz <<<"$THESIS_COARSE_GRID"
   echo "thesis: no developed state at $THESIS_STATE: developing the rough 590 LES from the" \
-       "initial condition for $THESIS_DEVELOP_TIME h/u_tau"
+       "initial condition for $THESIS_DEVELOP_TIME h/u_tau on the coarse grid $cnx x $cny x $cnz"
   dev_dir=$(dirname "$THESIS_STATE")
   u_bulk=$(sed -n 's/^u_bulk *= *\([0-9.]*\).*/\1/p' cases/thesis.toml | head -1)
   "${MPIRUN[@]}" "$SALTO" run cases/thesis_flow.toml -o "$dev_dir" \
     --set run.end_time="$THESIS_DEVELOP_TIME" --set run.snapshot_interval=0 \
     --set run.write_fields=false --set 'flow.driving.mode="flow_rate"' \
-    --set flow.driving.u_bulk="$u_bulk"
+    --set flow.driving.u_bulk="$u_bulk" --set flow.grid.nx="$cnx" --set flow.grid.ny="$cny" \
+    --set flow.grid.nz="$cnz" --set flow.stats.start_time="$(py -c "print($THESIS_DEVELOP_TIME / 2)")"
   [ "$dev_dir/checkpoint.h5" = "$THESIS_STATE" ] || cp "$dev_dir/checkpoint.h5" "$THESIS_STATE"
-  timing+=("develop from the initial condition: $(( $(date +%s) - start )) s")
-else
-  echo "thesis: starting from the developed state $THESIS_STATE"
+  timing+=("develop from the initial condition on $cnx x $cny x $cnz ($THESIS_DEVELOP_TIME h/u_tau): $(( $(date +%s) - start )) s")
+  t0=$(state_time "$THESIS_STATE")
+  start_keys=(--set 'flow.init.type="state"' --set "flow.init.file=\"$THESIS_STATE\"")
+  settle=$THESIS_SETTLE_TIME
 fi
-t0=$(/usr/bin/python3 -c "import h5py, sys; print(float(h5py.File(sys.argv[1], 'r')['time'][()]))" \
-  "$THESIS_STATE")
-t_end=$(/usr/bin/python3 -c "print($t0 + $THESIS_GRAIN_TIME)")
-echo "thesis: every group in the live LES from t = $t0 to $t_end h/u_tau"
+t_grains=$(py -c "print($t0 + $settle)")
+t_end=$(py -c "print($t0 + $settle + $THESIS_GRAIN_TIME)")
+echo "thesis: the thesis grid from t = $t0; every group in the live LES from t = $t_grains" \
+     "to $t_end h/u_tau"
 grains=$(date +%s)
-"${MPIRUN[@]}" "$SALTO" run cases/thesis.toml -o "$THESIS_DIR" \
-  --set "run.restart=\"$THESIS_STATE\"" --set run.end_time="$t_end" \
-  --set flow.stats.start_time="$t0"
-timing+=("grains in the live LES ($THESIS_GRAIN_TIME h/u_tau): $(( $(date +%s) - grains )) s")
-/usr/bin/python3 tools/thesis_report.py "$THESIS_DIR"
+"${MPIRUN[@]}" "$SALTO" run cases/thesis.toml -o "$THESIS_DIR" "${start_keys[@]}" \
+  --set run.end_time="$t_end" --set flow.stats.start_time="$t_grains" \
+  --set particles.release_time="$t_grains"
+timing+=("thesis grid: $settle h/u_tau to settle, then grains in the live LES ($THESIS_GRAIN_TIME h/u_tau): $(( $(date +%s) - grains )) s")
+py tools/thesis_report.py "$THESIS_DIR"
 timing+=("total: $(( $(date +%s) - start )) s on $RANKS rank(s)")
 printf '%s\n' "${timing[@]}" | tee "$THESIS_DIR/thesis_timing.txt"

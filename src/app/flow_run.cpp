@@ -19,6 +19,7 @@
 #include "flow/channel_flow.hpp"
 #include "flow/flow_output.hpp"
 #include "flow/initial_condition.hpp"
+#include "flow/state_interpolation.hpp"
 #include "flow/statistics.hpp"
 #include "particles/particle_setup.hpp"
 
@@ -94,6 +95,8 @@ int run_flow_case(const PreparedRun& run, const RunOptions& options) {
                     short_number(stats.first_time()).c_str(), short_number(rs.stats_start).c_str());
       stats.reset();
     }
+  } else if (rs.init.type == "state") {
+    interpolate_checkpoint(rs.init_file, flow);
   } else {
     set_initial_condition(flow, rs.init);
   }

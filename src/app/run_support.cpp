@@ -30,6 +30,7 @@ RunSettings run_settings_from_case(const CaseFile& scene) {
   r.stats_interval = scene.integer("flow.stats.interval");
   r.init.type = scene.text("flow.init.type");
   r.init.amplitude = scene.real("flow.init.amplitude");
+  r.init_file = scene.text("flow.init.file");
   r.replay_file = scene.text("flow.replay.file");
   return r;
 }
@@ -188,6 +189,20 @@ PreparedRun prepare_scene(const CaseFile& scene, const RunOptions& options) {
   if (!restart.empty() && !fs::is_regular_file(restart))
     throw InputError(r.scene.where("run.restart") + ": key 'run.restart': '" + restart +
                      "' is not a checkpoint file (a folder or a device)");
+  if (r.settings.init.type == "state" && (mode == "les")) {
+    const std::string& file = r.settings.init_file;
+    if (!restart.empty())
+      throw InputError(r.scene.where("flow.init.type") +
+                       ": key 'flow.init.type': \"state\" and run.restart both start the flow "
+                       "from a file: give one (run.restart continues on the same grid)");
+    if (file.empty())
+      throw InputError(r.scene.where("flow.init.type") +
+                       ": key 'flow.init.file': flow.init.type = \"state\" needs the checkpoint "
+                       "to interpolate");
+    if (!fs::is_regular_file(file))
+      throw InputError(r.scene.where("flow.init.file") + ": key 'flow.init.file': file '" + file +
+                       "' not found (or not a file)");
+  }
   if (!command_line_petsc_options().empty() &&
       (mode != "les" || r.scene.text("flow.pressure.solver") != "petsc"))
     throw InputError("PETSc options on the command line ('" + command_line_petsc_options() +

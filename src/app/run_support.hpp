@@ -28,6 +28,7 @@ struct RunSettings {
   double stats_start = 0.0; // h/u_tau: flow statistics from here
   long long stats_interval = 1;
   InitialCondition init;   // flow.init.* and run.seed
+  std::string init_file;   // the checkpoint interpolated for flow.init.type = "state"
   std::string replay_file; // snapshots.h5 of an earlier run (replay)
 };
 RunSettings run_settings_from_case(const CaseFile& scene);

@@ -73,8 +73,12 @@ const std::vector<KeySpec>& case_schema() {
            "crest height of the parametric roughness layer at each wall, in h (0: smooth)"),
       real("flow.roughness.alpha", 0.0, 0, 1e6,
            "drag factor of the roughness layer, -alpha |u_i| u_i, in 1/h (0: smooth)"),
-      text("flow.init.type", "turbulent", {"turbulent", "laminar", "rest"},
-           "initial condition: Reichardt profile + streaks and noise, laminar parabola, or rest"),
+      text("flow.init.type", "turbulent", {"turbulent", "laminar", "rest", "state"},
+           "initial condition: Reichardt profile + streaks and noise, laminar parabola, rest, "
+           "or the checkpoint flow.init.file interpolated onto this grid"),
+      text("flow.init.file", "", {},
+           "checkpoint of the same box on any grid, for flow.init.type = \"state\" (e.g. a "
+           "flow developed on a coarse grid)"),
       real("flow.init.amplitude", 0.15, 0, 10,
            "perturbation amplitude relative to the centreline velocity"),
       real("flow.stats.start_time", 0.0, 0, inf,

@@ -76,6 +76,24 @@ expect_bad "dy+ above uniform" "first_cell_dy_plus" "$CASE" --set flow.grid.firs
 "$SALTO" run "$CASE" -o "$WORK/box" "${SMALL[@]}" --set run.steps=1
 expect_bad "restart onto another lx" "flow.grid.lx" "$CASE" "${SMALL[@]}" --set flow.grid.lx=3.0 \
   --set "run.restart=\"$WORK/box/checkpoint.h5\""
+# A state carried onto another grid: the file must be given, exist and be of the same box;
+# it and run.restart exclude each other. Onto a finer grid it runs, at the state's time.
+expect_bad "state without file" "flow.init.file" "$CASE" --set 'flow.init.type="state"'
+expect_bad "missing state file" "flow.init.file" "$CASE" --set 'flow.init.type="state"' \
+  --set 'flow.init.file="/nonexistent.h5"'
+expect_bad "state and restart" "run.restart" "$CASE" "${SMALL[@]}" --set 'flow.init.type="state"' \
+  --set "flow.init.file=\"$WORK/box/checkpoint.h5\"" --set "run.restart=\"$WORK/box/checkpoint.h5\""
+expect_bad "state from another box" "same box" "$CASE" "${SMALL[@]}" --set flow.grid.lx=3.0 \
+  --set 'flow.init.type="state"' --set "flow.init.file=\"$WORK/box/checkpoint.h5\""
+expect_bad "state from a case file" "not" "$CASE" "${SMALL[@]}" --set 'flow.init.type="state"' \
+  --set "flow.init.file=\"$CASE\""
+"$SALTO" run "$CASE" -o "$WORK/finer" "${SMALL[@]}" --set run.steps=2 --set flow.grid.nx=24 \
+  --set flow.grid.nz=16 --set 'flow.init.type="state"' \
+  --set "flow.init.file=\"$WORK/box/checkpoint.h5\"" -q
+t_box=$(grep -o '"time": [0-9][0-9.e+-]*' "$WORK/box/summary.json" | head -1 | cut -d' ' -f2)
+t_fine=$(grep -o '"time": [0-9][0-9.e+-]*' "$WORK/finer/summary.json" | head -1 | cut -d' ' -f2)
+awk -v a="$t_box" -v b="$t_fine" 'BEGIN { exit !(b > a) }' ||
+  fail "a run from a carried state did not continue in time ($t_box -> $t_fine)"
 # A grain-only scene does not build (or check) the LES grid it does not use.
 "$SALTO" check "$SRC/cases/saltation_validation.toml" --set flow.re_tau=5.0 | grep -q "loglaw flow" ||
   fail "a log-law scene was refused for its unused grid"
