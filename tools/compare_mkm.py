@@ -75,7 +75,8 @@ def print_table(r):
     print(f"| y+ of the u_rms+ peak | {pk[0]:.1f} | {pk[1]:.1f} | shift {pk[0] - pk[1]:+.1f} |")
 
 
-def plot(les, dns, result, png, openfoam=None):
+def plot(les, dns, result, png, openfoam=None, other=None):
+    """other: (label, profiles, result) of a second LES in salto's format, drawn dashed."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -85,6 +86,8 @@ def plot(les, dns, result, png, openfoam=None):
     if openfoam is not None:
         ax[0].semilogx(openfoam["y_plus"], openfoam["U"], "--", color="C3",
                        label="OpenFOAM LES (Smag.+vD)")
+    if other is not None:
+        ax[0].semilogx(other[1]["y_plus"], other[1]["U_plus"], "--", color="C3", label=other[0])
     ax[0].set_xlabel("$y^+$")
     ax[0].set_ylabel("$U^+$")
     ax[0].legend()
@@ -95,6 +98,11 @@ def plot(les, dns, result, png, openfoam=None):
         ax[1].plot(les["y_plus"], les[lkey], "o", ms=3, color=c, label=f"${name}'_{{rms}}$ salto")
     ax[1].plot(dns["y_plus"], dns["uv"], "k-", label="$<u'v'>$ DNS")
     ax[1].plot(les["y_plus"], les["uv_plus"], "ko", ms=3, label="$<u'v'>$ salto")
+    if other is not None:
+        for lkey, c in (("urms_plus", "C0"), ("vrms_plus", "C1"), ("wrms_plus", "C2"),
+                        ("uv_plus", "k")):
+            ax[1].plot(other[1]["y_plus"], other[1][lkey], "--", color=c, lw=1)
+        ax[1].plot([], [], "k--", lw=1, label=other[0])
     ax[1].set_xlim(0, result["re_tau_dns"])
     ax[1].set_xlabel("$y^+$")
     ax[1].set_ylabel("wall units")
@@ -110,6 +118,10 @@ def main():
     ap.add_argument("run_dir", type=Path)
     ap.add_argument("--dns", default=None, choices=["180", "395", "590"])
     ap.add_argument("--png", type=Path, default=None)
+    ap.add_argument("--with", dest="other", type=Path, default=None,
+                    help="a second LES folder in salto's format (tools/openfoam_channel.py), "
+                         "scored and drawn beside")
+    ap.add_argument("--with-label", default="OpenFOAM LES")
     args = ap.parse_args()
     if not (args.run_dir / "profiles.csv").exists():
         sys.exit(f"{args.run_dir}: no profiles.csv (is it a salto output folder?)")
@@ -119,8 +131,18 @@ def main():
     les, dns, result = score(args.run_dir, dns_case)
     print_table(result)
     (args.run_dir / "validation.json").write_text(json.dumps(result, indent=2))
+    other = None
+    if args.other is not None:
+        if not (args.other / "profiles.csv").exists():
+            sys.exit(f"{args.other}: no profiles.csv")
+        other_les, _, other_result = score(args.other, dns_case)
+        print(f"\n{args.with_label}:")
+        print_table(other_result)
+        (args.other / "validation.json").write_text(json.dumps(other_result, indent=2))
+        other = (args.with_label, other_les, other_result)
     png = args.png or (args.run_dir / f"profiles_vs_mkm{dns_case}.png")
-    plot(les, dns, result, png, load_openfoam_re180_smagorinsky() if dns_case == "180" else None)
+    reference = load_openfoam_re180_smagorinsky() if dns_case == "180" and other is None else None
+    plot(les, dns, result, png, reference, other)
     print(f"\nfigure: {png}")
 
 

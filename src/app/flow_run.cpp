@@ -30,8 +30,8 @@ namespace fs = std::filesystem;
 namespace {
 
 toml::value summary_table(const PreparedRun& run, const ChannelFlow& flow,
-                          const FlowStatistics& stats, double wall_s, double flow_step_s,
-                          long long timed_steps) {
+                          const FlowStatistics& stats, double start_time, double wall_s,
+                          double flow_step_s, long long timed_steps) {
   const FlowSummary fs_ = stats.summary(flow);
   const ChannelGrid& g = flow.grid();
   toml::table flow_t;
@@ -45,6 +45,8 @@ toml::value summary_table(const PreparedRun& run, const ChannelFlow& flow,
   flow_t["dpdx_drive"] = flow.state().dpdx_drive;
   flow_t["steps"] = static_cast<std::int64_t>(flow.state().step);
   flow_t["time"] = flow.state().time;
+  flow_t["start_time"] =
+      start_time; // of this run: simulated time per wall time is (time - start_time) / flow_step_s
   flow_t["stats_samples"] = static_cast<std::int64_t>(fs_.samples);
   flow_t["averaging_time"] = fs_.averaging_time;
   flow_t["cells"] = static_cast<std::int64_t>(g.cells());
@@ -136,6 +138,7 @@ int run_flow_case(const PreparedRun& run, const RunOptions& options) {
   if (grains) grains->step(flow);
 
   const RunClock clock(rs.end_time, rs.steps);
+  const double start_time = flow.state().time;
   const bool adaptive_dt = flow.params().fixed_dt <= 0.0;
   ProgressReporter progress(world.is_root() && !options.quiet, rs.progress_interval_s,
                             flow.state().step + rs.steps, rs.end_time);
@@ -196,7 +199,8 @@ int run_flow_case(const PreparedRun& run, const RunOptions& options) {
   if (rs.write_fields)
     write_fields((run.output / "fields.h5").string(), (run.output / "fields.xdmf").string(), flow);
   const double wall_s = seconds_since(t_start);
-  toml::value summary = summary_table(run, flow, stats, wall_s, flow_step_s, timed_steps);
+  toml::value summary =
+      summary_table(run, flow, stats, start_time, wall_s, flow_step_s, timed_steps);
   if (stopped) summary.as_table()["status"] = std::string("stopped by ") + signal_name(stopped);
   std::vector<std::pair<std::string, ParticleRecorder::Result>> grain_results;
   if (grains) {

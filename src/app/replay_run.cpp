@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 
 #include "app/run_support.hpp"
 #include "core/errors.hpp"
@@ -17,6 +18,7 @@
 #include "core/run_clock.hpp"
 #include "core/stop_request.hpp"
 #include "coupling/grains_in_flow.hpp"
+#include "coupling/openfoam_channel.hpp"
 #include "coupling/snapshot_file.hpp"
 #include "particles/particle_setup.hpp"
 
@@ -32,7 +34,13 @@ int run_replay_case(const PreparedRun& run, const RunOptions& options) {
   const ChannelGrid grid(grid_spec_from_case(scene), world.rank(), world.size());
   const FlowParams fp = flow_params_from_case(scene);
   const std::string& file = rs.replay_file;
-  const std::vector<double> times = snapshot_times(file, grid, world.get(), fp.roughness.height);
+  // An OpenFOAM case folder, or the snapshots.h5 of an earlier salto LES.
+  std::optional<OpenFoamChannel> foam;
+  if (is_openfoam_case(file))
+    foam.emplace(file, grid, scene.real("flow.replay.openfoam_u_tau"),
+                 scene.real("flow.replay.openfoam_h"));
+  const std::vector<double> times =
+      foam ? foam->times() : snapshot_times(file, grid, world.get(), fp.roughness.height);
   std::vector<GrainGroupSpec> specs;
   for (const auto& g : run.groups)
     specs.push_back(grain_group_from_case(g.name, g.scene));
@@ -60,7 +68,10 @@ int run_replay_case(const PreparedRun& run, const RunOptions& options) {
   const bool cached = snapshot_bytes * static_cast<double>(times.size()) < 0.25 * memory;
   std::vector<FlowSnapshot> cache;
   auto load = [&](std::size_t n, FlowSnapshot& into) {
-    read_snapshot(file, static_cast<int>(n), grid, fp.bottom, fp.top, world.get(), state);
+    if (foam)
+      foam->read(n, fp.bottom, fp.top, world.get(), state);
+    else
+      read_snapshot(file, static_cast<int>(n), grid, fp.bottom, fp.top, world.get(), state);
     into.capture(state, grid, needs, world.get());
   };
   if (cached)

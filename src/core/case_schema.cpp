@@ -87,7 +87,13 @@ const std::vector<KeySpec>& case_schema() {
       integer("run.snapshot_interval", 0, 0, inf,
               "flow steps between velocity snapshots in snapshots.h5, for replay (0: none)"),
       text("flow.replay.file", "", {},
-           "snapshots.h5 of an earlier LES, for flow.mode = \"replay\""),
+           "snapshots.h5 of an earlier LES, or an OpenFOAM case folder (ASCII U and C), for "
+           "flow.mode = \"replay\""),
+      real("flow.replay.openfoam_u_tau", 0.0, 0, inf,
+           "friction velocity of an OpenFOAM case, in its units (m/s): velocities become "
+           "u/u_tau, times t u_tau/h"),
+      real("flow.replay.openfoam_h", 1.0, 1e-12, inf,
+           "channel half-height of an OpenFOAM case, in its units (m)"),
       // Particles (units: d, u*, d/u*).
       integer("particles.count", 0, 0, 1e8, "number of grains (0: no particles)"),
       real("particles.release_time", 0.0, 0, inf,

@@ -1,0 +1,158 @@
+#!/bin/bash
+# The accuracy-cost ladder: one knob at a time from a base setting, each rung
+# scored against the Moser-Kim-Mansour DNS (flow) or the finest setting of
+# its knob (particles), against the wall time it costs per simulated unit.
+# tools/accuracy_cost.py turns ACCURACY_DIR into accuracy_cost.csv, a table
+# (accuracy_cost.md) and a log-log figure (accuracy_cost.png).
+#
+#   bash bench/run_accuracy_cost.sh [particles] [interpolation] [flow] [pressure]
+#
+# (no argument: all four). Parts:
+#   particles      cases/study_particles.toml in the log-law flow: particle dt,
+#                  Basset window, collisions, force set (a salto sweep per knob)
+#   interpolation  trilinear against cubic: two grain groups in one live
+#                  Re_tau = 180 LES (cases/channel180.toml from a developed state)
+#   flow           the smooth Re_tau = 590 channel (cases/channel590.toml, the
+#                  MKM chan590 case) from a developed state carried onto each
+#                  grid (flow.init.type = "state"): four grids up to the thesis
+#                  grid at CFL 1, and on the FLOW_BASE_GRID the CFL target, SGS
+#                  model and constant; FLOW_SETTLE h/u_tau to settle, then
+#                  FLOW_AVERAGE of statistics
+#   pressure       fft against petsc at three tolerances: PRESSURE_STEPS fixed
+#                  steps from the same state on the FLOW_BASE_GRID
+# Environment: SALTO (build/salto), RANKS (2), ACCURACY_DIR (output/accuracy_cost),
+# FLOW_STATE (a developed smooth 590 checkpoint, any grid; made with
+# tools/develop_590.sh when missing), FLOW_SETTLE (1.0), FLOW_AVERAGE (2.0),
+# FLOW_BASE_GRID ("60 56 50"), PRESSURE_STEPS (40).
+set -euo pipefail
+SALTO=${SALTO:-build/salto}
+RANKS=${RANKS:-2}
+DIR=${ACCURACY_DIR:-output/accuracy_cost}
+FLOW_STATE=${FLOW_STATE:-output/channel590_develop/checkpoint.h5}
+FLOW_SETTLE=${FLOW_SETTLE:-1.0}
+FLOW_AVERAGE=${FLOW_AVERAGE:-2.0}
+FLOW_BASE_GRID=${FLOW_BASE_GRID:-"60 56 50"}
+PRESSURE_STEPS=${PRESSURE_STEPS:-40}
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+MPIRUN=(mpirun --oversubscribe -np "$RANKS")
+parts=("$@")
+[ ${#parts[@]} -gt 0 ] || parts=(particles interpolation flow pressure)
+mkdir -p "$DIR"
+echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)" \
+  > "$DIR/machine.txt"
+py() { /usr/bin/python3 "$@"; }
+
+# A sweep of one particle knob: the study scene with a [sweep] table.
+particle_knob() { # name, key, values (TOML array)
+  local scene="$DIR/particles/$1.toml"
+  mkdir -p "$DIR/particles"
+  { cat cases/study_particles.toml; printf '\n[sweep]\n"%s" = %s\n' "$2" "$3"; } > "$scene"
+  echo "accuracy-cost: particles, $1 = $3"
+  "$SALTO" sweep "$scene" -o "$DIR/particles/$1" -j "$RANKS" -q
+}
+
+run_particles() {
+  particle_knob dt particles.dt '[0.08, 0.04, 0.02, 0.01, 0.005]'
+  particle_knob basset_window particles.basset.window '[4, 16, 32, 128, 512]'
+  particle_knob collisions particles.collisions '[false, true]'
+  particle_knob forces particles.forces '[["weight", "drag"],
+    ["weight", "drag", "lift", "magnus", "added_mass", "fluid_acceleration"],
+    ["weight", "drag", "basset", "magnus", "added_mass", "fluid_acceleration"],
+    ["weight", "drag", "lift", "basset", "added_mass", "fluid_acceleration"],
+    ["weight", "drag", "lift", "basset", "magnus", "added_mass", "fluid_acceleration"]]'
+}
+
+run_interpolation() {
+  local out="$DIR/interpolation" state="$DIR/interpolation/state180/checkpoint.h5"
+  mkdir -p "$out"
+  if [ ! -f "$state" ]; then
+    echo "accuracy-cost: developing the Re_tau = 180 channel for the interpolation rung"
+    "${MPIRUN[@]}" "$SALTO" run cases/channel180.toml -o "$out/state180" -q \
+      --set run.end_time=25 --set run.write_fields=false
+  fi
+  local t0
+  t0=$(py -c "import h5py, sys; print(float(h5py.File(sys.argv[1], 'r')['time'][()]))" "$state")
+  local scene="$out/interpolation.toml"
+  { cat cases/channel180.toml
+    printf '\n[particles]\ncount = 500\ncollisions = false\ntau_ratio = 2.43\ntau_c = 0.032\n'
+    printf 'rp = 73.0\ndt = 0.02\nseed_height = 3.0\n[particles.stats]\ndiscard_jumps = 5\n'
+    printf '[[particles.group]]\nname = "trilinear"\ninterpolation = "trilinear"\n'
+    printf '[[particles.group]]\nname = "cubic"\ninterpolation = "cubic"\n'; } > "$scene"
+  echo "accuracy-cost: interpolation, trilinear and cubic grains in one live LES at Re_tau 180"
+  "${MPIRUN[@]}" "$SALTO" run "$scene" -o "$out/run" -q --set "run.restart=\"$state\"" \
+    --set run.end_time="$(py -c "print($t0 + 8.0)")" --set flow.stats.start_time="$t0" \
+    --set run.write_fields=false
+}
+
+flow_state() {
+  [ -f "$FLOW_STATE" ] || bash tools/develop_590.sh cases/channel590.toml "$FLOW_STATE" >&2
+  py -c "import h5py, sys; print(float(h5py.File(sys.argv[1], 'r')['time'][()]))" "$FLOW_STATE"
+}
+
+# One flow rung: the 590 channel from the carried state on a grid, with keys.
+flow_rung() { # folder, "nx ny nz", --set ...
+  local folder=$1 grid=$2 nx ny nz
+  shift 2
+  read -r nx ny nz <<<"$grid"
+  local t0 t_stats t_end
+  t0=$(flow_state)
+  t_stats=$(py -c "print($t0 + $FLOW_SETTLE)")
+  t_end=$(py -c "print($t0 + $FLOW_SETTLE + $FLOW_AVERAGE)")
+  echo "accuracy-cost: flow $folder ($nx x $ny x $nz $*)"
+  "${MPIRUN[@]}" "$SALTO" run cases/channel590.toml -o "$DIR/flow/$folder" -q \
+    --set 'flow.init.type="state"' --set "flow.init.file=\"$FLOW_STATE\"" \
+    --set flow.grid.nx="$nx" --set flow.grid.ny="$ny" --set flow.grid.nz="$nz" \
+    --set run.end_time="$t_end" --set flow.stats.start_time="$t_stats" \
+    --set run.snapshot_interval=0 --set run.write_fields=false --set run.checkpoint_interval=0 \
+    "$@"
+}
+
+run_flow() {
+  mkdir -p "$DIR/flow"
+  flow_rung grid_48 "48 44 40"
+  flow_rung grid_60 "60 56 50"
+  flow_rung grid_90 "90 82 76"
+  flow_rung grid_120 "120 110 100"
+  for cfl in 1.5 2.0 3.0; do
+    flow_rung "cfl_$cfl" "$FLOW_BASE_GRID" --set flow.time.cfl="$cfl"
+  done
+  for model in wale dynamic none; do
+    flow_rung "sgs_$model" "$FLOW_BASE_GRID" --set "flow.sgs.model=\"$model\""
+  done
+  for cs in 0.065 0.13; do
+    flow_rung "cs_$cs" "$FLOW_BASE_GRID" --set flow.sgs.cs="$cs"
+  done
+}
+
+# Pressure solvers: the same fixed steps from the same state; petsc's velocity
+# is scored against fft's.
+run_pressure() {
+  mkdir -p "$DIR/pressure"
+  local nx ny nz
+  read -r nx ny nz <<<"$FLOW_BASE_GRID"
+  flow_state > /dev/null
+  local common=(--set 'flow.init.type="state"' --set "flow.init.file=\"$FLOW_STATE\""
+    --set flow.grid.nx="$nx" --set flow.grid.ny="$ny" --set flow.grid.nz="$nz"
+    --set run.steps="$PRESSURE_STEPS" --set flow.time.fixed_dt=1e-3
+    --set run.write_fields=false --set run.checkpoint_interval=0)
+  echo "accuracy-cost: pressure fft ($PRESSURE_STEPS steps)"
+  "${MPIRUN[@]}" "$SALTO" run cases/channel590.toml -o "$DIR/pressure/fft" -q "${common[@]}"
+  for rtol in 1e-4 1e-6 1e-8; do
+    echo "accuracy-cost: pressure petsc rtol $rtol"
+    "${MPIRUN[@]}" "$SALTO" run cases/channel590.toml -o "$DIR/pressure/petsc_$rtol" -q \
+      "${common[@]}" --set 'flow.pressure.solver="petsc"' \
+      --set "flow.pressure.petsc_options=\"-ksp_type cg -pc_type gamg -ksp_rtol $rtol\""
+  done
+}
+
+for part in "${parts[@]}"; do
+  case $part in
+    particles) run_particles ;;
+    interpolation) run_interpolation ;;
+    flow) run_flow ;;
+    pressure) run_pressure ;;
+    *) echo "run_accuracy_cost.sh: unknown part '$part' (particles, interpolation, flow, pressure)" >&2
+       exit 2 ;;
+  esac
+done
+py tools/accuracy_cost.py "$DIR"

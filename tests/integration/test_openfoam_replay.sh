@@ -1,0 +1,75 @@
+# Grains in a replay of an OpenFOAM case (flow.replay.file = the case folder):
+# a synthetic structured channel mesh with ASCII U and C in two time
+# directories, lengths in metres (h = 0.5 m, u_tau = 0.02 m/s); the replay runs
+# on 1 and 2 ranks with the same jumps, and bad OpenFOAM input exits 2 naming
+# the file, leaving the output folder untouched.
+source "$(dirname "$0")/common.sh"
+FOAM=$WORK/foam
+/usr/bin/python3 - "$FOAM" <<'PY'
+import math, os, sys
+root = sys.argv[1]
+nx, ny, nz, h, u_tau = 16, 24, 12, 0.5, 0.02
+def field(path, name, rows):
+    with open(path, "w") as f:
+        f.write("FoamFile\n{\n    version     2.0;\n    format      ascii;\n"
+                f"    class       volVectorField;\n    object      {name};\n}}\n\n"
+                f"internalField   nonuniform List<vector> \n{len(rows)}\n(\n")
+        f.writelines(f"({a:.9g} {b:.9g} {c:.9g})\n" for a, b, c in rows)
+        f.write(")\n;\n\nboundaryField\n{\n}\n")
+os.makedirs(f"{root}/system")
+open(f"{root}/system/controlDict", "w").write("FoamFile\n{\n}\n")
+for t, phase in (("100", 0.0), ("101", 0.4), ("102", 0.8)):
+    os.makedirs(f"{root}/{t}")
+    c, u = [], []
+    for k in range(nz):
+        for j in range(ny):
+            for i in range(nx):
+                eta = -1 + 2 * (j + 0.5) / ny
+                y = 1 + math.tanh(1.8 * eta) / math.tanh(1.8)
+                x, z = (i + 0.5) * 4.0 / nx, (k + 0.5) * 2.0 / nz
+                wall = min(y, 2 - y)
+                ux = 18 * math.tanh(8 * wall) + 2 * math.sin(math.pi * z + phase) * wall
+                c.append((x * h, y * h, z * h))
+                u.append((ux * u_tau, 0.0, 0.5 * math.sin(math.pi * x / 2 + phase) * wall * u_tau))
+    field(f"{root}/{t}/U", "U", u)
+    if t == "100":
+        field(f"{root}/{t}/C", "C", c)
+PY
+QS=$SRC/cases/quickstart.toml
+KEYS=(--set flow.mode=replay --set "flow.replay.file=\"$FOAM\"" --set flow.replay.openfoam_u_tau=0.02
+      --set flow.replay.openfoam_h=0.5 --set flow.grid.nx=24 --set flow.grid.ny=32 --set flow.grid.nz=16
+      --set flow.grid.lx=4.0 --set flow.grid.lz=2.0 --set particles.count=40 --set particles.end_time=60
+      --set particles.collisions=false -q)
+"$SALTO" run "$QS" -o "$WORK/one" "${KEYS[@]}"
+$MPIRUN -np 2 "$SALTO" run "$QS" -o "$WORK/two" "${KEYS[@]}"
+jumps=$(($(wc -l < "$WORK/one/jumps.csv") - 1))
+[ "$jumps" -gt 20 ] || fail "only $jumps jumps in the OpenFOAM replay"
+cmp "$WORK/one/jumps.csv" "$WORK/two/jumps.csv" || fail "1 and 2 ranks differ in the OpenFOAM replay"
+echo "OpenFOAM replay: $jumps jumps, identical on 1 and 2 ranks"
+# Bad input: exit 2, the file named, the output folder as it was.
+OUT=$WORK/out
+mkdir -p "$OUT"
+echo "keep me" > "$OUT/sentinel"
+expect_bad() { # description, expected text, args...
+  local what=$1 text=$2
+  shift 2
+  set +e
+  msg=$("$SALTO" run "$QS" "${KEYS[@]}" "$@" -o "$OUT" 2>&1)
+  rc=$?
+  set -e
+  [ $rc -eq 2 ] || fail "$what: exit code $rc, expected 2 ($msg)"
+  grep -qF -- "$text" <<<"$msg" || fail "$what: message '$msg' does not name '$text'"
+  [ "$(ls "$OUT")" = "sentinel" ] || fail "$what: output folder changed"
+  echo "ok: $what -> $msg"
+}
+expect_bad "no u_tau" "openfoam_u_tau" --set flow.replay.openfoam_u_tau=0
+expect_bad "another box" "$FOAM/100/C" --set flow.grid.lx=6.0
+expect_bad "wrong h" "openfoam_h" --set flow.replay.openfoam_h=1.0
+sed -i 's/format      ascii/format      binary/' "$FOAM/101/U"
+expect_bad "binary U" "$FOAM/101/U"
+sed -i 's/format      binary/format      ascii/' "$FOAM/101/U"
+head -c 5000 "$FOAM/102/U" > "$WORK/cut" && mv "$WORK/cut" "$FOAM/102/U"
+expect_bad "truncated U" "$FOAM/102/U"
+rm "$FOAM/100/C"
+expect_bad "no cell centres" "writeCellCentres"
+echo "1 passed, 0 failed"

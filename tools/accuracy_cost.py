@@ -1,0 +1,253 @@
+#!/usr/bin/python3
+"""The accuracy-cost ladder from the runs of bench/run_accuracy_cost.sh.
+
+Usage: /usr/bin/python3 tools/accuracy_cost.py DIR
+
+Reads DIR/flow/* (scored against MKM chan590 with tools/compare_mkm.py's
+score), DIR/pressure/* (petsc's velocity against fft's after the same steps),
+DIR/particles/KNOB/results.csv (H, L, u_p and the dispersion exponents against
+the finest setting of the knob) and DIR/interpolation (trilinear against
+cubic), and writes DIR/accuracy_cost.csv, DIR/accuracy_cost.md and
+DIR/accuracy_cost.png (error against wall time per simulated unit, both axes
+logarithmic, one curve per knob). A part that was not run is left out.
+"""
+import csv
+import json
+import math
+import sys
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from compare_mkm import score  # noqa: E402
+
+# The finest setting of each particle knob: the reference of its rungs.
+PARTICLE_REFERENCE = {"dt": "0.005", "basset_window": "512", "collisions": "true",
+                      "forces": "all"}
+FORCE_NAMES = ["weight", "drag", "lift", "basset", "magnus", "added_mass", "fluid_acceleration"]
+FLOW_ORDER = ["grid", "cfl", "sgs", "cs"]
+
+
+def force_label(text):
+    """['weight','drag',...] as 'all', 'all but X' or 'weight+drag'."""
+    names = [n.strip().strip('"') for n in text.strip("[]").split(",") if n.strip()]
+    missing = [n for n in FORCE_NAMES if n not in names]
+    if not missing:
+        return "all"
+    if len(missing) == 1:
+        return f"all but {missing[0]}"
+    return "+".join(names)
+
+
+def flow_rows(base):
+    rows = []
+    for folder in sorted((base / "flow").glob("*/")):
+        if not (folder / "summary.json").exists():
+            continue
+        summary = json.loads((folder / "summary.json").read_text())
+        if summary.get("status") != "ok" or summary["flow"]["averaging_time"] <= 0:
+            continue
+        _, _, r = score(folder, 590)
+        q = r["quantities"]
+        knob, _, setting = folder.name.partition("_")
+        simulated = summary["flow"]["time"] - summary["flow"]["start_time"]
+        e_ub = abs(q["U_bulk+"]["relative_error"])
+        e_u = abs(q["peak u_rms+"]["relative_error"])
+        e_l2 = r["U_plus_relative_L2"]
+        rows.append({
+            "part": "flow", "knob": knob, "setting": setting,
+            "error": max(e_ub, e_u, e_l2),
+            "detail": f"U_bulk+ {100 * q['U_bulk+']['relative_error']:+.1f} %, "
+                      f"u_rms+ peak {100 * q['peak u_rms+']['relative_error']:+.1f} %, "
+                      f"L2(U+) {100 * e_l2:.1f} %",
+            "cost": summary["timing"]["flow_step_s"] / simulated,
+            "cost_unit": f"wall s per h/u_tau on {summary['timing']['mpi_ranks']} ranks",
+            "ns_per_cell_step": summary["timing"]["flow_ns_per_cell_step"],
+            "grid": "x".join(str(v) for v in r["grid"]),
+            "averaging_time": summary["flow"]["averaging_time"],
+            "folder": str(folder.relative_to(base)),
+        })
+    key = {k: i for i, k in enumerate(FLOW_ORDER)}
+    rows.sort(key=lambda r: (key.get(r["knob"], 99), r["cost"]))
+    return rows
+
+
+def velocity(path):
+    import h5py
+    with h5py.File(path, "r") as f:
+        return [np.asarray(f[c]) for c in ("u", "v", "w")]
+
+
+def pressure_rows(base):
+    rows = []
+    ref_dir = base / "pressure" / "fft"
+    if not (ref_dir / "checkpoint.h5").exists():
+        return rows
+    ref = velocity(ref_dir / "checkpoint.h5")
+    norm = math.sqrt(sum(float(np.sum(c * c)) for c in ref))
+    for folder in sorted((base / "pressure").glob("*/")):
+        if not (folder / "checkpoint.h5").exists():
+            continue
+        summary = json.loads((folder / "summary.json").read_text())
+        vel = velocity(folder / "checkpoint.h5")
+        diff = math.sqrt(sum(float(np.sum((a - b) ** 2)) for a, b in zip(vel, ref))) / norm
+        timing = summary["timing"]
+        solve = timing["phases_s"].get("pressure_solve", 0.0)
+        rows.append({
+            "part": "pressure", "knob": "solver", "setting": folder.name,
+            "error": diff,
+            "detail": f"pressure solve {100 * solve / max(timing['flow_step_s'], 1e-30):.0f} % "
+                      f"of the step, {summary['flow']['pressure_iterations_last']} iterations",
+            "cost": timing["flow_ns_per_cell_step"], "cost_unit": "ns/cell/step",
+            "ns_per_cell_step": timing["flow_ns_per_cell_step"],
+            "folder": str(folder.relative_to(base)),
+        })
+    return rows
+
+
+def read_results(path):
+    with open(path) as f:
+        return list(csv.DictReader(f))
+
+
+def particle_errors(row, ref):
+    def rel(k):
+        a, b = float(row[k]), float(ref[k])
+        return abs(a - b) / abs(b) if b else float("nan")
+    e = {k: rel(k) for k in ("H_mean", "L_mean", "up_mean")}
+    g = {k: abs(float(row[k]) - float(ref[k])) for k in ("gamma_x_local", "gamma_z_local")
+         if row.get(k) not in (None, "") and ref.get(k) not in (None, "")}
+    # Sampling noise of the means: the reference's standard errors.
+    jumps = max(float(ref["jumps"]), 1.0)
+    noise = max(float(ref[s]) / float(ref[m]) for m, s in
+                (("H_mean", "H_std"), ("L_mean", "L_std"), ("up_mean", "up_std"))) / math.sqrt(jumps)
+    return e, g, noise
+
+
+def particle_rows(base):
+    rows = []
+    for knob, reference in PARTICLE_REFERENCE.items():
+        path = base / "particles" / knob / "results.csv"
+        if not path.exists():
+            continue
+        runs = [r for r in read_results(path) if r["exit_code"] == "0"]
+        key = next(k for k in runs[0] if k.startswith("particles."))
+        label = (lambda r: force_label(r[key])) if knob == "forces" else (lambda r: r[key])
+        ref = next((r for r in runs if label(r) == reference), None)
+        if ref is None:
+            continue
+        for r in runs:
+            e, g, noise = particle_errors(r, ref)
+            dt = float(r[key]) if knob == "dt" else 0.02
+            ns = float(r["particle_ns_per_particle_step"])
+            rows.append({
+                "part": "particles", "knob": knob, "setting": label(r),
+                "error": max(e.values()),
+                "detail": f"H {100 * e['H_mean']:.1f} %, L {100 * e['L_mean']:.1f} %, "
+                          f"u_p {100 * e['up_mean']:.1f} %"
+                          + "".join(f", {k.split('_')[1]} exponent {v:.2f}" for k, v in g.items())
+                          + f" (noise {100 * noise:.1f} %)",
+                "cost": ns / dt, "cost_unit": "ns per grain per d/u*",
+                "ns_per_grain_step": ns,
+                "folder": str((path.parent / r["folder"]).relative_to(base)),
+            })
+    folder = base / "interpolation" / "run" / "groups"
+    if (folder / "cubic" / "results.toml").exists():
+        import tomllib
+        res = {n: tomllib.loads((folder / n / "results.toml").read_text())
+               for n in ("trilinear", "cubic")}
+        text = {n: {k: str(v) for k, v in res[n].items()} for n in res}
+        for n in ("trilinear", "cubic"):
+            e, g, noise = particle_errors(text[n], text["cubic"])
+            ns = float(res[n]["particle_ns_per_particle_step"])
+            rows.append({
+                "part": "particles", "knob": "interpolation", "setting": n,
+                "error": max(e.values()),
+                "detail": f"H {100 * e['H_mean']:.1f} %, L {100 * e['L_mean']:.1f} %, "
+                          f"u_p {100 * e['up_mean']:.1f} % (live LES 180; noise {100 * noise:.1f} %)",
+                "cost": ns / 0.02, "cost_unit": "ns per grain per d/u*",
+                "ns_per_grain_step": ns, "folder": str((folder / n).relative_to(base)),
+            })
+    return rows
+
+
+def write_csv(rows, path):
+    cols = ["part", "knob", "setting", "error", "detail", "cost", "cost_unit", "ns_per_cell_step",
+            "ns_per_grain_step", "grid", "averaging_time", "folder"]
+    with open(path, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=cols, extrasaction="ignore")
+        w.writeheader()
+        for r in rows:
+            w.writerow({k: (f"{v:.6g}" if isinstance(v, float) else v) for k, v in r.items()})
+
+
+def write_markdown(rows, path, machine):
+    lines = [f"Accuracy against cost ({machine})", ""]
+    for part, title, err in (("flow", "Flow (smooth Re_tau = 590 against MKM chan590)",
+                              "error: largest of U_bulk+, u_rms+ peak, L2(U+)"),
+                             ("pressure", "Pressure solver (velocity against fft's after the same steps)",
+                              "relative L2 difference"),
+                             ("particles", "Particles (against the finest setting of each knob)",
+                              "error: largest of H, L, u_p")):
+        sel = [r for r in rows if r["part"] == part]
+        if not sel:
+            continue
+        lines += [f"### {title}", "", f"| knob | setting | {err} | details | cost |",
+                  "|---|---|---|---|---|"]
+        for r in sel:
+            lines.append(f"| {r['knob']} | {r['setting']} | {100 * r['error']:.2g} % | {r['detail']} "
+                         f"| {r['cost']:.3g} {r['cost_unit']} |")
+        lines.append("")
+    Path(path).write_text("\n".join(lines))
+
+
+def plot(rows, png):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    panels = [("flow", "flow: error against MKM 590"), ("pressure", "pressure: against fft"),
+              ("particles", "particles: error against the finest setting")]
+    panels = [p for p in panels if any(r["part"] == p[0] for r in rows)]
+    if not panels:
+        return
+    fig, axes = plt.subplots(1, len(panels), figsize=(5.2 * len(panels), 4.3), squeeze=False)
+    for ax, (part, title) in zip(axes[0], panels):
+        sel = [r for r in rows if r["part"] == part]
+        for i, knob in enumerate(dict.fromkeys(r["knob"] for r in sel)):
+            pts = sorted((r for r in sel if r["knob"] == knob), key=lambda r: r["cost"])
+            floor = 1e-4 if part != "pressure" else 1e-16
+            xs = [r["cost"] for r in pts]
+            ys = [max(r["error"], floor) for r in pts]
+            ax.loglog(xs, ys, "o-", color=f"C{i}", label=knob)
+            for r, x, y in zip(pts, xs, ys):
+                ax.annotate(r["setting"], (x, y), fontsize=7, xytext=(3, 3),
+                            textcoords="offset points")
+        ax.set_xlabel(sel[0]["cost_unit"])
+        ax.set_ylabel("relative error")
+        ax.set_title(title, fontsize=10)
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(png, dpi=120)
+
+
+def main():
+    if len(sys.argv) != 2:
+        raise SystemExit("usage: tools/accuracy_cost.py DIR")
+    base = Path(sys.argv[1])
+    if not base.is_dir():
+        raise SystemExit(f"{base}: not a folder of bench/run_accuracy_cost.sh runs")
+    rows = flow_rows(base) + pressure_rows(base) + particle_rows(base)
+    if not rows:
+        raise SystemExit(f"{base}: no finished rungs found")
+    machine = (base / "machine.txt").read_text().strip() if (base / "machine.txt").exists() else ""
+    write_csv(rows, base / "accuracy_cost.csv")
+    write_markdown(rows, base / "accuracy_cost.md", machine)
+    plot(rows, base / "accuracy_cost.png")
+    print((base / "accuracy_cost.md").read_text())
+    print(f"written: {base / 'accuracy_cost.csv'}, accuracy_cost.md, accuracy_cost.png")
+
+
+if __name__ == "__main__":
+    main()
