@@ -46,9 +46,10 @@ developed-590: build
 	cp $(BUILD_DIR)/developed/channel590_run/checkpoint.h5 $(BUILD_DIR)/developed/channel590.h5
 
 # The thesis's studies at Re_tau = 590 in one command (tools/thesis.sh): develops
-# the rough-walled LES unless THESIS_STATE holds a developed state, runs every
-# grain group of cases/thesis.toml in the one LES, writes the figures and
-# tables into output/thesis (thesis_report.md). Hours on a 2-core laptop.
+# the rough-walled LES on a coarse grid and carries it onto the thesis grid
+# unless THESIS_STATE holds a developed state, runs every grain group of
+# cases/thesis.toml in the one LES, writes the figures and tables into
+# output/thesis (thesis_report.md). About an hour on 2 ranks of a 2-core laptop.
 thesis: build
 	RANKS=$(JOBS) tools/thesis.sh
 

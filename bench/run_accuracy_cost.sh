@@ -18,8 +18,9 @@
 #                  grid at CFL 1, and on the FLOW_BASE_GRID the CFL target, SGS
 #                  model and constant; FLOW_SETTLE h/u_tau to settle, then
 #                  FLOW_AVERAGE of statistics
-#   pressure       fft against petsc at three tolerances: PRESSURE_STEPS fixed
-#                  steps from the same state on the FLOW_BASE_GRID
+#   pressure       fft against petsc (CG + GAMG) at three tolerances and CG +
+#                  hypre BoomerAMG: PRESSURE_STEPS fixed steps from the same
+#                  state on the FLOW_BASE_GRID
 # Environment: SALTO (build/salto), RANKS (2), ACCURACY_DIR (output/accuracy_cost),
 # FLOW_STATE (a developed smooth 590 checkpoint, any grid; made with
 # tools/develop_590.sh when missing), FLOW_SETTLE (1.0), FLOW_AVERAGE (2.0),
@@ -48,7 +49,8 @@ particle_knob() { # name, key, values (TOML array)
   mkdir -p "$DIR/particles"
   { cat cases/study_particles.toml; printf '\n[sweep]\n"%s" = %s\n' "$2" "$3"; } > "$scene"
   echo "accuracy-cost: particles, $1 = $3"
-  "$SALTO" sweep "$scene" -o "$DIR/particles/$1" -j "$RANKS" -q
+  "$SALTO" sweep "$scene" -o "$DIR/particles/$1" -j "$RANKS" > "$DIR/particles/$1.log" 2>&1 ||
+    { tail -5 "$DIR/particles/$1.log" >&2; exit 1; }
 }
 
 run_particles() {
@@ -143,6 +145,13 @@ run_pressure() {
       "${common[@]}" --set 'flow.pressure.solver="petsc"' \
       --set "flow.pressure.petsc_options=\"-ksp_type cg -pc_type gamg -ksp_rtol $rtol\""
   done
+  # hypre's BoomerAMG with aggressive coarsening: fewer, cheaper cycles on the stretched grid.
+  echo "accuracy-cost: pressure petsc + BoomerAMG rtol 1e-6"
+  "${MPIRUN[@]}" "$SALTO" run cases/channel590.toml -o "$DIR/pressure/boomeramg_1e-6" -q \
+    "${common[@]}" --set 'flow.pressure.solver="petsc"' \
+    --set "flow.pressure.petsc_options=\"-ksp_type cg -pc_type hypre -pc_hypre_type boomeramg \
+-pc_hypre_boomeramg_strong_threshold 0.25 -pc_hypre_boomeramg_agg_nl 1 -pc_hypre_boomeramg_P_max 4 \
+-ksp_rtol 1e-6\""
 }
 
 for part in "${parts[@]}"; do

@@ -125,6 +125,12 @@ def particle_errors(row, ref):
     return e, g, noise
 
 
+def bed_impact_rate(folder):
+    """Bed impacts per grain per d/u* of a run: each splits a grain's step."""
+    summary = json.loads((folder / "summary.json").read_text())["particles"]
+    return summary["bed_impacts"] / max(summary["count"] * summary["time"], 1e-30)
+
+
 def particle_rows(base):
     rows = []
     for knob, reference in PARTICLE_REFERENCE.items():
@@ -141,15 +147,16 @@ def particle_rows(base):
             e, g, noise = particle_errors(r, ref)
             dt = float(r[key]) if knob == "dt" else 0.02
             ns = float(r["particle_ns_per_particle_step"])
+            impacts = bed_impact_rate(path.parent / r["folder"])
             rows.append({
                 "part": "particles", "knob": knob, "setting": label(r),
                 "error": max(e.values()),
                 "detail": f"H {100 * e['H_mean']:.1f} %, L {100 * e['L_mean']:.1f} %, "
                           f"u_p {100 * e['up_mean']:.1f} %"
                           + "".join(f", {k.split('_')[1]} exponent {v:.2f}" for k, v in g.items())
-                          + f" (noise {100 * noise:.1f} %)",
+                          + f" (noise {100 * noise:.1f} %); {impacts:.3f} bed impacts per grain per d/u*",
                 "cost": ns / dt, "cost_unit": "ns per grain per d/u*",
-                "ns_per_grain_step": ns,
+                "ns_per_grain_step": ns, "bed_impacts_per_grain_time": impacts,
                 "folder": str((path.parent / r["folder"]).relative_to(base)),
             })
     folder = base / "interpolation" / "run" / "groups"
@@ -174,7 +181,7 @@ def particle_rows(base):
 
 def write_csv(rows, path):
     cols = ["part", "knob", "setting", "error", "detail", "cost", "cost_unit", "ns_per_cell_step",
-            "ns_per_grain_step", "grid", "averaging_time", "folder"]
+            "ns_per_grain_step", "bed_impacts_per_grain_time", "grid", "averaging_time", "folder"]
     with open(path, "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=cols, extrasaction="ignore")
         w.writeheader()

@@ -3,8 +3,9 @@
 #  1. a developed rough-walled 590 LES: the state in THESIS_STATE when there
 #     is one (on the thesis grid: the run continues from it), else developed
 #     here from the initial condition on a grid half as fine in each direction
-#     (cases/thesis_flow.toml at the flow rate of cases/thesis.toml,
-#     THESIS_DEVELOP_TIME h/u_tau, about 16 times cheaper per h/u_tau), whose
+#     (tools/develop_590.sh: cases/thesis_flow.toml at the flow rate of
+#     cases/thesis.toml, THESIS_DEVELOP_TIME h/u_tau, about 16 times cheaper
+#     per h/u_tau), whose
 #     state the thesis grid starts from (flow.init.type = "state") and grows
 #     its small scales for THESIS_SETTLE_TIME h/u_tau before the grains go in;
 #  2. cases/thesis.toml: every grain group in the one LES for
@@ -35,18 +36,13 @@ if [ -f "$THESIS_STATE" ]; then
   start_keys=(--set "run.restart=\"$THESIS_STATE\"")
   settle=0
 else
-  read -r cnx cny cnz <<<"$THESIS_COARSE_GRID"
   echo "thesis: no developed state at $THESIS_STATE: developing the rough 590 LES from the" \
-       "initial condition for $THESIS_DEVELOP_TIME h/u_tau on the coarse grid $cnx x $cny x $cnz"
-  dev_dir=$(dirname "$THESIS_STATE")
+       "initial condition for $THESIS_DEVELOP_TIME h/u_tau on the coarse grid $THESIS_COARSE_GRID"
   u_bulk=$(sed -n 's/^u_bulk *= *\([0-9.]*\).*/\1/p' cases/thesis.toml | head -1)
-  "${MPIRUN[@]}" "$SALTO" run cases/thesis_flow.toml -o "$dev_dir" \
-    --set run.end_time="$THESIS_DEVELOP_TIME" --set run.snapshot_interval=0 \
-    --set run.write_fields=false --set 'flow.driving.mode="flow_rate"' \
-    --set flow.driving.u_bulk="$u_bulk" --set flow.grid.nx="$cnx" --set flow.grid.ny="$cny" \
-    --set flow.grid.nz="$cnz" --set flow.stats.start_time="$(py -c "print($THESIS_DEVELOP_TIME / 2)")"
-  [ "$dev_dir/checkpoint.h5" = "$THESIS_STATE" ] || cp "$dev_dir/checkpoint.h5" "$THESIS_STATE"
-  timing+=("develop from the initial condition on $cnx x $cny x $cnz ($THESIS_DEVELOP_TIME h/u_tau): $(( $(date +%s) - start )) s")
+  SALTO=$SALTO RANKS=$RANKS DEVELOP_TIME=$THESIS_DEVELOP_TIME DEVELOP_GRID=$THESIS_COARSE_GRID \
+    bash tools/develop_590.sh cases/thesis_flow.toml "$THESIS_STATE" \
+    --set 'flow.driving.mode="flow_rate"' --set flow.driving.u_bulk="$u_bulk"
+  timing+=("develop from the initial condition on $THESIS_COARSE_GRID ($THESIS_DEVELOP_TIME h/u_tau): $(( $(date +%s) - start )) s")
   t0=$(state_time "$THESIS_STATE")
   start_keys=(--set 'flow.init.type="state"' --set "flow.init.file=\"$THESIS_STATE\"")
   settle=$THESIS_SETTLE_TIME

@@ -87,3 +87,47 @@ py tools/compare_mkm.py "$WORK/salto" --dns 395 --with "$WORK/openfoam_profiles"
   echo "wall: OpenFOAM pimpleFoam $of_wall s; salto $salto_wall s (and $develop_wall s to develop from its initial condition)"
 } | tee -a "$WORK/scores.md"
 echo "figure: $WORK/channel395_salto_openfoam.png"
+
+# Grains driven by each flow: OpenFOAM continues for REPLAY_STEPS steps writing
+# U every REPLAY_EVERY steps (ASCII, with the cell centres), salto for the same
+# simulated time storing snapshots as often; the same grains then saltate in a
+# replay of each (OpenFOAM's velocity mapped onto salto's grid, in units of the
+# u_tau OpenFOAM's pressure gradient gave).
+REPLAY_STEPS=${REPLAY_STEPS:-400}
+REPLAY_EVERY=${REPLAY_EVERY:-8}
+GRAINS=${GRAINS:-300}
+GRAIN_TIME=${GRAIN_TIME:-1500} # d/u*
+echo "run_channel395: the flows for the grains ($REPLAY_STEPS more steps, U every $REPLAY_EVERY)"
+replay_end=$(py -c "print($OF_END + $REPLAY_STEPS * $dt)")
+foamDictionary "$of/system/controlDict" -entry startFrom -set latestTime >/dev/null
+foamDictionary "$of/system/controlDict" -entry endTime -set "$replay_end" >/dev/null
+foamDictionary "$of/system/controlDict" -entry writeInterval -set "$REPLAY_EVERY" >/dev/null
+foamDictionary "$of/system/controlDict" -entry functions -remove >/dev/null
+# The tutorial's starting field (0/U) is no part of the replayed period.
+(cd "$of" && rm -rf processor* 0 && decomposePar -latestTime > log.decomposePar2 2>&1 &&
+  mpirun --oversubscribe -np "$RANKS" pimpleFoam -parallel > log.pimpleFoam_replay 2>&1 &&
+  reconstructPar > log.reconstructPar2 2>&1 && rm -rf processor*)
+of_u_tau=$(py -c "import json; print(json.load(open('$WORK/openfoam_profiles/summary.json'))['flow']['u_tau'])")
+span_replay=$(py -c "print($REPLAY_STEPS * $dt * $u_tau_nominal)")
+salto_dt=$(py -c "print($dt * $u_tau_nominal)")
+mpirun --oversubscribe -np "$RANKS" "$SALTO" run cases/channel395.toml -o "$WORK/salto_replay" -q \
+  "${keys[@]}" --set "run.restart=\"$WORK/salto/checkpoint.h5\"" \
+  --set run.end_time="$(py -c "print($t_end + $span_replay)")" --set flow.time.fixed_dt="$salto_dt" \
+  --set run.snapshot_interval="$REPLAY_EVERY"
+grain_keys=(--set flow.mode=replay --set particles.count="$GRAINS" --set particles.collisions=false
+  --set particles.end_time="$GRAIN_TIME" --set particles.tau_ratio=2.43 --set particles.rp=73.0
+  --set particles.seed_height=3.0 --set particles.stats.discard_jumps=5 --set run.write_fields=false)
+"$SALTO" run cases/channel395.toml -o "$WORK/grains_openfoam" -q "${grain_keys[@]}" \
+  --set "flow.replay.file=\"$of\"" --set flow.replay.openfoam_u_tau="$of_u_tau"
+"$SALTO" run cases/channel395.toml -o "$WORK/grains_salto" -q "${grain_keys[@]}" \
+  --set "flow.replay.file=\"$WORK/salto_replay/snapshots.h5\""
+py - "$WORK" <<'PY' | tee -a "$WORK/scores.md"
+import sys, tomllib
+work = sys.argv[1]
+res = {n: tomllib.load(open(f"{work}/grains_{n}/results.toml", "rb")) for n in ("salto", "openfoam")}
+print("\n| grains (tau*/tau*c = 2.43, Rp = 73) driven by | H/d | L/d | u_p/u* | jumps |")
+print("|---|---|---|---|---|")
+for n, label in (("salto", "salto LES"), ("openfoam", "OpenFOAM LES (replay of its U)")):
+    r = res[n]
+    print(f"| {label} | {r['H_mean']:.3f} | {r['L_mean']:.2f} | {r['up_mean']:.2f} | {r['jumps']} |")
+PY
