@@ -14,10 +14,10 @@
 #                  Re_tau = 180 LES (cases/channel180.toml from a developed state)
 #   flow           the smooth Re_tau = 590 channel (cases/channel590.toml, the
 #                  MKM chan590 case) from a developed state carried onto each
-#                  grid (flow.init.type = "state"): four grids up to the thesis
-#                  grid at CFL 1, and on the FLOW_BASE_GRID the CFL target, SGS
-#                  model and constant; FLOW_SETTLE h/u_tau to settle, then
-#                  FLOW_AVERAGE of statistics
+#                  grid (flow.init.type = "state") at the DNS's flow rate: four
+#                  grids up to the thesis grid at CFL 1, and on the
+#                  FLOW_BASE_GRID the CFL target, SGS model and constant;
+#                  FLOW_SETTLE h/u_tau to settle, then FLOW_AVERAGE of statistics
 #   pressure       fft against petsc (CG + GAMG) at three tolerances and CG +
 #                  hypre BoomerAMG: PRESSURE_STEPS fixed steps from the same
 #                  state on the FLOW_BASE_GRID
@@ -91,6 +91,12 @@ flow_state() {
   py -c "import h5py, sys; print(float(h5py.File(sys.argv[1], 'r')['time'][()]))" "$FLOW_STATE"
 }
 
+# The flow rate of the DNS (MKM chan590: U_b+ = 18.65 at Re_tau = 587): each
+# grid's wall friction adjusts to it within about an h/u_tau, so its error
+# shows as U_bulk+ = U_b/u_tau against 18.65; under the pressure gradient the
+# bulk would drift for ~9 h/u_tau after a change of grid.
+FLOW_DRIVE=(--set 'flow.driving.mode="flow_rate"' --set flow.driving.u_bulk=18.65)
+
 # One flow rung: the 590 channel from the carried state on a grid, with keys.
 flow_rung() { # folder, "nx ny nz", --set ...
   local folder=$1 grid=$2 nx ny nz
@@ -102,7 +108,7 @@ flow_rung() { # folder, "nx ny nz", --set ...
   t_end=$(py -c "print($t0 + $FLOW_SETTLE + $FLOW_AVERAGE)")
   echo "accuracy-cost: flow $folder ($nx x $ny x $nz $*)"
   "${MPIRUN[@]}" "$SALTO" run cases/channel590.toml -o "$DIR/flow/$folder" -q \
-    --set 'flow.init.type="state"' --set "flow.init.file=\"$FLOW_STATE\"" \
+    --set 'flow.init.type="state"' --set "flow.init.file=\"$FLOW_STATE\"" "${FLOW_DRIVE[@]}" \
     --set flow.grid.nx="$nx" --set flow.grid.ny="$ny" --set flow.grid.nz="$nz" \
     --set run.end_time="$t_end" --set flow.stats.start_time="$t_stats" \
     --set run.snapshot_interval=0 --set run.write_fields=false --set run.checkpoint_interval=0 \
@@ -136,7 +142,7 @@ run_pressure() {
   local common=(--set 'flow.init.type="state"' --set "flow.init.file=\"$FLOW_STATE\""
     --set flow.grid.nx="$nx" --set flow.grid.ny="$ny" --set flow.grid.nz="$nz"
     --set run.steps="$PRESSURE_STEPS" --set flow.time.fixed_dt=1e-3
-    --set run.write_fields=false --set run.checkpoint_interval=0)
+    --set run.write_fields=false --set run.checkpoint_interval=0 "${FLOW_DRIVE[@]}")
   echo "accuracy-cost: pressure fft ($PRESSURE_STEPS steps)"
   "${MPIRUN[@]}" "$SALTO" run cases/channel590.toml -o "$DIR/pressure/fft" -q "${common[@]}"
   for rtol in 1e-4 1e-6 1e-8; do

@@ -27,6 +27,8 @@ PARTICLE_REFERENCE = {"dt": "0.005", "basset_window": "512", "collisions": "true
                       "forces": "all"}
 FORCE_NAMES = ["weight", "drag", "lift", "basset", "magnus", "added_mass", "fluid_acceleration"]
 FLOW_ORDER = ["grid", "cfl", "sgs", "cs"]
+# What the knobs varied on the base grid hold there (cases/channel590.toml).
+FLOW_BASE_LABELS = {"cfl": "1.0", "sgs": "smagorinsky", "cs": "0.1"}
 
 
 def force_label(text):
@@ -68,6 +70,11 @@ def flow_rows(base):
             "averaging_time": summary["flow"]["averaging_time"],
             "folder": str(folder.relative_to(base)),
         })
+    # The base setting of the knobs varied on one grid is that grid's rung.
+    for knob, label in FLOW_BASE_LABELS.items():
+        grids = {r["grid"] for r in rows if r["knob"] == knob}
+        for base in [r for r in rows if r["knob"] == "grid" and r["grid"] in grids]:
+            rows.append(dict(base, knob=knob, setting=f"{label} (base)"))
     key = {k: i for i, k in enumerate(FLOW_ORDER)}
     rows.sort(key=lambda r: (key.get(r["knob"], 99), r["cost"]))
     return rows
@@ -137,7 +144,10 @@ def particle_rows(base):
         path = base / "particles" / knob / "results.csv"
         if not path.exists():
             continue
-        runs = [r for r in read_results(path) if r["exit_code"] == "0"]
+        runs = [r for r in read_results(path) if r.get("exit_code") == "0"]
+        if not runs:
+            print(f"accuracy_cost: {path}: no finished run, left out", file=sys.stderr)
+            continue
         key = next(k for k in runs[0] if k.startswith("particles."))
         label = (lambda r: force_label(r[key])) if knob == "forces" else (lambda r: r[key])
         ref = next((r for r in runs if label(r) == reference), None)
@@ -156,7 +166,7 @@ def particle_rows(base):
                           + "".join(f", {k.split('_')[1]} exponent {v:.2f}" for k, v in g.items())
                           + f" (noise {100 * noise:.1f} %); {impacts:.3f} bed impacts per grain per d/u*",
                 "cost": ns / dt, "cost_unit": "ns per grain per d/u*",
-                "ns_per_grain_step": ns, "bed_impacts_per_grain_time": impacts,
+                "ns_per_grain_step": ns, "bed_impacts_per_grain_time": impacts, "noise": noise,
                 "folder": str((path.parent / r["folder"]).relative_to(base)),
             })
     folder = base / "interpolation" / "run" / "groups"
@@ -226,10 +236,18 @@ def plot(rows, png):
             floor = 1e-4 if part != "pressure" else 1e-16
             xs = [r["cost"] for r in pts]
             ys = [max(r["error"], floor) for r in pts]
-            ax.loglog(xs, ys, "o-", color=f"C{i}", label=knob)
+            ax.loglog(xs, ys, "-", color=f"C{i}", label=knob)
             for r, x, y in zip(pts, xs, ys):
-                ax.annotate(r["setting"], (x, y), fontsize=7, xytext=(3, 3),
-                            textcoords="offset points")
+                # The reference of a knob (error 0) sits on the floor, hollow.
+                ref = r["error"] == 0.0 and part != "flow"
+                ax.plot([x], [y], "o", color=f"C{i}", mfc="white" if ref else f"C{i}")
+                ax.annotate(r["setting"] + (" (ref.)" if ref else ""), (x, y), fontsize=7,
+                            xytext=(3, 3), textcoords="offset points")
+        noise = [r["noise"] for r in sel if "noise" in r]
+        if noise:
+            ax.axhline(max(noise), color="grey", ls=":", lw=1)
+            ax.text(ax.get_xlim()[0], max(noise), " sampling noise", fontsize=7, color="grey",
+                    va="bottom")
         ax.set_xlabel(sel[0]["cost_unit"])
         ax.set_ylabel("relative error")
         ax.set_title(title, fontsize=10)

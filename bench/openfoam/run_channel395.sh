@@ -95,8 +95,8 @@ echo "figure: $WORK/channel395_salto_openfoam.png"
 # u_tau OpenFOAM's pressure gradient gave).
 REPLAY_STEPS=${REPLAY_STEPS:-400}
 REPLAY_EVERY=${REPLAY_EVERY:-8}
-GRAINS=${GRAINS:-300}
-GRAIN_TIME=${GRAIN_TIME:-1500} # d/u*
+GRAINS=${GRAINS:-500}
+GRAIN_TIME=${GRAIN_TIME:-500} # d/u*: the stored period loops (the thesis's method)
 echo "run_channel395: the flows for the grains ($REPLAY_STEPS more steps, U every $REPLAY_EVERY)"
 replay_end=$(py -c "print($OF_END + $REPLAY_STEPS * $dt)")
 foamDictionary "$of/system/controlDict" -entry startFrom -set latestTime >/dev/null

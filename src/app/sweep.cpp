@@ -39,6 +39,18 @@ std::string short_text(const toml::value& v) {
   return toml::format(v);
 }
 
+// A CSV field: quoted (RFC 4180) when it holds a comma, a quote or a line break,
+// as a swept list such as particles.forces does.
+std::string csv_field(const std::string& text) {
+  if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
+  std::string out = "\"";
+  for (char c : text) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  return out + "\"";
+}
+
 const char* const kResultColumns[] = {"H_mean",
                                       "H_std",
                                       "L_mean",
@@ -159,7 +171,7 @@ void write_results_csv(const fs::path& output,
   for (const auto& r : runs) {
     for (const auto& v : r.values) {
       std::istringstream in("v = " + v);
-      csv << short_text(toml::find(toml::parse(in, "sweep"), "v")) << ',';
+      csv << csv_field(short_text(toml::find(toml::parse(in, "sweep"), "v"))) << ',';
     }
     csv << fs::relative(r.folder, output).string();
     std::map<std::string, std::string> results;

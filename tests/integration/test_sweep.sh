@@ -15,6 +15,15 @@ h = [float(r["H_mean"]) for r in sorted(rows, key=lambda r: float(r["particles.t
 print("H_mean:", h)
 sys.exit(0 if h[-1] > h[0] else 1)
 PY
+# A swept list (the force set) is one quoted CSV field, read back whole.
+printf '[flow]\nmode = "loglaw"\n[particles]\ncount = 2\nend_time = 50.0\n[sweep]\n"particles.forces" = [["weight", "drag"], ["weight", "drag", "lift"]]\n' > "$WORK/lists.toml"
+"$SALTO" sweep "$WORK/lists.toml" -o "$WORK/lists" 2> "$WORK/lists.log" || fail "list sweep failed: $(cat "$WORK/lists.log")"
+/usr/bin/python3 - "$WORK/lists/results.csv" <<'PY' || fail "a swept list breaks results.csv: $(cat "$WORK/lists/results.csv")"
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+assert [r["particles.forces"] for r in rows] == ['["weight","drag"]', '["weight","drag","lift"]'], rows
+assert all(r["folder"].startswith("run_") and r["exit_code"] == "0" for r in rows), rows
+PY
 printf '[flow]\nmode = "loglaw"\n[particles]\ncount = 1\n[sweep]\n"particles.tau_ratio" = [1.5, -3.0]\n' > "$WORK/bad.toml"
 set +e; "$SALTO" sweep "$WORK/bad.toml" -o "$WORK/bad" 2> "$WORK/bad.log"; rc=$?; set -e
 [ $rc -eq 2 ] || fail "bad sweep value exited $rc"
