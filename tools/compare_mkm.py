@@ -63,11 +63,11 @@ def score(run_dir, dns_case):
     return les, dns, result
 
 
-def print_table(r):
-    print(f"salto vs MKM {r['dns_case']} (Re_tau DNS {r['re_tau_dns']:.2f}, LES {r['re_tau_les']:.2f}; "
+def print_table(r, name="salto"):
+    print(f"{name} vs MKM {r['dns_case']} (Re_tau DNS {r['re_tau_dns']:.2f}, LES {r['re_tau_les']:.2f}; "
           f"grid {r['grid']}, {r['sgs']} Cs={r['cs']}, averaged over {r['averaging_time']:.1f} h/u_tau, "
           f"{r['samples']} samples)\n")
-    print("| quantity | salto | MKM | relative error |\n|---|---|---|---|")
+    print(f"| quantity | {name} | MKM | relative error |\n|---|---|---|---|")
     for k, q in r["quantities"].items():
         print(f"| {k} | {q['les']:.3f} | {q['dns']:.3f} | {100 * q['relative_error']:+.1f} % |")
     print(f"| U+ relative L2 (1 <= y+ <= Re_tau) | | | {100 * r['U_plus_relative_L2']:.1f} % |")
@@ -136,8 +136,8 @@ def main():
         if not (args.other / "profiles.csv").exists():
             sys.exit(f"{args.other}: no profiles.csv")
         other_les, _, other_result = score(args.other, dns_case)
-        print(f"\n{args.with_label}:")
-        print_table(other_result)
+        print()
+        print_table(other_result, args.with_label)
         (args.other / "validation.json").write_text(json.dumps(other_result, indent=2))
         other = (args.with_label, other_les, other_result)
     png = args.png or (args.run_dir / f"profiles_vs_mkm{dns_case}.png")

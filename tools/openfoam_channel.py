@@ -63,17 +63,17 @@ def pressure_gradient(log, t_from):
     """Mean of meanVelocityForce's pressure gradient over the steps at t >= t_from."""
     if not log.exists():
         fail(f"{log}: solver log not found")
-    t, values = None, []
+    t, by_step = None, {}
     for line in log.read_text(errors="replace").splitlines():
         m = re.match(rf"^Time = ({NUMBER})\s*$", line)
         if m:
             t = float(m.group(1))
         m = re.search(rf"pressure gradient = ({NUMBER})", line)
         if m and t is not None and t >= t_from:
-            values.append(float(m.group(1)))
-    if not values:
+            by_step[t] = float(m.group(1))  # the last corrector's value of the step
+    if not by_step:
         fail(f"{log}: no 'pressure gradient = ' lines after t = {t_from}")
-    return float(np.mean(values)), len(values)
+    return float(np.mean(list(by_step.values()))), len(by_step)
 
 
 def plane_profiles(y, mean, prime2, h):

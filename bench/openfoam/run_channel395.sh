@@ -36,7 +36,7 @@ if [ ! -d "$TUTORIAL" ] || ! command -v pimpleFoam >/dev/null; then
 fi
 set +u
 # shellcheck disable=SC1091
-. /usr/share/openfoam/etc/bashrc
+. /usr/share/openfoam/etc/bashrc 2>/dev/null # (it looks for tools the Debian package leaves out)
 set -u
 
 rm -rf "$WORK"
