@@ -15,3 +15,20 @@ SMALL=(--set flow.grid.nx=16 --set flow.grid.ny=24 --set flow.grid.nz=16
        --set flow.stats.start_time=0.0 -q)
 CASE=$SRC/cases/channel180.toml
 fail() { echo "FAIL: $*"; exit 1; }
+# Bad input: `salto run ARGS -o $OUT -q` exits 2 with a message naming TEXT and
+# leaves the output folder (holding only a sentinel) as it was.
+OUT=$WORK/out
+mkdir -p "$OUT"
+echo "keep me" > "$OUT/sentinel"
+expect_bad() { # description, expected text, args...
+  local what=$1 text=$2
+  shift 2
+  set +e
+  msg=$("$SALTO" run "$@" -o "$OUT" -q 2>&1)
+  rc=$?
+  set -e
+  [ $rc -eq 2 ] || fail "$what: exit code $rc, expected 2 ($msg)"
+  grep -qF -- "$text" <<<"$msg" || fail "$what: message '$msg' does not name '$text'"
+  [ "$(ls "$OUT")" = "sentinel" ] || fail "$what: output folder changed"
+  echo "ok: $what -> $msg"
+}

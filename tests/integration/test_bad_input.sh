@@ -1,21 +1,6 @@
 # Each class of bad input exits 2 with a message naming the key, and leaves
 # the output folder as it was.
 source "$(dirname "$0")/common.sh"
-OUT=$WORK/out
-mkdir -p "$OUT"
-echo "keep me" > "$OUT/sentinel"
-expect_bad() { # description, expected text, args...
-  local what=$1 text=$2
-  shift 2
-  set +e
-  msg=$("$SALTO" run "$@" -o "$OUT" -q 2>&1)
-  rc=$?
-  set -e
-  [ $rc -eq 2 ] || fail "$what: exit code $rc, expected 2 ($msg)"
-  grep -qF -- "$text" <<<"$msg" || fail "$what: message '$msg' does not name '$text'"
-  [ "$(ls "$OUT")" = "sentinel" ] || fail "$what: output folder changed"
-  echo "ok: $what -> $msg"
-}
 printf '[flow]\nre_taux = 10.0\n' > "$WORK/unknown.toml"
 expect_bad "unknown key" "flow.re_taux" "$WORK/unknown.toml"
 printf '[flow.grid]\nnx = "many"\n' > "$WORK/type.toml"

@@ -39,37 +39,23 @@ QS=$SRC/cases/quickstart.toml
 KEYS=(--set flow.mode=replay --set "flow.replay.file=\"$FOAM\"" --set flow.replay.openfoam_u_tau=0.02
       --set flow.replay.openfoam_h=0.5 --set flow.grid.nx=24 --set flow.grid.ny=32 --set flow.grid.nz=16
       --set flow.grid.lx=4.0 --set flow.grid.lz=2.0 --set particles.count=40 --set particles.end_time=60
-      --set particles.collisions=false -q)
-"$SALTO" run "$QS" -o "$WORK/one" "${KEYS[@]}"
-$MPIRUN -np 2 "$SALTO" run "$QS" -o "$WORK/two" "${KEYS[@]}"
+      --set particles.collisions=false)
+"$SALTO" run "$QS" -o "$WORK/one" "${KEYS[@]}" -q
+$MPIRUN -np 2 "$SALTO" run "$QS" -o "$WORK/two" "${KEYS[@]}" -q
 jumps=$(($(wc -l < "$WORK/one/jumps.csv") - 1))
 [ "$jumps" -gt 20 ] || fail "only $jumps jumps in the OpenFOAM replay"
 cmp "$WORK/one/jumps.csv" "$WORK/two/jumps.csv" || fail "1 and 2 ranks differ in the OpenFOAM replay"
 echo "OpenFOAM replay: $jumps jumps, identical on 1 and 2 ranks"
-# Bad input: exit 2, the file named, the output folder as it was.
-OUT=$WORK/out
-mkdir -p "$OUT"
-echo "keep me" > "$OUT/sentinel"
-expect_bad() { # description, expected text, args...
-  local what=$1 text=$2
-  shift 2
-  set +e
-  msg=$("$SALTO" run "$QS" "${KEYS[@]}" "$@" -o "$OUT" 2>&1)
-  rc=$?
-  set -e
-  [ $rc -eq 2 ] || fail "$what: exit code $rc, expected 2 ($msg)"
-  grep -qF -- "$text" <<<"$msg" || fail "$what: message '$msg' does not name '$text'"
-  [ "$(ls "$OUT")" = "sentinel" ] || fail "$what: output folder changed"
-  echo "ok: $what -> $msg"
-}
-expect_bad "no u_tau" "openfoam_u_tau" --set flow.replay.openfoam_u_tau=0
-expect_bad "another box" "$FOAM/100/C" --set flow.grid.lx=6.0
-expect_bad "wrong h" "openfoam_h" --set flow.replay.openfoam_h=1.0
+# Bad input: exit 2, the file named, the output folder as it was (common.sh).
+bad() { expect_bad "$1" "$2" "$QS" "${KEYS[@]}" "${@:3}"; }
+bad "no u_tau" "openfoam_u_tau" --set flow.replay.openfoam_u_tau=0
+bad "another box" "$FOAM/100/C" --set flow.grid.lx=6.0
+bad "wrong h" "openfoam_h" --set flow.replay.openfoam_h=1.0
 sed -i 's/format      ascii/format      binary/' "$FOAM/101/U"
-expect_bad "binary U" "$FOAM/101/U"
+bad "binary U" "$FOAM/101/U"
 sed -i 's/format      binary/format      ascii/' "$FOAM/101/U"
 head -c 5000 "$FOAM/102/U" > "$WORK/cut" && mv "$WORK/cut" "$FOAM/102/U"
-expect_bad "truncated U" "$FOAM/102/U"
+bad "truncated U" "$FOAM/102/U"
 rm "$FOAM/100/C"
-expect_bad "no cell centres" "writeCellCentres"
+bad "no cell centres" "writeCellCentres"
 echo "1 passed, 0 failed"
