@@ -42,6 +42,9 @@ mkdir -p "$DIR"
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)" \
   > "$DIR/machine.txt"
 py() { /usr/bin/python3 "$@"; }
+checkpoint_time() { # h/u_tau of a checkpoint
+  py -c "import h5py, sys; print(float(h5py.File(sys.argv[1], 'r')['time'][()]))" "$1"
+}
 
 # A sweep of one particle knob: the study scene with a [sweep] table.
 particle_knob() { # name, key, values (TOML array)
@@ -73,7 +76,7 @@ run_interpolation() {
       --set run.end_time=25 --set run.write_fields=false
   fi
   local t0
-  t0=$(py -c "import h5py, sys; print(float(h5py.File(sys.argv[1], 'r')['time'][()]))" "$state")
+  t0=$(checkpoint_time "$state")
   local scene="$out/interpolation.toml"
   { cat cases/channel180.toml
     printf '\n[particles]\ncount = 500\ncollisions = false\ntau_ratio = 2.43\ntau_c = 0.032\n'
@@ -86,9 +89,12 @@ run_interpolation() {
     --set run.write_fields=false
 }
 
+# The developed 590 state every flow rung starts from (made when missing), and its time.
+FLOW_T0=""
 flow_state() {
-  [ -f "$FLOW_STATE" ] || bash tools/develop_590.sh cases/channel590.toml "$FLOW_STATE" >&2
-  py -c "import h5py, sys; print(float(h5py.File(sys.argv[1], 'r')['time'][()]))" "$FLOW_STATE"
+  [ -n "$FLOW_T0" ] && return
+  [ -f "$FLOW_STATE" ] || bash tools/develop_590.sh cases/channel590.toml "$FLOW_STATE"
+  FLOW_T0=$(checkpoint_time "$FLOW_STATE")
 }
 
 # The flow rate of the DNS (MKM chan590: U_b+ = 18.65 at Re_tau = 587): each
@@ -102,10 +108,10 @@ flow_rung() { # folder, "nx ny nz", --set ...
   local folder=$1 grid=$2 nx ny nz
   shift 2
   read -r nx ny nz <<<"$grid"
-  local t0 t_stats t_end
-  t0=$(flow_state)
-  t_stats=$(py -c "print($t0 + $FLOW_SETTLE)")
-  t_end=$(py -c "print($t0 + $FLOW_SETTLE + $FLOW_AVERAGE)")
+  local t_stats t_end
+  flow_state
+  t_stats=$(py -c "print($FLOW_T0 + $FLOW_SETTLE)")
+  t_end=$(py -c "print($FLOW_T0 + $FLOW_SETTLE + $FLOW_AVERAGE)")
   echo "accuracy-cost: flow $folder ($nx x $ny x $nz $*)"
   "${MPIRUN[@]}" "$SALTO" run cases/channel590.toml -o "$DIR/flow/$folder" -q \
     --set 'flow.init.type="state"' --set "flow.init.file=\"$FLOW_STATE\"" "${FLOW_DRIVE[@]}" \
@@ -138,7 +144,7 @@ run_pressure() {
   mkdir -p "$DIR/pressure"
   local nx ny nz
   read -r nx ny nz <<<"$FLOW_BASE_GRID"
-  flow_state > /dev/null
+  flow_state
   local common=(--set 'flow.init.type="state"' --set "flow.init.file=\"$FLOW_STATE\""
     --set flow.grid.nx="$nx" --set flow.grid.ny="$ny" --set flow.grid.nz="$nz"
     --set run.steps="$PRESSURE_STEPS" --set flow.time.fixed_dt=1e-3

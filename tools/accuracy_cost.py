@@ -138,6 +138,27 @@ def bed_impact_rate(folder):
     return summary["bed_impacts"] / max(summary["count"] * summary["time"], 1e-30)
 
 
+def particle_row(base, knob, setting, result, ref, dt, folder, context=None):
+    """A particle rung: H, L, u_p (and the dispersion exponents) against the knob's
+    reference, cost per simulated d/u*. context: a note in place of the bed-impact rate
+    (the live-LES rungs), whose noise then stays out of the figure's noise floor."""
+    e, g, noise = particle_errors(result, ref)
+    ns = float(result["particle_ns_per_particle_step"])
+    detail = (f"H {100 * e['H_mean']:.1f} %, L {100 * e['L_mean']:.1f} %, "
+              f"u_p {100 * e['up_mean']:.1f} %")
+    row = {"part": "particles", "knob": knob, "setting": setting, "error": max(e.values()),
+           "cost": ns / dt, "cost_unit": "ns per grain per d/u*", "ns_per_grain_step": ns,
+           "folder": str(folder.relative_to(base))}
+    if context is not None:
+        row["detail"] = detail + f" ({context}; noise {100 * noise:.1f} %)"
+        return row
+    impacts = bed_impact_rate(folder)
+    row["detail"] = (detail + "".join(f", {k.split('_')[1]} exponent {v:.2f}" for k, v in g.items())
+                     + f" (noise {100 * noise:.1f} %); {impacts:.3f} bed impacts per grain per d/u*")
+    row.update(bed_impacts_per_grain_time=impacts, noise=noise)
+    return row
+
+
 def particle_rows(base):
     rows = []
     for knob, reference in PARTICLE_REFERENCE.items():
@@ -154,38 +175,16 @@ def particle_rows(base):
         if ref is None:
             continue
         for r in runs:
-            e, g, noise = particle_errors(r, ref)
             dt = float(r[key]) if knob == "dt" else 0.02
-            ns = float(r["particle_ns_per_particle_step"])
-            impacts = bed_impact_rate(path.parent / r["folder"])
-            rows.append({
-                "part": "particles", "knob": knob, "setting": label(r),
-                "error": max(e.values()),
-                "detail": f"H {100 * e['H_mean']:.1f} %, L {100 * e['L_mean']:.1f} %, "
-                          f"u_p {100 * e['up_mean']:.1f} %"
-                          + "".join(f", {k.split('_')[1]} exponent {v:.2f}" for k, v in g.items())
-                          + f" (noise {100 * noise:.1f} %); {impacts:.3f} bed impacts per grain per d/u*",
-                "cost": ns / dt, "cost_unit": "ns per grain per d/u*",
-                "ns_per_grain_step": ns, "bed_impacts_per_grain_time": impacts, "noise": noise,
-                "folder": str((path.parent / r["folder"]).relative_to(base)),
-            })
+            rows.append(particle_row(base, knob, label(r), r, ref, dt, path.parent / r["folder"]))
     folder = base / "interpolation" / "run" / "groups"
     if (folder / "cubic" / "results.toml").exists():
         import tomllib
-        res = {n: tomllib.loads((folder / n / "results.toml").read_text())
+        res = {n: {k: str(v) for k, v in tomllib.loads((folder / n / "results.toml").read_text()).items()}
                for n in ("trilinear", "cubic")}
-        text = {n: {k: str(v) for k, v in res[n].items()} for n in res}
         for n in ("trilinear", "cubic"):
-            e, g, noise = particle_errors(text[n], text["cubic"])
-            ns = float(res[n]["particle_ns_per_particle_step"])
-            rows.append({
-                "part": "particles", "knob": "interpolation", "setting": n,
-                "error": max(e.values()),
-                "detail": f"H {100 * e['H_mean']:.1f} %, L {100 * e['L_mean']:.1f} %, "
-                          f"u_p {100 * e['up_mean']:.1f} % (live LES 180; noise {100 * noise:.1f} %)",
-                "cost": ns / 0.02, "cost_unit": "ns per grain per d/u*",
-                "ns_per_grain_step": ns, "folder": str((folder / n).relative_to(base)),
-            })
+            rows.append(particle_row(base, "interpolation", n, res[n], res["cubic"], 0.02,
+                                     folder / n, "live LES 180"))
     return rows
 
 
