@@ -35,6 +35,23 @@ def read_results(d):
     return [r for r in rows if r.get("exit_code", "0") == "0" and r.get("H_mean")]
 
 
+def concentration_panels(curves, xlabel, title, png):
+    """H/d, L/d, u_p/u* against concentration, a curve per stress: curves is a list
+    of (tau*/tau*c, x values, {quantity: values})."""
+    fig, ax = plt.subplots(1, 3, figsize=(13, 4))
+    for t, x, values in curves:
+        for a, q in zip(ax, ("H", "L", "up")):
+            a.plot(x, values[q], "o-", label=f"{t:.2f}")
+    for a, q in zip(ax, ("H", "L", "up")):
+        a.set_xlabel(xlabel)
+        a.set_ylabel(LABELS[q])
+        a.grid(alpha=0.3)
+    ax[0].legend(title=r"$\tau_*/\tau_{*c}$", fontsize=7)
+    fig.suptitle(title)
+    fig.tight_layout()
+    fig.savefig(png, dpi=120)
+
+
 def stress_panels(tr, mean, std, label, title, png):
     """H/d, L/d, u_p/u* against tau*/tau*c (arrays; mean and std dicts by quantity)
     over the regression band; returns, per quantity, (value, band low, band high)."""
@@ -105,21 +122,14 @@ def concentration_figures(d, rows):
     stresses = sorted({float(r.get("particles.tau_ratio", "nan")) for r in rows})
     if "particles.tau_ratio" in rows[0]:
         concentration_table(d, rows, counts, stresses)
-    fig, ax = plt.subplots(1, 3, figsize=(13, 4))
+    curves = []
     for s in stresses:
         sel = sorted([r for r in rows if float(r.get("particles.tau_ratio", "nan")) == s or np.isnan(s)],
                      key=lambda r: float(r["particles.count"]))
-        n = [float(r["particles.count"]) for r in sel]
-        for a, q in zip(ax, ("H", "L", "up")):
-            a.plot(n, [float(r[f"{q}_mean"]) for r in sel], "o-", label=f"{s:.2f}")
-    for a, q in zip(ax, ("H", "L", "up")):
-        a.set_xlabel("grains")
-        a.set_ylabel(LABELS[q])
-        a.grid(alpha=0.3)
-    ax[0].legend(title=r"$\tau_*/\tau_{*c}$", fontsize=7)
-    fig.suptitle("saltation statistics against concentration (cf. thesis Fig. 4-2)")
-    fig.tight_layout()
-    fig.savefig(d / "saltation_vs_concentration.png", dpi=120)
+        curves.append((s, [float(r["particles.count"]) for r in sel],
+                       {q: [float(r[f"{q}_mean"]) for r in sel] for q in ("H", "L", "up")}))
+    concentration_panels(curves, "grains", "saltation statistics against concentration "
+                         "(cf. thesis Fig. 4-2)", d / "saltation_vs_concentration.png")
     # Collisions per particle against the number of grains, power-law fit.
     fig, a = plt.subplots(figsize=(5.5, 4))
     lines = ["| tau*/tau*c | exponent of collisions per particle vs grains |", "|---|---|"]

@@ -26,7 +26,7 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from figures import LABELS, stress_panels  # noqa: E402
+from figures import concentration_panels, stress_panels  # noqa: E402
 
 import matplotlib  # noqa: E402
 matplotlib.use("Agg")
@@ -98,20 +98,14 @@ def concentration(d, groups, md):
             if f"c{n}_{tag(t)}" in groups}
     if not have:
         return
-    fig, ax = plt.subplots(1, 3, figsize=(13, 4))
+    curves = []
     for t in STRESSES:
         ns = [n for n in COUNTS if (n, t) in have]
-        for a, q in zip(ax, ("H", "L", "up")):
-            a.plot([PERCENT[n] for n in ns], [num(have[(n, t)][f"{q}_mean"]) for n in ns], "o-",
-                   label=f"{t:.2f}")
-    for a, q in zip(ax, ("H", "L", "up")):
-        a.set_xlabel("concentration (% by volume, thesis's)")
-        a.set_ylabel(LABELS[q])
-        a.grid(alpha=0.3)
-    ax[0].legend(title=r"$\tau_*/\tau_{*c}$", fontsize=7)
-    fig.suptitle("Fig. 4-2 at Re_tau 590: saltation against concentration (with collisions)")
-    fig.tight_layout()
-    fig.savefig(d / "thesis_fig4-2.png", dpi=120)
+        curves.append((t, [PERCENT[n] for n in ns],
+                       {q: [num(have[(n, t)][f"{q}_mean"]) for n in ns] for q in ("H", "L", "up")}))
+    concentration_panels(curves, "concentration (% by volume, thesis's)",
+                         "Fig. 4-2 at Re_tau 590: saltation against concentration (with collisions)",
+                         d / "thesis_fig4-2.png")
     md += ["## Fig. 4-2: saltation against concentration (groups cN_TAU, with collisions)", "",
            "| tau*/tau*c | " + " | ".join(f"H/d ({n})" for n in COUNTS) + " | " +
            " | ".join(f"L/d ({n})" for n in COUNTS) + " | " +
