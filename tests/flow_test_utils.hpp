@@ -9,6 +9,18 @@
 
 namespace salto::test {
 
+// A channel grid nx x ny x nz over lx x 2 x lz with tanh stretching.
+inline GridSpec channel_spec(int nx, int ny, int nz, double lx, double lz, double stretching) {
+  GridSpec s;
+  s.nx = nx;
+  s.ny = ny;
+  s.nz = nz;
+  s.lx = lx;
+  s.lz = lz;
+  s.stretching = stretching;
+  return s;
+}
+
 inline void run_to(ChannelFlow& flow, double t_end, double dt) {
   const int n = static_cast<int>(std::lround(t_end / dt));
   for (int s = 0; s < n; ++s)

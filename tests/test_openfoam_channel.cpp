@@ -80,14 +80,7 @@ fs::path write_case(const std::string& tag, int nx, int ny, int nz) {
 }
 
 GridSpec salto_grid() {
-  GridSpec s;
-  s.nx = 24;
-  s.ny = 30;
-  s.nz = 16;
-  s.lx = 4.0;
-  s.lz = 2.0;
-  s.stretching = 2.0;
-  return s;
+  return test::channel_spec(24, 30, 16, 4.0, 2.0, 2.0);
 }
 
 } // namespace

@@ -27,14 +27,7 @@ std::string checkpoint_path(const std::string& tag) {
 }
 
 GridSpec spec(int nx, int ny, int nz, double stretching) {
-  GridSpec s;
-  s.nx = nx;
-  s.ny = ny;
-  s.nz = nz;
-  s.lx = 2.0 * M_PI;
-  s.lz = M_PI;
-  s.stretching = stretching;
-  return s;
+  return test::channel_spec(nx, ny, nz, 2.0 * M_PI, M_PI, stretching);
 }
 
 FlowParams no_sgs() {
