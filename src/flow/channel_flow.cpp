@@ -165,7 +165,7 @@ void ChannelFlow::project() {
   apply_boundary_conditions();
   const double dt = last_dt_ > 0.0 ? last_dt_ : 1.0;
   flow_rate_shift_ = 0.0;
-  pressure_projection(dt); // state_.p: the increment, phi_: the step's pressure
+  pressure_projection(dt, 3); // state_.p: the increment, phi_: the step's pressure
   const std::size_t n = state_.p.size();
   double* p = state_.p.data();
   const double* before = phi_.data();
@@ -174,13 +174,14 @@ void ChannelFlow::project() {
   if (p_.driving == Driving::FlowRate) state_.dpdx_drive += flow_rate_shift_ / dt;
 }
 
-void ChannelFlow::pressure_projection(double dt_k) {
+void ChannelFlow::pressure_projection(double dt_k, int slot) {
   {
     ScopedTimer t(timers_.slot("pressure_rhs"));
     divergence(g_, state_, 1.0 / dt_k, div_);
   }
   {
     ScopedTimer t(timers_.slot("pressure_solve"));
+    pressure_->set_projection_slot(slot);
     pressure_->solve(div_, phi_);
   }
   {
@@ -232,7 +233,7 @@ void ChannelFlow::substep(int k, double dt) {
     wall_diffusion_.solve(0.5 * fraction * dt * nu, state_);
   }
   apply_boundary_conditions();
-  pressure_projection(fraction * dt);
+  pressure_projection(fraction * dt, k);
   std::swap(n_cur_, n_prev_);
 }
 

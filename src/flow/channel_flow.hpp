@@ -75,7 +75,8 @@ public:
 
 private:
   void substep(int k, double dt);
-  void pressure_projection(double dt_k);
+  // slot: the RK substep 0-2, or 3 for the projection after the step.
+  void pressure_projection(double dt_k, int slot);
   void hold_flow_rate();
 
   const ChannelGrid& g_;

@@ -1,5 +1,6 @@
 #include "flow/poisson_petsc.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 #include <stdexcept>
 #include <string>
@@ -8,10 +9,12 @@
 
 namespace salto {
 
-namespace {
-void check(PetscErrorCode code, const char* what) {
+void petsc_check(PetscErrorCode code, const char* what) {
   if (code != 0) throw std::runtime_error(std::string("PETSc failed in ") + what);
 }
+
+namespace {
+const auto check = petsc_check;
 } // namespace
 
 std::string& command_line_petsc_options() {
@@ -42,50 +45,9 @@ PetscPoissonSolver::PetscPoissonSolver(const ChannelGrid& grid, MPI_Comm comm,
   PetscBool initialized = PETSC_FALSE;
   PetscInitialized(&initialized);
   if (!initialized) throw std::logic_error("the petsc solver needs a live PetscSession");
-  const int nx = grid.nx, ny = grid.ny, nz = grid.nz;
-  check(DMDACreate3d(comm, DM_BOUNDARY_PERIODIC, DM_BOUNDARY_NONE, DM_BOUNDARY_PERIODIC,
-                     DMDA_STENCIL_STAR, nx, ny, nz, 1, 1, grid.nranks, 1, 1, nullptr, nullptr,
-                     grid.slab_sizes.data(), da_.out()),
-        "DMDACreate3d");
-  check(DMSetUp(da_.get()), "DMSetUp");
-  check(DMCreateMatrix(da_.get(), matrix_.out()), "DMCreateMatrix");
-  check(DMCreateGlobalVector(da_.get(), rhs_.out()), "DMCreateGlobalVector");
-  check(VecDuplicate(rhs_.get(), solution_.out()), "VecDuplicate");
-
-  // Rows scaled by the cell volume so the matrix is symmetric; sign flipped so
-  // it is positive semi-definite for CG.
-  const double dx2 = 1.0 / (grid.dx * grid.dx), dz2 = 1.0 / (grid.dz * grid.dz);
-  for (int k = grid.k0; k < grid.k0 + grid.nz_local; ++k)
-    for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i) {
-        MatStencil row{};
-        row.i = i;
-        row.j = j;
-        row.k = k;
-        MatStencil cols[7];
-        PetscScalar vals[7];
-        int n = 0;
-        const double vol = grid.cell_volume(j);
-        const double south = j > 0 ? 1.0 / (grid.dyf(j) * grid.dyc(j)) : 0.0;
-        const double north = j < ny - 1 ? 1.0 / (grid.dyf(j + 1) * grid.dyc(j)) : 0.0;
-        auto add = [&](int ci, int cj, int ck, double v) {
-          cols[n].i = ci;
-          cols[n].j = cj;
-          cols[n].k = ck;
-          vals[n++] = -vol * v;
-        };
-        add(i, j, k, -2.0 * dx2 - 2.0 * dz2 - south - north);
-        add(i - 1, j, k, dx2);
-        add(i + 1, j, k, dx2);
-        add(i, j, k - 1, dz2);
-        add(i, j, k + 1, dz2);
-        if (j > 0) add(i, j - 1, k, south);
-        if (j < ny - 1) add(i, j + 1, k, north);
-        check(MatSetValuesStencil(matrix_.get(), 1, &row, n, cols, vals, INSERT_VALUES),
-              "MatSetValuesStencil");
-      }
-  check(MatAssemblyBegin(matrix_.get(), MAT_FINAL_ASSEMBLY), "MatAssemblyBegin");
-  check(MatAssemblyEnd(matrix_.get(), MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");
+  levels_ = pressure_levels(grid);
+  matrix_ = assemble_pressure_operator(grid, levels_[0], comm, false);
+  check(MatCreateVecs(matrix_.get(), solution_.out(), rhs_.out()), "MatCreateVecs");
   check(MatNullSpaceCreate(comm, PETSC_TRUE, 0, nullptr, null_space_.out()), "MatNullSpaceCreate");
   check(MatSetNullSpace(matrix_.get(), null_space_.get()), "MatSetNullSpace");
 
@@ -94,7 +56,10 @@ PetscPoissonSolver::PetscPoissonSolver(const ChannelGrid& grid, MPI_Comm comm,
   check(KSPSetType(ksp_.get(), KSPCG), "KSPSetType");
   PC pc = nullptr;
   check(KSPGetPC(ksp_.get(), &pc), "KSPGetPC");
-  check(PCSetType(pc, PCGAMG), "PCSetType");
+  set_up_multigrid(comm);
+  // The residual is vol * (divergence left); rtol is then the fraction of the
+  // divergence before the projection that stays after it.
+  check(KSPSetNormType(ksp_.get(), KSP_NORM_UNPRECONDITIONED), "KSPSetNormType");
   check(KSPSetTolerances(ksp_.get(), 1e-12, 1e-50, PETSC_DEFAULT, 10000), "KSPSetTolerances");
   // Precedence, lowest first: the case file, $PETSC_OPTIONS, the command line.
   const char* env = std::getenv("PETSC_OPTIONS");
@@ -141,17 +106,94 @@ PetscPoissonSolver::PetscPoissonSolver(const ChannelGrid& grid, MPI_Comm comm,
   }
 }
 
+void PetscPoissonSolver::set_up_multigrid(MPI_Comm comm) {
+  PC pc = nullptr;
+  check(KSPGetPC(ksp_.get(), &pc), "KSPGetPC");
+  const int count = static_cast<int>(levels_.size());
+  if (count < 2) {
+    check(PCSetType(pc, PCGAMG), "PCSetType"); // nothing to coarsen
+    return;
+  }
+  check(PCSetType(pc, PCMG), "PCSetType");
+  check(PCMGSetLevels(pc, count, nullptr), "PCMGSetLevels");
+  check(PCMGSetType(pc, PC_MG_MULTIPLICATIVE), "PCMGSetType");
+  check(PCMGSetCycleType(pc, PC_MG_CYCLE_V), "PCMGSetCycleType");
+  // PETSc numbers levels coarsest first; levels_ runs finest first.
+  for (int l = 1; l < count; ++l) {
+    const bool coarsest = l == count - 1;
+    coarse_matrices_.push_back(assemble_pressure_operator(grid_, levels_[l], comm, coarsest));
+    interpolations_.push_back(assemble_interpolation(grid_, levels_[l - 1], levels_[l], comm));
+    check(PCMGSetInterpolation(pc, count - l, interpolations_.back().get()),
+          "PCMGSetInterpolation");
+  }
+  for (int l = 0; l < count; ++l) {
+    const int level = count - 1 - l;
+    const Mat a = l == 0 ? matrix_.get() : coarse_matrices_[l - 1].get();
+    if (l == count - 1) {
+      // The coarsest level is small and pinned (nonsingular): a direct solve.
+      KSP coarse = nullptr;
+      check(PCMGGetCoarseSolve(pc, &coarse), "PCMGGetCoarseSolve");
+      check(KSPSetOperators(coarse, a, a), "KSPSetOperators");
+      check(KSPSetType(coarse, KSPPREONLY), "KSPSetType");
+      PC coarse_pc = nullptr;
+      check(KSPGetPC(coarse, &coarse_pc), "KSPGetPC");
+      check(PCSetType(coarse_pc, grid_.nranks > 1 ? PCREDUNDANT : PCLU), "PCSetType");
+      continue;
+    }
+    // ILU(0), block Jacobi over the ranks: with rows y fastest it is exact
+    // along each y line, the strong direction. Going down the error starts
+    // at zero, so one application is the whole sweep; coming up, one
+    // Richardson sweep from the interpolated correction.
+    KSP down = nullptr, up = nullptr;
+    check(PCMGGetSmootherDown(pc, level, &down), "PCMGGetSmootherDown");
+    check(PCMGGetSmootherUp(pc, level, &up), "PCMGGetSmootherUp");
+    for (KSP smoother : {down, up}) {
+      check(KSPSetOperators(smoother, a, a), "KSPSetOperators");
+      check(KSPSetType(smoother, smoother == down ? KSPPREONLY : KSPRICHARDSON), "KSPSetType");
+      check(KSPSetTolerances(smoother, PETSC_DEFAULT, PETSC_DEFAULT, PETSC_DEFAULT, 1),
+            "KSPSetTolerances");
+      PC level_pc = nullptr;
+      check(KSPGetPC(smoother, &level_pc), "KSPGetPC");
+      check(PCSetType(level_pc, PCBJACOBI), "PCSetType");
+    }
+  }
+}
+
+void PetscPoissonSolver::warm_start() {
+  if (slot_ < 0 || slot_ >= static_cast<int>(history_.size())) return;
+  const SlotHistory& h = history_[slot_];
+  if (h.stored == 0) return; // the caller's guess (the last projection's pressure)
+  check(VecCopy(h.last.get(), solution_.get()), "VecCopy");
+  // The same projection one and two steps back, extrapolated to this step:
+  // the substeps' pressures differ more from each other than from one step
+  // to the next (residual 5 % of the right-hand side against 15-30 %).
+  if (h.stored > 1) check(VecAXPBY(solution_.get(), -1.0, 2.0, h.before.get()), "VecAXPBY");
+}
+
+void PetscPoissonSolver::remember_solution() {
+  if (slot_ < 0 || slot_ >= static_cast<int>(history_.size())) return;
+  SlotHistory& h = history_[slot_];
+  if (!h.last.get()) {
+    check(VecDuplicate(solution_.get(), h.last.out()), "VecDuplicate");
+    check(VecDuplicate(solution_.get(), h.before.out()), "VecDuplicate");
+  }
+  std::swap(h.last, h.before);
+  check(VecCopy(solution_.get(), h.last.get()), "VecCopy");
+  h.stored = std::min(h.stored + 1, 2);
+}
+
 void PetscPoissonSolver::solve(const Field3& rhs, Field3& phi) {
   const int nx = grid_.nx, ny = grid_.ny;
   PetscScalar* b = nullptr;
   PetscScalar* x = nullptr;
   check(VecGetArray(rhs_.get(), &b), "VecGetArray");
   check(VecGetArray(solution_.get(), &x), "VecGetArray");
-  std::size_t n = 0;
+  // PETSc's rows run y fastest (see pressure_multigrid.hpp), the fields x fastest.
   for (int k = 0; k < grid_.nz_local; ++k)
     for (int j = 0; j < ny; ++j) {
       const double vol = grid_.cell_volume(j);
-      for (int i = 0; i < nx; ++i, ++n) {
+      for (int i = 0; i < nx; ++i) {
+        const std::size_t n = (static_cast<std::size_t>(k) * nx + i) * ny + j;
         b[n] = -vol * rhs(i, j, k);
         x[n] = phi(i, j, k);
       }
@@ -159,22 +201,23 @@ void PetscPoissonSolver::solve(const Field3& rhs, Field3& phi) {
   check(VecRestoreArray(rhs_.get(), &b), "VecRestoreArray");
   check(VecRestoreArray(solution_.get(), &x), "VecRestoreArray");
   check(MatNullSpaceRemove(null_space_.get(), rhs_.get()), "MatNullSpaceRemove");
+  warm_start();
   check(KSPSolve(ksp_.get(), rhs_.get(), solution_.get()), "KSPSolve");
   KSPConvergedReason reason{};
   KSPGetConvergedReason(ksp_.get(), &reason);
   if (reason < 0)
     throw NumericalError("PETSc pressure solve diverged (KSPConvergedReason " +
                          std::to_string(static_cast<int>(reason)) + ")");
+  remember_solution();
   PetscInt its = 0;
   KSPGetIterationNumber(ksp_.get(), &its);
   iterations_ = static_cast<int>(its);
   const PetscScalar* xs = nullptr;
   check(VecGetArrayRead(solution_.get(), &xs), "VecGetArrayRead");
-  n = 0;
   for (int k = 0; k < grid_.nz_local; ++k)
     for (int j = 0; j < ny; ++j)
       for (int i = 0; i < nx; ++i)
-        phi(i, j, k) = xs[n++];
+        phi(i, j, k) = xs[(static_cast<std::size_t>(k) * nx + i) * ny + j];
   check(VecRestoreArrayRead(solution_.get(), &xs), "VecRestoreArrayRead");
 }
 

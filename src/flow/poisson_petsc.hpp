@@ -1,31 +1,20 @@
 #pragma once
-// Iterative Poisson solver: the same 7-point operator L assembled on a PETSc
-// DMDA with the flow's z-slab ownership, solved with KSP (CG + GAMG unless the
-// options say otherwise) and the constant null space attached.
-#include <petscdmda.h>
+// Iterative Poisson solver: the same 7-point operator L assembled in PETSc
+// with the flow's z-slab ownership (rows y fastest), solved with KSP and the
+// constant null space attached. Unless the options say otherwise: CG
+// preconditioned by the x-z geometric multigrid of pressure_multigrid.hpp,
+// converged when the residual, the divergence the projection leaves times the
+// cell volume, is ksp_rtol times the divergence it started from.
 #include <petscksp.h>
 
 #include <string>
+#include <vector>
 
+#include "flow/petsc_handle.hpp"
+#include "flow/pressure_multigrid.hpp"
 #include "flow/pressure_solver.hpp"
 
 namespace salto {
-
-// Owns one PETSc object and destroys it with the matching XxxDestroy.
-template <class T, PetscErrorCode (*Destroy)(T*)> class PetscHandle {
-public:
-  PetscHandle() = default;
-  ~PetscHandle() {
-    if (obj_) Destroy(&obj_);
-  }
-  PetscHandle(const PetscHandle&) = delete;
-  PetscHandle& operator=(const PetscHandle&) = delete;
-  T* out() { return &obj_; }
-  T get() const { return obj_; }
-
-private:
-  T obj_ = nullptr;
-};
 
 // PETSc options given on salto's command line (e.g. -ksp_monitor), applied after
 // the case file's flow.pressure.petsc_options.
@@ -49,15 +38,32 @@ public:
   void solve(const Field3& rhs, Field3& phi) override;
   [[nodiscard]] std::string name() const override { return "petsc"; }
   [[nodiscard]] int last_iterations() const override { return iterations_; }
+  void set_projection_slot(int slot) override { slot_ = slot; }
+
+  // Multigrid levels, finest first (one level when another preconditioner is chosen).
+  [[nodiscard]] const std::vector<PressureLevel>& levels() const { return levels_; }
 
 private:
+  void set_up_multigrid(MPI_Comm comm);
+  void warm_start();
+  void remember_solution();
+
+  // The last two solutions of one projection slot (see set_projection_slot).
+  struct SlotHistory {
+    PetscHandle<Vec, VecDestroy> last, before;
+    int stored = 0;
+  };
+
   const ChannelGrid& grid_;
-  PetscHandle<DM, DMDestroy> da_;
+  std::vector<PressureLevel> levels_;
   PetscHandle<Mat, MatDestroy> matrix_;
+  std::vector<PetscHandle<Mat, MatDestroy>> coarse_matrices_, interpolations_;
   PetscHandle<Vec, VecDestroy> rhs_, solution_;
   PetscHandle<KSP, KSPDestroy> ksp_;
   PetscHandle<MatNullSpace, MatNullSpaceDestroy> null_space_;
   int iterations_ = 0;
+  int slot_ = -1;
+  std::vector<SlotHistory> history_ = std::vector<SlotHistory>(4);
 };
 
 } // namespace salto

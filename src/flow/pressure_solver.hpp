@@ -20,6 +20,10 @@ public:
   [[nodiscard]] virtual std::string name() const = 0;
   // Krylov iterations of the last solve (0 for a direct solver).
   [[nodiscard]] virtual int last_iterations() const { return 0; }
+  // Which projection of the step the next solve is: the RK substep 0-2, or 3
+  // for the projection after the step. An iterative solver starts from that
+  // projection's solutions of the last two steps; a direct one ignores it.
+  virtual void set_projection_slot(int /*slot*/) {}
 };
 
 std::unique_ptr<PressureSolver> make_pressure_solver(const std::string& kind,

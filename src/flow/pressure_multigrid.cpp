@@ -1,0 +1,144 @@
+#include "flow/pressure_multigrid.hpp"
+
+#include <cmath>
+
+namespace salto {
+
+namespace {
+// The smallest of 2, 3, 5 that divides n (0 when none does or n is 1).
+int coarsening_ratio(int n) {
+  for (int r : {2, 3, 5})
+    if (n > 1 && n % r == 0) return r;
+  return 0;
+}
+
+// Coarse levels split their z planes evenly over the ranks (some may own none).
+void own_planes(PressureLevel& lv, int rank, int nranks) {
+  const int base = lv.nz / nranks, extra = lv.nz % nranks;
+  lv.nz_local = base + (rank < extra ? 1 : 0);
+  lv.k0 = rank * base + (rank < extra ? rank : extra);
+}
+
+struct Weights {
+  int lo, hi;    // coarse cells
+  double w_hi;   // weight of hi; lo gets 1 - w_hi
+};
+
+// Linear interpolation between coarse cell centres, periodic: fine cell f
+// sits at (f + 0.5) / r - 0.5 in coarse cell units.
+Weights linear_weights(int f, int r, int n_coarse) {
+  if (r == 1) return {f, f, 0.0};
+  const double s = (f + 0.5) / r - 0.5;
+  const int lo = static_cast<int>(std::floor(s));
+  return {(lo + n_coarse) % n_coarse, (lo + 1) % n_coarse, s - lo};
+}
+} // namespace
+
+std::vector<PressureLevel> pressure_levels(const ChannelGrid& g, int min_columns) {
+  std::vector<PressureLevel> levels(1);
+  PressureLevel& fine = levels[0];
+  fine.nx = g.nx;
+  fine.nz = g.nz;
+  fine.dx = g.dx;
+  fine.dz = g.dz;
+  fine.k0 = g.k0;
+  fine.nz_local = g.nz_local;
+  for (;;) {
+    const PressureLevel& cur = levels.back();
+    if (cur.nx * cur.nz <= min_columns) break;
+    const int px = coarsening_ratio(cur.nx), pz = coarsening_ratio(cur.nz);
+    // Coarsen the finer direction; both when they are within a factor 2,
+    // which keeps the x-z cells near square and point smoothing in x-z good
+    // (a factor 1.5 first coarsened the thesis grid in z alone: 7 % dearer).
+    const bool cx = px > 0 && (cur.dx <= 2.0 * cur.dz || pz == 0);
+    const bool cz = pz > 0 && (cur.dz <= 2.0 * cur.dx || px == 0);
+    if (!cx && !cz) break;
+    PressureLevel next;
+    next.rx = cx ? px : 1;
+    next.rz = cz ? pz : 1;
+    next.nx = cur.nx / next.rx;
+    next.nz = cur.nz / next.rz;
+    next.dx = cur.dx * next.rx;
+    next.dz = cur.dz * next.rz;
+    own_planes(next, g.rank, g.nranks);
+    levels.push_back(next);
+  }
+  return levels;
+}
+
+PetscHandle<Mat, MatDestroy> assemble_pressure_operator(const ChannelGrid& g,
+                                                        const PressureLevel& lv, MPI_Comm comm,
+                                                        bool pin) {
+  const PetscInt rows = static_cast<PetscInt>(lv.nx) * g.ny * lv.nz_local;
+  const PetscInt total = static_cast<PetscInt>(lv.nx) * g.ny * lv.nz;
+  PetscHandle<Mat, MatDestroy> a;
+  // Up to 7 entries per row; only the z neighbours can belong to another rank.
+  petsc_check(MatCreateAIJ(comm, rows, rows, total, total, 7, nullptr, 2, nullptr, a.out()),
+              "MatCreateAIJ");
+  const double dx2 = 1.0 / (lv.dx * lv.dx), dz2 = 1.0 / (lv.dz * lv.dz);
+  for (int k = lv.k0; k < lv.k0 + lv.nz_local; ++k)
+    for (int i = 0; i < lv.nx; ++i)
+      for (int j = 0; j < g.ny; ++j) {
+        const double vol = lv.dx * g.dyc(j) * lv.dz;
+        const double south = j > 0 ? 1.0 / (g.dyf(j) * g.dyc(j)) : 0.0;
+        const double north = j < g.ny - 1 ? 1.0 / (g.dyf(j + 1) * g.dyc(j)) : 0.0;
+        const PetscInt row = level_index(g, lv, i, j, k);
+        PetscInt cols[7];
+        PetscScalar vals[7];
+        int n = 0;
+        auto add = [&](int ci, int cj, int ck, double coefficient) {
+          cols[n] = level_index(g, lv, (ci + lv.nx) % lv.nx, cj, (ck + lv.nz) % lv.nz);
+          vals[n++] = -vol * coefficient;
+        };
+        // Neighbours that wrap onto the row itself (one or two cells across)
+        // add up: ADD_VALUES makes those periodic couplings right.
+        add(i, j, k, -2.0 * dx2 - 2.0 * dz2 - south - north);
+        add(i - 1, j, k, dx2);
+        add(i + 1, j, k, dx2);
+        add(i, j, k - 1, dz2);
+        add(i, j, k + 1, dz2);
+        if (j > 0) add(i, j - 1, k, south);
+        if (j < g.ny - 1) add(i, j + 1, k, north);
+        if (pin && row == 0) n = 1; // cell 0: the diagonal only
+        if (pin && row != 0)
+          for (int q = 0; q < n; ++q)
+            if (cols[q] == 0) vals[q] = 0.0;
+        petsc_check(MatSetValues(a.get(), 1, &row, n, cols, vals, ADD_VALUES), "MatSetValues");
+      }
+  petsc_check(MatAssemblyBegin(a.get(), MAT_FINAL_ASSEMBLY), "MatAssemblyBegin");
+  petsc_check(MatAssemblyEnd(a.get(), MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");
+  return a;
+}
+
+PetscHandle<Mat, MatDestroy> assemble_interpolation(const ChannelGrid& g,
+                                                    const PressureLevel& fine,
+                                                    const PressureLevel& coarse, MPI_Comm comm) {
+  const PetscInt rows = static_cast<PetscInt>(fine.nx) * g.ny * fine.nz_local;
+  const PetscInt cols_local = static_cast<PetscInt>(coarse.nx) * g.ny * coarse.nz_local;
+  const PetscInt rows_total = static_cast<PetscInt>(fine.nx) * g.ny * fine.nz;
+  const PetscInt cols_total = static_cast<PetscInt>(coarse.nx) * g.ny * coarse.nz;
+  PetscHandle<Mat, MatDestroy> p;
+  petsc_check(MatCreateAIJ(comm, rows, cols_local, rows_total, cols_total, 4, nullptr, 4, nullptr,
+                           p.out()),
+              "MatCreateAIJ");
+  for (int k = fine.k0; k < fine.k0 + fine.nz_local; ++k) {
+    const Weights wz = linear_weights(k, coarse.rz, coarse.nz);
+    for (int i = 0; i < fine.nx; ++i) {
+      const Weights wx = linear_weights(i, coarse.rx, coarse.nx);
+      for (int j = 0; j < g.ny; ++j) {
+        const PetscInt row = level_index(g, fine, i, j, k);
+        const PetscInt cols[4] = {
+            level_index(g, coarse, wx.lo, j, wz.lo), level_index(g, coarse, wx.hi, j, wz.lo),
+            level_index(g, coarse, wx.lo, j, wz.hi), level_index(g, coarse, wx.hi, j, wz.hi)};
+        const PetscScalar vals[4] = {(1.0 - wx.w_hi) * (1.0 - wz.w_hi), wx.w_hi * (1.0 - wz.w_hi),
+                                     (1.0 - wx.w_hi) * wz.w_hi, wx.w_hi * wz.w_hi};
+        petsc_check(MatSetValues(p.get(), 1, &row, 4, cols, vals, ADD_VALUES), "MatSetValues");
+      }
+    }
+  }
+  petsc_check(MatAssemblyBegin(p.get(), MAT_FINAL_ASSEMBLY), "MatAssemblyBegin");
+  petsc_check(MatAssemblyEnd(p.get(), MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");
+  return p;
+}
+
+} // namespace salto

@@ -1,0 +1,53 @@
+#pragma once
+// The levels of the geometric multigrid that preconditions the PETSc pressure
+// solve (PCMG). The wall-normal direction is never coarsened: next to the walls
+// a cell is up to 300 times thinner than it is wide, so y couples far more
+// strongly than x or z, and a point smoother would leave the error smooth in x
+// and z but rough in y. Every level keeps whole y lines, numbered y fastest, so
+// the ILU(0) smoother solves each line's tridiagonal part exactly (the job of
+// line relaxation in semi-coarsening multigrid). x and z are coarsened by 2, 3
+// or 5, the finer direction first; each level's operator is the 7-point L
+// rediscretised there, not a Galerkin product (whose 5 x 5 x-z stencil would
+// cost more than the coarse level saves).
+#include <mpi.h>
+#include <petscmat.h>
+
+#include <vector>
+
+#include "core/grid.hpp"
+#include "flow/petsc_handle.hpp"
+
+namespace salto {
+
+struct PressureLevel {
+  int nx = 0, nz = 0;       // cells in x and z; y keeps the fine grid's ny
+  int rx = 1, rz = 1;       // coarsening ratio from the next finer level
+  double dx = 0.0, dz = 0.0; // channel units
+  int k0 = 0, nz_local = 0; // z planes owned by this rank
+};
+
+// Finest first. Coarsening stops when a level has at most min_columns y lines
+// or neither x nor z has a factor 2, 3 or 5 left.
+std::vector<PressureLevel> pressure_levels(const ChannelGrid& g, int min_columns = 16);
+
+// Row (and column) of cell (i, j, k) on a level: y fastest, then x, then z.
+inline PetscInt level_index(const ChannelGrid& g, const PressureLevel& lv, int i, int j, int k) {
+  return (static_cast<PetscInt>(k) * lv.nx + i) * g.ny + j;
+}
+
+// -vol L on a level, symmetric positive semi-definite (rows scaled by the cell
+// volume). With pin, cell 0's row and column keep only the diagonal: the
+// matrix is then nonsingular and, for a right-hand side of zero sum, gives the
+// solution whose cell 0 is zero.
+PetscHandle<Mat, MatDestroy> assemble_pressure_operator(const ChannelGrid& g,
+                                                        const PressureLevel& lv, MPI_Comm comm,
+                                                        bool pin);
+
+// Cell-centred linear interpolation in x and z (periodic) from coarse to fine,
+// the identity in y. Its transpose restricts: each coarse cell sums rx * rz
+// fine residuals' worth, as its volume asks.
+PetscHandle<Mat, MatDestroy> assemble_interpolation(const ChannelGrid& g,
+                                                    const PressureLevel& fine,
+                                                    const PressureLevel& coarse, MPI_Comm comm);
+
+} // namespace salto
