@@ -44,8 +44,10 @@ BENCHMARK(BM_FftPoisson)->Unit(benchmark::kMillisecond);
 void BM_Rk3Step(benchmark::State& state) {
   const salto::ChannelGrid g(thesis_grid(), 0, 1);
   salto::FlowParams p;
+  // 0: fft; 1: petsc with its x-z multigrid; 2: petsc with GAMG (both rtol 1e-6).
   p.pressure_solver = state.range(0) ? "petsc" : "fft";
-  p.petsc_options = "-ksp_type cg -pc_type gamg -ksp_rtol 1e-8";
+  p.petsc_options = state.range(0) == 2 ? "-ksp_type cg -pc_type gamg -ksp_rtol 1e-6"
+                                        : "-ksp_type cg -ksp_rtol 1e-6";
   salto::ChannelFlow flow(g, p, MPI_COMM_WORLD);
   salto::set_initial_condition(flow, {});
   flow.step();
@@ -55,7 +57,7 @@ void BM_Rk3Step(benchmark::State& state) {
                                                      benchmark::Counter::kIsIterationInvariantRate |
                                                          benchmark::Counter::kInvert);
 }
-BENCHMARK(BM_Rk3Step)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+BENCHMARK(BM_Rk3Step)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->MinTime(3.0);
 // Free flight only: 1000 grains in the log-law flow high above the bed, so no
 // impacts change the work; re-seeded every 50 steps outside the timing.
 void BM_FreeFlight(benchmark::State& state) {

@@ -1,5 +1,6 @@
 // Pressure Poisson: the FFT solver inverts L to round-off, PETSc agrees with
-// it to its tolerance, and the projection leaves a divergence at round-off.
+// it to its tolerance (multigrid and GAMG), the multigrid's iterations hold
+// under refinement, and the projection leaves a divergence at round-off.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,6 +9,7 @@
 #include "core/mpi_comm.hpp"
 #include "flow/channel_flow.hpp"
 #include "flow/initial_condition.hpp"
+#include "flow/pressure_multigrid.hpp"
 #include "flow/pressure_solver.hpp"
 #include "flow/projection.hpp"
 
@@ -79,14 +81,16 @@ TEST(Poisson, FftInvertsTheDiscreteOperator) {
   EXPECT_LT(res, 1e-14);
 }
 
-TEST(Poisson, PetscAgreesWithFft) {
+// The PETSc solver with its default preconditioner (the x-z multigrid) and with GAMG.
+class PetscPoisson : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(PetscPoisson, AgreesWithFft) {
   const Comm c;
   const ChannelGrid g(stretched_grid(), c.rank(), c.size());
   Field3 rhs(g.nx, g.ny, g.nz_local), a(g.nx, g.ny, g.nz_local), b(g.nx, g.ny, g.nz_local);
   fill_rhs(g, rhs);
   make_pressure_solver("fft", g, MPI_COMM_WORLD, "")->solve(rhs, a);
-  auto petsc = make_pressure_solver("petsc", g, MPI_COMM_WORLD,
-                                    "-ksp_type cg -pc_type gamg -ksp_rtol 1e-12");
+  auto petsc = make_pressure_solver("petsc", g, MPI_COMM_WORLD, GetParam() + " -ksp_rtol 1e-12");
   petsc->solve(rhs, b);
   EXPECT_GT(petsc->last_iterations(), 0);
   EXPECT_LT(max_residual(g, b, rhs), 1e-11);
@@ -110,9 +114,88 @@ TEST(Poisson, PetscAgreesWithFft) {
       }
   const double rel = c.max(diff) / c.max(scale);
   if (c.is_root())
-    std::printf("[ petsc    ] %d CG+GAMG iterations, max|phi_fft - phi_petsc| / max|phi| = %.2e\n",
-                petsc->last_iterations(), rel);
+    std::printf("[ petsc    ] '%s': %d CG iterations, max|phi_fft - phi_petsc| / max|phi| = %.2e\n",
+                GetParam().c_str(), petsc->last_iterations(), rel);
   EXPECT_LT(rel, 1e-9);
+}
+
+INSTANTIATE_TEST_SUITE_P(Preconditioners, PetscPoisson,
+                         ::testing::Values("-ksp_type cg", "-ksp_type cg -pc_type gamg"));
+
+namespace {
+int multigrid_iterations(const GridSpec& spec, const std::string& rtol) {
+  const Comm c;
+  const ChannelGrid g(spec, c.rank(), c.size());
+  Field3 rhs(g.nx, g.ny, g.nz_local), phi(g.nx, g.ny, g.nz_local);
+  fill_rhs(g, rhs);
+  auto solver = make_pressure_solver("petsc", g, MPI_COMM_WORLD, "-ksp_type cg -ksp_rtol " + rtol);
+  solver->solve(rhs, phi);
+  EXPECT_LT(max_residual(g, phi, rhs), 100.0 * std::stod(rtol));
+  return solver->last_iterations();
+}
+} // namespace
+
+// The point of multigrid: the iterations do not grow as the grid is refined,
+// here 4x in every direction with the wall cell 4x thinner (aspect ratio at
+// the wall 25 -> 100), where GAMG's iterations grow (53 on the coarse grid).
+TEST(Poisson, MultigridIterationsHoldAsTheGridIsRefined) {
+  GridSpec coarse = stretched_grid();
+  GridSpec fine = coarse;
+  fine.nx *= 4;
+  fine.ny *= 4;
+  fine.nz *= 4;
+  fine.stretching = stretching_for_first_cell(fine.ny, 0.0025);
+  const int n_coarse = multigrid_iterations(coarse, "1e-10");
+  const int n_fine = multigrid_iterations(fine, "1e-10");
+  if (Comm().is_root())
+    std::printf("[ multigrid ] CG iterations to rtol 1e-10: %d on %dx%dx%d, %d on %dx%dx%d\n",
+                n_coarse, coarse.nx, coarse.ny, coarse.nz, n_fine, fine.nx, fine.ny, fine.nz);
+  EXPECT_LE(n_coarse, 15);
+  EXPECT_LE(n_fine, n_coarse + 3);
+}
+
+// The levels of the thesis grid: y kept, x and z coarsened the finer first;
+// interpolation reproduces constants, and its transpose gives each coarse cell
+// rx * rz fine cells' worth (what the coarse operator's volume scaling assumes).
+TEST(Poisson, MultigridLevelsAndTransfers) {
+  const Comm c;
+  GridSpec spec;
+  spec.nx = 120;
+  spec.ny = 12; // y is never coarsened: a few cells keep the test small
+  spec.nz = 100;
+  spec.stretching = stretching_for_first_cell(spec.ny, 0.01);
+  const ChannelGrid g(spec, c.rank(), c.size());
+  const std::vector<PressureLevel> levels = pressure_levels(g);
+  ASSERT_GE(levels.size(), 4u);
+  EXPECT_EQ(levels[1].nx, 60);
+  EXPECT_EQ(levels[1].nz, 50);
+  EXPECT_EQ(levels[2].nx, 30);
+  EXPECT_EQ(levels[2].nz, 25);
+  EXPECT_LE(levels.back().nx * levels.back().nz, 16);
+  for (std::size_t l = 1; l < levels.size(); ++l) {
+    const PressureLevel &fine = levels[l - 1], &coarse = levels[l];
+    EXPECT_EQ(fine.nx, coarse.nx * coarse.rx);
+    EXPECT_EQ(fine.nz, coarse.nz * coarse.rz);
+    EXPECT_LE(coarse.dx, 2.0 * coarse.dz * std::max(coarse.rx, coarse.rz));
+    auto p = assemble_interpolation(g, fine, coarse, MPI_COMM_WORLD);
+    Vec ones_coarse = nullptr, ones_fine = nullptr;
+    MatCreateVecs(p.get(), &ones_coarse, &ones_fine);
+    VecSet(ones_coarse, 1.0);
+    MatMult(p.get(), ones_coarse, ones_fine);
+    PetscReal lo = 0.0, hi = 0.0;
+    VecMin(ones_fine, nullptr, &lo);
+    VecMax(ones_fine, nullptr, &hi);
+    EXPECT_NEAR(lo, 1.0, 1e-14);
+    EXPECT_NEAR(hi, 1.0, 1e-14);
+    VecSet(ones_fine, 1.0);
+    MatMultTranspose(p.get(), ones_fine, ones_coarse);
+    VecMin(ones_coarse, nullptr, &lo);
+    VecMax(ones_coarse, nullptr, &hi);
+    EXPECT_NEAR(lo, coarse.rx * coarse.rz, 1e-12);
+    EXPECT_NEAR(hi, coarse.rx * coarse.rz, 1e-12);
+    VecDestroy(&ones_coarse);
+    VecDestroy(&ones_fine);
+  }
 }
 
 class ProjectionTest : public ::testing::TestWithParam<std::string> {};
@@ -124,7 +207,7 @@ TEST_P(ProjectionTest, DivergenceAtRoundOff) {
   FlowParams p;
   p.re_tau = 180.0;
   p.pressure_solver = GetParam();
-  p.petsc_options = "-ksp_type cg -pc_type gamg -ksp_rtol 1e-13";
+  p.petsc_options = "-ksp_type cg -ksp_rtol 1e-13";
   ChannelFlow flow(g, p, MPI_COMM_WORLD);
   set_initial_condition(flow, {"turbulent", 0.5, 7}); // ends with a projection
   const double before = max_abs_divergence(g, flow.state(), MPI_COMM_WORLD);

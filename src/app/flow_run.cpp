@@ -19,6 +19,7 @@
 #include "flow/channel_flow.hpp"
 #include "flow/flow_output.hpp"
 #include "flow/initial_condition.hpp"
+#include "flow/projection.hpp"
 #include "flow/state_interpolation.hpp"
 #include "flow/statistics.hpp"
 #include "particles/particle_setup.hpp"
@@ -53,6 +54,9 @@ toml::value summary_table(const PreparedRun& run, const ChannelFlow& flow,
   flow_t["stretching"] = g.stretching;
   flow_t["first_cell_dy_plus"] = g.dyc(0) * flow.params().re_tau;
   flow_t["pressure_iterations_last"] = flow.pressure_solver().last_iterations();
+  // What the pressure solve left (round-off for fft, the tolerance for petsc):
+  // max |D u| over the cells, u_tau / h.
+  flow_t["max_divergence"] = max_abs_divergence(g, flow.state(), flow.comm());
   toml::table timing;
   timing["wall_s"] = wall_s;
   timing["flow_step_s"] = flow_step_s;

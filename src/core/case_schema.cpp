@@ -57,7 +57,7 @@ const std::vector<KeySpec>& case_schema() {
       boolean("flow.time.implicit_y_diffusion", true,
               "Crank-Nicolson for the wall-normal viscous term"),
       text("flow.pressure.solver", "fft", {"fft", "petsc"}, "pressure Poisson solver"),
-      text("flow.pressure.petsc_options", "-ksp_type cg -pc_type gamg -ksp_rtol 1e-12", {},
+      text("flow.pressure.petsc_options", "-ksp_type cg -ksp_rtol 1e-12", {},
            "PETSc options for the petsc solver (-ksp_*, -pc_*)"),
       text("flow.driving.mode", "pressure_gradient", {"pressure_gradient", "flow_rate"},
            "constant mean pressure gradient (fixes Re_tau) or constant flow rate"),

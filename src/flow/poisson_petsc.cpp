@@ -17,6 +17,21 @@ namespace {
 const auto check = petsc_check;
 } // namespace
 
+// The PCSHELL application of one zebra sweep; the context is a ZebraSweep.
+extern "C" PetscErrorCode salto_apply_zebra_sweep(PC pc, Vec r, Vec z) {
+  void* context = nullptr;
+  PetscCall(PCShellGetContext(pc, &context));
+  const auto* sweep = static_cast<const PetscPoissonSolver::ZebraSweep*>(context);
+  const PetscScalar* rr = nullptr;
+  PetscScalar* zz = nullptr;
+  PetscCall(VecGetArrayRead(r, &rr));
+  PetscCall(VecGetArray(z, &zz));
+  sweep->smoother->apply(rr, zz, sweep->red_first);
+  PetscCall(VecRestoreArray(z, &zz));
+  PetscCall(VecRestoreArrayRead(r, &rr));
+  return 0;
+}
+
 std::string& command_line_petsc_options() {
   static std::string options;
   return options;
@@ -144,6 +159,14 @@ void PetscPoissonSolver::set_up_multigrid(MPI_Comm comm) {
     // along each y line, the strong direction. Going down the error starts
     // at zero, so one application is the whole sweep; coming up, one
     // Richardson sweep from the interpolated correction.
+    // On the finest level (even nx and nz), the matrix-free zebra line
+    // sweep instead: red lines first going down, black first coming up, so
+    // the V-cycle stays symmetric for CG.
+    const bool zebra = l == 0 && ZebraLineSmoother::applies(grid_);
+    if (zebra) {
+      zebra_ = std::make_unique<ZebraLineSmoother>(grid_, comm);
+      sweeps_ = {ZebraSweep{zebra_.get(), true}, ZebraSweep{zebra_.get(), false}};
+    }
     KSP down = nullptr, up = nullptr;
     check(PCMGGetSmootherDown(pc, level, &down), "PCMGGetSmootherDown");
     check(PCMGGetSmootherUp(pc, level, &up), "PCMGGetSmootherUp");
@@ -154,7 +177,14 @@ void PetscPoissonSolver::set_up_multigrid(MPI_Comm comm) {
             "KSPSetTolerances");
       PC level_pc = nullptr;
       check(KSPGetPC(smoother, &level_pc), "KSPGetPC");
-      check(PCSetType(level_pc, PCBJACOBI), "PCSetType");
+      if (zebra) {
+        check(PCSetType(level_pc, PCSHELL), "PCSetType");
+        check(PCShellSetContext(level_pc, &sweeps_[smoother == down ? 0 : 1]), "PCShellSetContext");
+        check(PCShellSetApply(level_pc, salto_apply_zebra_sweep), "PCShellSetApply");
+        check(PCShellSetName(level_pc, "zebra y-line Gauss-Seidel"), "PCShellSetName");
+      } else {
+        check(PCSetType(level_pc, PCBJACOBI), "PCSetType");
+      }
     }
   }
 }

@@ -7,9 +7,12 @@
 // cell volume, is ksp_rtol times the divergence it started from.
 #include <petscksp.h>
 
+#include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "flow/line_smoother.hpp"
 #include "flow/petsc_handle.hpp"
 #include "flow/pressure_multigrid.hpp"
 #include "flow/pressure_solver.hpp"
@@ -40,6 +43,12 @@ public:
   [[nodiscard]] int last_iterations() const override { return iterations_; }
   void set_projection_slot(int slot) override { slot_ = slot; }
 
+  // The context of a PCSHELL that applies one zebra sweep of the finest level.
+  struct ZebraSweep {
+    ZebraLineSmoother* smoother;
+    bool red_first;
+  };
+
   // Multigrid levels, finest first (one level when another preconditioner is chosen).
   [[nodiscard]] const std::vector<PressureLevel>& levels() const { return levels_; }
 
@@ -63,6 +72,9 @@ private:
   PetscHandle<MatNullSpace, MatNullSpaceDestroy> null_space_;
   int iterations_ = 0;
   int slot_ = -1;
+  // The finest level's smoother and the two orders of its sweep.
+  std::unique_ptr<ZebraLineSmoother> zebra_;
+  std::array<ZebraSweep, 2> sweeps_{};
   std::vector<SlotHistory> history_ = std::vector<SlotHistory>(4);
 };
 

@@ -20,8 +20,8 @@ void own_planes(PressureLevel& lv, int rank, int nranks) {
 }
 
 struct Weights {
-  int lo, hi;    // coarse cells
-  double w_hi;   // weight of hi; lo gets 1 - w_hi
+  int lo, hi;  // coarse cells
+  double w_hi; // weight of hi; lo gets 1 - w_hi
 };
 
 // Linear interpolation between coarse cell centres, periodic: fine cell f
@@ -66,9 +66,8 @@ std::vector<PressureLevel> pressure_levels(const ChannelGrid& g, int min_columns
   return levels;
 }
 
-PetscHandle<Mat, MatDestroy> assemble_pressure_operator(const ChannelGrid& g,
-                                                        const PressureLevel& lv, MPI_Comm comm,
-                                                        bool pin) {
+PetscHandle<Mat, MatDestroy>
+assemble_pressure_operator(const ChannelGrid& g, const PressureLevel& lv, MPI_Comm comm, bool pin) {
   const PetscInt rows = static_cast<PetscInt>(lv.nx) * g.ny * lv.nz_local;
   const PetscInt total = static_cast<PetscInt>(lv.nx) * g.ny * lv.nz;
   PetscHandle<Mat, MatDestroy> a;
@@ -110,17 +109,16 @@ PetscHandle<Mat, MatDestroy> assemble_pressure_operator(const ChannelGrid& g,
   return a;
 }
 
-PetscHandle<Mat, MatDestroy> assemble_interpolation(const ChannelGrid& g,
-                                                    const PressureLevel& fine,
+PetscHandle<Mat, MatDestroy> assemble_interpolation(const ChannelGrid& g, const PressureLevel& fine,
                                                     const PressureLevel& coarse, MPI_Comm comm) {
   const PetscInt rows = static_cast<PetscInt>(fine.nx) * g.ny * fine.nz_local;
   const PetscInt cols_local = static_cast<PetscInt>(coarse.nx) * g.ny * coarse.nz_local;
   const PetscInt rows_total = static_cast<PetscInt>(fine.nx) * g.ny * fine.nz;
   const PetscInt cols_total = static_cast<PetscInt>(coarse.nx) * g.ny * coarse.nz;
   PetscHandle<Mat, MatDestroy> p;
-  petsc_check(MatCreateAIJ(comm, rows, cols_local, rows_total, cols_total, 4, nullptr, 4, nullptr,
-                           p.out()),
-              "MatCreateAIJ");
+  petsc_check(
+      MatCreateAIJ(comm, rows, cols_local, rows_total, cols_total, 4, nullptr, 4, nullptr, p.out()),
+      "MatCreateAIJ");
   for (int k = fine.k0; k < fine.k0 + fine.nz_local; ++k) {
     const Weights wz = linear_weights(k, coarse.rz, coarse.nz);
     for (int i = 0; i < fine.nx; ++i) {

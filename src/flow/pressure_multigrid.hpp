@@ -20,10 +20,10 @@
 namespace salto {
 
 struct PressureLevel {
-  int nx = 0, nz = 0;       // cells in x and z; y keeps the fine grid's ny
-  int rx = 1, rz = 1;       // coarsening ratio from the next finer level
+  int nx = 0, nz = 0;        // cells in x and z; y keeps the fine grid's ny
+  int rx = 1, rz = 1;        // coarsening ratio from the next finer level
   double dx = 0.0, dz = 0.0; // channel units
-  int k0 = 0, nz_local = 0; // z planes owned by this rank
+  int k0 = 0, nz_local = 0;  // z planes owned by this rank
 };
 
 // Finest first. Coarsening stops when a level has at most min_columns y lines
@@ -39,15 +39,13 @@ inline PetscInt level_index(const ChannelGrid& g, const PressureLevel& lv, int i
 // volume). With pin, cell 0's row and column keep only the diagonal: the
 // matrix is then nonsingular and, for a right-hand side of zero sum, gives the
 // solution whose cell 0 is zero.
-PetscHandle<Mat, MatDestroy> assemble_pressure_operator(const ChannelGrid& g,
-                                                        const PressureLevel& lv, MPI_Comm comm,
-                                                        bool pin);
+PetscHandle<Mat, MatDestroy>
+assemble_pressure_operator(const ChannelGrid& g, const PressureLevel& lv, MPI_Comm comm, bool pin);
 
 // Cell-centred linear interpolation in x and z (periodic) from coarse to fine,
 // the identity in y. Its transpose restricts: each coarse cell sums rx * rz
 // fine residuals' worth, as its volume asks.
-PetscHandle<Mat, MatDestroy> assemble_interpolation(const ChannelGrid& g,
-                                                    const PressureLevel& fine,
+PetscHandle<Mat, MatDestroy> assemble_interpolation(const ChannelGrid& g, const PressureLevel& fine,
                                                     const PressureLevel& coarse, MPI_Comm comm);
 
 } // namespace salto

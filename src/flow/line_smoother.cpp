@@ -1,0 +1,85 @@
+#include "flow/line_smoother.hpp"
+
+#include <algorithm>
+
+namespace salto {
+
+ZebraLineSmoother::ZebraLineSmoother(const ChannelGrid& g, MPI_Comm comm)
+    : g_(g), comm_(comm), couple_x_(g.ny), couple_z_(g.ny), lower_(g.ny), inv_pivot_(g.ny),
+      upper_prime_(g.ny), below_(static_cast<std::size_t>(g.nx) * g.ny),
+      above_(static_cast<std::size_t>(g.nx) * g.ny) {
+  const double dx2 = 1.0 / (g.dx * g.dx), dz2 = 1.0 / (g.dz * g.dz);
+  double previous_upper = 0.0;
+  for (int j = 0; j < g.ny; ++j) {
+    const double vol = g.cell_volume(j);
+    const double south = j > 0 ? vol / (g.dyf(j) * g.dyc(j)) : 0.0;
+    const double north = j < g.ny - 1 ? vol / (g.dyf(j + 1) * g.dyc(j)) : 0.0;
+    couple_x_[j] = vol * dx2;
+    couple_z_[j] = vol * dz2;
+    // Row j of the line operator: -south, diag, -north (as in the assembled matrix).
+    const double diag = 2.0 * vol * dx2 + 2.0 * vol * dz2 + south + north;
+    lower_[j] = -south;
+    inv_pivot_[j] = 1.0 / (diag - lower_[j] * previous_upper);
+    upper_prime_[j] = -north * inv_pivot_[j];
+    previous_upper = upper_prime_[j];
+  }
+}
+
+void ZebraLineSmoother::exchange_planes(const double* z) {
+  const int plane = g_.nx * g_.ny;
+  const double* first = z;
+  const double* last = z + static_cast<std::size_t>(g_.nz_local - 1) * plane;
+  if (g_.nranks == 1) {
+    std::copy(last, last + plane, below_.begin());
+    std::copy(first, first + plane, above_.begin());
+    return;
+  }
+  const int down = (g_.rank + g_.nranks - 1) % g_.nranks, up = (g_.rank + 1) % g_.nranks;
+  MPI_Sendrecv(last, plane, MPI_DOUBLE, up, 71, below_.data(), plane, MPI_DOUBLE, down, 71,
+               comm_, MPI_STATUS_IGNORE);
+  MPI_Sendrecv(first, plane, MPI_DOUBLE, down, 72, above_.data(), plane, MPI_DOUBLE, up, 72,
+               comm_, MPI_STATUS_IGNORE);
+}
+
+template <bool with_neighbours>
+void ZebraLineSmoother::solve_lines(const double* r, double* z, int colour) {
+  const int nx = g_.nx, ny = g_.ny;
+  const std::size_t plane = static_cast<std::size_t>(nx) * ny;
+  for (int k = 0; k < g_.nz_local; ++k) {
+    const double* z_below = k > 0 ? z + (k - 1) * plane : below_.data();
+    const double* z_above = k < g_.nz_local - 1 ? z + (k + 1) * plane : above_.data();
+    const int first_i = (colour + g_.k0 + k) % 2; // i + k has the colour's parity
+    for (int i = first_i; i < nx; i += 2) {
+      const std::size_t line = k * plane + static_cast<std::size_t>(i) * ny;
+      const std::size_t west = static_cast<std::size_t>((i + nx - 1) % nx) * ny;
+      const std::size_t east = static_cast<std::size_t>((i + 1) % nx) * ny;
+      const double* zp = z + k * plane;
+      double* out = z + line;
+      const double* rhs = r + line;
+      // Forward elimination with the other colour's neighbours moved to the
+      // right-hand side, then back substitution.
+      double carried = 0.0;
+      for (int j = 0; j < ny; ++j) {
+        double d = rhs[j];
+        if constexpr (with_neighbours)
+          d += couple_x_[j] * (zp[west + j] + zp[east + j]) +
+               couple_z_[j] * (z_below[i * ny + j] + z_above[i * ny + j]);
+        carried = (d - lower_[j] * carried) * inv_pivot_[j];
+        out[j] = carried;
+      }
+      for (int j = ny - 2; j >= 0; --j)
+        out[j] -= upper_prime_[j] * out[j + 1];
+    }
+  }
+}
+
+void ZebraLineSmoother::apply(const double* r, double* z, bool red_first) {
+  const std::size_t n = static_cast<std::size_t>(g_.nx) * g_.ny * g_.nz_local;
+  std::fill(z, z + n, 0.0);
+  const int first = red_first ? 0 : 1;
+  solve_lines<false>(r, z, first); // the other colour is still zero
+  exchange_planes(z);
+  solve_lines<true>(r, z, 1 - first);
+}
+
+} // namespace salto
