@@ -26,9 +26,23 @@ extern "C" PetscErrorCode salto_apply_zebra_sweep(PC pc, Vec r, Vec z) {
   PetscScalar* zz = nullptr;
   PetscCall(VecGetArrayRead(r, &rr));
   PetscCall(VecGetArray(z, &zz));
-  sweep->smoother->apply(rr, zz, sweep->red_first);
+  sweep->stencil->zebra_sweep(rr, zz, sweep->red_first);
   PetscCall(VecRestoreArray(z, &zz));
   PetscCall(VecRestoreArrayRead(r, &rr));
+  return 0;
+}
+
+// The MATSHELL product with the matrix-free fine operator; the context is a PressureStencil.
+extern "C" PetscErrorCode salto_multiply_stencil(Mat a, Vec x, Vec y) {
+  void* context = nullptr;
+  PetscCall(MatShellGetContext(a, &context));
+  const PetscScalar* xx = nullptr;
+  PetscScalar* yy = nullptr;
+  PetscCall(VecGetArrayRead(x, &xx));
+  PetscCall(VecGetArray(y, &yy));
+  static_cast<PressureStencil*>(context)->multiply(xx, yy);
+  PetscCall(VecRestoreArray(y, &yy));
+  PetscCall(VecRestoreArrayRead(x, &xx));
   return 0;
 }
 
@@ -63,11 +77,23 @@ PetscPoissonSolver::PetscPoissonSolver(const ChannelGrid& grid, MPI_Comm comm,
   levels_ = pressure_levels(grid);
   matrix_ = assemble_pressure_operator(grid, levels_[0], comm, false);
   check(MatCreateVecs(matrix_.get(), solution_.out(), rhs_.out()), "MatCreateVecs");
+  // The Krylov method and the finest level multiply matrix-free; the
+  // assembled matrix stays for what preconditioners build from it.
+  stencil_ = std::make_unique<PressureStencil>(grid, comm);
+  PetscInt rows = 0, total = 0;
+  check(MatGetLocalSize(matrix_.get(), &rows, nullptr), "MatGetLocalSize");
+  check(MatGetSize(matrix_.get(), &total, nullptr), "MatGetSize");
+  check(MatCreateShell(comm, rows, rows, total, total, stencil_.get(), stencil_matrix_.out()),
+        "MatCreateShell");
+  check(MatShellSetOperation(stencil_matrix_.get(), MATOP_MULT,
+                             reinterpret_cast<void (*)(void)>(salto_multiply_stencil)),
+        "MatShellSetOperation");
   check(MatNullSpaceCreate(comm, PETSC_TRUE, 0, nullptr, null_space_.out()), "MatNullSpaceCreate");
   check(MatSetNullSpace(matrix_.get(), null_space_.get()), "MatSetNullSpace");
+  check(MatSetNullSpace(stencil_matrix_.get(), null_space_.get()), "MatSetNullSpace");
 
   check(KSPCreate(comm, ksp_.out()), "KSPCreate");
-  check(KSPSetOperators(ksp_.get(), matrix_.get(), matrix_.get()), "KSPSetOperators");
+  check(KSPSetOperators(ksp_.get(), stencil_matrix_.get(), matrix_.get()), "KSPSetOperators");
   check(KSPSetType(ksp_.get(), KSPCG), "KSPSetType");
   PC pc = nullptr;
   check(KSPGetPC(ksp_.get(), &pc), "KSPGetPC");
@@ -143,7 +169,8 @@ void PetscPoissonSolver::set_up_multigrid(MPI_Comm comm) {
   }
   for (int l = 0; l < count; ++l) {
     const int level = count - 1 - l;
-    const Mat a = l == 0 ? matrix_.get() : coarse_matrices_[l - 1].get();
+    const Mat a = l == 0 ? stencil_matrix_.get() : coarse_matrices_[l - 1].get();
+    const Mat pa = l == 0 ? matrix_.get() : a;
     if (l == count - 1) {
       // The coarsest level is small and pinned (nonsingular): a direct solve.
       KSP coarse = nullptr;
@@ -162,16 +189,13 @@ void PetscPoissonSolver::set_up_multigrid(MPI_Comm comm) {
     // On the finest level (even nx and nz), the matrix-free zebra line
     // sweep instead: red lines first going down, black first coming up, so
     // the V-cycle stays symmetric for CG.
-    const bool zebra = l == 0 && ZebraLineSmoother::applies(grid_);
-    if (zebra) {
-      zebra_ = std::make_unique<ZebraLineSmoother>(grid_, comm);
-      sweeps_ = {ZebraSweep{zebra_.get(), true}, ZebraSweep{zebra_.get(), false}};
-    }
+    const bool zebra = l == 0 && PressureStencil::zebra_applies(grid_);
+    if (zebra) sweeps_ = {ZebraSweep{stencil_.get(), true}, ZebraSweep{stencil_.get(), false}};
     KSP down = nullptr, up = nullptr;
     check(PCMGGetSmootherDown(pc, level, &down), "PCMGGetSmootherDown");
     check(PCMGGetSmootherUp(pc, level, &up), "PCMGGetSmootherUp");
     for (KSP smoother : {down, up}) {
-      check(KSPSetOperators(smoother, a, a), "KSPSetOperators");
+      check(KSPSetOperators(smoother, a, pa), "KSPSetOperators");
       check(KSPSetType(smoother, smoother == down ? KSPPREONLY : KSPRICHARDSON), "KSPSetType");
       check(KSPSetTolerances(smoother, PETSC_DEFAULT, PETSC_DEFAULT, PETSC_DEFAULT, 1),
             "KSPSetTolerances");

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "flow/line_smoother.hpp"
+#include "flow/pressure_stencil.hpp"
 #include "flow/petsc_handle.hpp"
 #include "flow/pressure_multigrid.hpp"
 #include "flow/pressure_solver.hpp"
@@ -45,7 +45,7 @@ public:
 
   // The context of a PCSHELL that applies one zebra sweep of the finest level.
   struct ZebraSweep {
-    ZebraLineSmoother* smoother;
+    PressureStencil* stencil;
     bool red_first;
   };
 
@@ -65,7 +65,10 @@ private:
 
   const ChannelGrid& grid_;
   std::vector<PressureLevel> levels_;
-  PetscHandle<Mat, MatDestroy> matrix_;
+  PetscHandle<Mat, MatDestroy> matrix_; // assembled, for the preconditioners
+  // Declared before the solver objects that use them, so they outlive them.
+  std::unique_ptr<PressureStencil> stencil_;
+  PetscHandle<Mat, MatDestroy> stencil_matrix_; // the MATSHELL that multiplies with stencil_
   std::vector<PetscHandle<Mat, MatDestroy>> coarse_matrices_, interpolations_;
   PetscHandle<Vec, VecDestroy> rhs_, solution_;
   PetscHandle<KSP, KSPDestroy> ksp_;
@@ -73,7 +76,6 @@ private:
   int iterations_ = 0;
   int slot_ = -1;
   // The finest level's smoother and the two orders of its sweep.
-  std::unique_ptr<ZebraLineSmoother> zebra_;
   std::array<ZebraSweep, 2> sweeps_{};
   std::vector<SlotHistory> history_ = std::vector<SlotHistory>(4);
 };

@@ -1,11 +1,12 @@
-#include "flow/line_smoother.hpp"
+#include "flow/pressure_stencil.hpp"
 
 #include <algorithm>
 
 namespace salto {
 
-ZebraLineSmoother::ZebraLineSmoother(const ChannelGrid& g, MPI_Comm comm)
-    : g_(g), comm_(comm), couple_x_(g.ny), couple_z_(g.ny), lower_(g.ny), inv_pivot_(g.ny),
+PressureStencil::PressureStencil(const ChannelGrid& g, MPI_Comm comm)
+    : g_(g), comm_(comm), couple_x_(g.ny), couple_z_(g.ny), couple_south_(g.ny),
+      couple_north_(g.ny), diagonal_(g.ny), lower_(g.ny), inv_pivot_(g.ny),
       upper_prime_(g.ny), below_(static_cast<std::size_t>(g.nx) * g.ny),
       above_(static_cast<std::size_t>(g.nx) * g.ny) {
   const double dx2 = 1.0 / (g.dx * g.dx), dz2 = 1.0 / (g.dz * g.dz);
@@ -18,6 +19,9 @@ ZebraLineSmoother::ZebraLineSmoother(const ChannelGrid& g, MPI_Comm comm)
     couple_z_[j] = vol * dz2;
     // Row j of the line operator: -south, diag, -north (as in the assembled matrix).
     const double diag = 2.0 * vol * dx2 + 2.0 * vol * dz2 + south + north;
+    couple_south_[j] = south;
+    couple_north_[j] = north;
+    diagonal_[j] = diag;
     lower_[j] = -south;
     inv_pivot_[j] = 1.0 / (diag - lower_[j] * previous_upper);
     upper_prime_[j] = -north * inv_pivot_[j];
@@ -25,7 +29,7 @@ ZebraLineSmoother::ZebraLineSmoother(const ChannelGrid& g, MPI_Comm comm)
   }
 }
 
-void ZebraLineSmoother::exchange_planes(const double* z) {
+void PressureStencil::exchange_planes(const double* z) {
   const int plane = g_.nx * g_.ny;
   const double* first = z;
   const double* last = z + static_cast<std::size_t>(g_.nz_local - 1) * plane;
@@ -42,7 +46,7 @@ void ZebraLineSmoother::exchange_planes(const double* z) {
 }
 
 template <bool with_neighbours>
-void ZebraLineSmoother::solve_lines(const double* r, double* z, int colour) {
+void PressureStencil::solve_lines(const double* r, double* z, int colour) {
   const int nx = g_.nx, ny = g_.ny;
   const std::size_t plane = static_cast<std::size_t>(nx) * ny;
   for (int k = 0; k < g_.nz_local; ++k) {
@@ -73,7 +77,32 @@ void ZebraLineSmoother::solve_lines(const double* r, double* z, int colour) {
   }
 }
 
-void ZebraLineSmoother::apply(const double* r, double* z, bool red_first) {
+void PressureStencil::multiply(const double* x, double* y) {
+  const int nx = g_.nx, ny = g_.ny;
+  const std::size_t plane = static_cast<std::size_t>(nx) * ny;
+  exchange_planes(x);
+  for (int k = 0; k < g_.nz_local; ++k) {
+    const double* x_below = k > 0 ? x + (k - 1) * plane : below_.data();
+    const double* x_above = k < g_.nz_local - 1 ? x + (k + 1) * plane : above_.data();
+    const double* xp = x + k * plane;
+    for (int i = 0; i < nx; ++i) {
+      const std::size_t line = static_cast<std::size_t>(i) * ny;
+      const std::size_t west = static_cast<std::size_t>((i + nx - 1) % nx) * ny;
+      const std::size_t east = static_cast<std::size_t>((i + 1) % nx) * ny;
+      const double* c = xp + line;
+      double* out = y + k * plane + line;
+      for (int j = 0; j < ny; ++j) {
+        double v = diagonal_[j] * c[j] - couple_x_[j] * (xp[west + j] + xp[east + j]) -
+                   couple_z_[j] * (x_below[line + j] + x_above[line + j]);
+        if (j > 0) v -= couple_south_[j] * c[j - 1];
+        if (j < ny - 1) v -= couple_north_[j] * c[j + 1];
+        out[j] = v;
+      }
+    }
+  }
+}
+
+void PressureStencil::zebra_sweep(const double* r, double* z, bool red_first) {
   const std::size_t n = static_cast<std::size_t>(g_.nx) * g_.ny * g_.nz_local;
   std::fill(z, z + n, 0.0);
   const int first = red_first ? 0 : 1;
