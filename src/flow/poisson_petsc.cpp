@@ -79,21 +79,14 @@ PetscPoissonSolver::PetscPoissonSolver(const ChannelGrid& grid, MPI_Comm comm,
   check(MatCreateVecs(matrix_.get(), solution_.out(), rhs_.out()), "MatCreateVecs");
   // The Krylov method and the finest level multiply matrix-free; the
   // assembled matrix stays for what preconditioners build from it.
-  stencil_ = std::make_unique<PressureStencil>(grid, comm);
-  PetscInt rows = 0, total = 0;
-  check(MatGetLocalSize(matrix_.get(), &rows, nullptr), "MatGetLocalSize");
-  check(MatGetSize(matrix_.get(), &total, nullptr), "MatGetSize");
-  check(MatCreateShell(comm, rows, rows, total, total, stencil_.get(), stencil_matrix_.out()),
-        "MatCreateShell");
-  check(MatShellSetOperation(stencil_matrix_.get(), MATOP_MULT,
-                             reinterpret_cast<void (*)(void)>(salto_multiply_stencil)),
-        "MatShellSetOperation");
+  matrix_free_.push_back(matrix_free_level(levels_[0], comm));
+  const Mat fine_shell = matrix_free_[0]->shell.get();
   check(MatNullSpaceCreate(comm, PETSC_TRUE, 0, nullptr, null_space_.out()), "MatNullSpaceCreate");
   check(MatSetNullSpace(matrix_.get(), null_space_.get()), "MatSetNullSpace");
-  check(MatSetNullSpace(stencil_matrix_.get(), null_space_.get()), "MatSetNullSpace");
+  check(MatSetNullSpace(fine_shell, null_space_.get()), "MatSetNullSpace");
 
   check(KSPCreate(comm, ksp_.out()), "KSPCreate");
-  check(KSPSetOperators(ksp_.get(), stencil_matrix_.get(), matrix_.get()), "KSPSetOperators");
+  check(KSPSetOperators(ksp_.get(), fine_shell, matrix_.get()), "KSPSetOperators");
   check(KSPSetType(ksp_.get(), KSPCG), "KSPSetType");
   PC pc = nullptr;
   check(KSPGetPC(ksp_.get(), &pc), "KSPGetPC");
@@ -159,17 +152,25 @@ void PetscPoissonSolver::set_up_multigrid(MPI_Comm comm) {
   check(PCMGSetLevels(pc, count, nullptr), "PCMGSetLevels");
   check(PCMGSetType(pc, PC_MG_MULTIPLICATIVE), "PCMGSetType");
   check(PCMGSetCycleType(pc, PC_MG_CYCLE_V), "PCMGSetCycleType");
-  // PETSc numbers levels coarsest first; levels_ runs finest first.
+  // PETSc numbers levels coarsest first; levels_ runs finest first. A level
+  // whose x-z colouring closes is multiplied and smoothed matrix-free (zebra
+  // y-line Gauss-Seidel); the others are assembled and smoothed by ILU(0),
+  // block Jacobi over the ranks (with rows y fastest it too is exact along
+  // each y line, the strong direction).
+  coarse_matrices_.resize(count);
   for (int l = 1; l < count; ++l) {
     const bool coarsest = l == count - 1;
-    coarse_matrices_.push_back(assemble_pressure_operator(grid_, levels_[l], comm, coarsest));
     interpolations_.push_back(assemble_interpolation(grid_, levels_[l - 1], levels_[l], comm));
     check(PCMGSetInterpolation(pc, count - l, interpolations_.back().get()),
           "PCMGSetInterpolation");
+    const bool zebra = !coarsest && PressureStencil::zebra_applies(levels_[l], grid_.nranks);
+    matrix_free_.push_back(zebra ? matrix_free_level(levels_[l], comm) : nullptr);
+    if (!zebra) coarse_matrices_[l] = assemble_pressure_operator(grid_, levels_[l], comm, coarsest);
   }
   for (int l = 0; l < count; ++l) {
     const int level = count - 1 - l;
-    const Mat a = l == 0 ? stencil_matrix_.get() : coarse_matrices_[l - 1].get();
+    MatrixFreeLevel* free = matrix_free_[l].get();
+    const Mat a = free ? free->shell.get() : coarse_matrices_[l].get();
     const Mat pa = l == 0 ? matrix_.get() : a;
     if (l == count - 1) {
       // The coarsest level is small and pinned (nonsingular): a direct solve.
@@ -182,15 +183,11 @@ void PetscPoissonSolver::set_up_multigrid(MPI_Comm comm) {
       check(PCSetType(coarse_pc, grid_.nranks > 1 ? PCREDUNDANT : PCLU), "PCSetType");
       continue;
     }
-    // ILU(0), block Jacobi over the ranks: with rows y fastest it is exact
-    // along each y line, the strong direction. Going down the error starts
-    // at zero, so one application is the whole sweep; coming up, one
-    // Richardson sweep from the interpolated correction.
-    // On the finest level (even nx and nz), the matrix-free zebra line
-    // sweep instead: red lines first going down, black first coming up, so
-    // the V-cycle stays symmetric for CG.
-    const bool zebra = l == 0 && PressureStencil::zebra_applies(grid_);
-    if (zebra) sweeps_ = {ZebraSweep{stencil_.get(), true}, ZebraSweep{stencil_.get(), false}};
+    // Going down the error starts at zero, so one application is the whole
+    // sweep; coming up, one Richardson sweep from the interpolated
+    // correction. The zebra goes red first down and black first up, its
+    // transpose, so the V-cycle stays symmetric for CG.
+    const bool zebra = free && PressureStencil::zebra_applies(levels_[l], grid_.nranks);
     KSP down = nullptr, up = nullptr;
     check(PCMGGetSmootherDown(pc, level, &down), "PCMGGetSmootherDown");
     check(PCMGGetSmootherUp(pc, level, &up), "PCMGGetSmootherUp");
@@ -203,7 +200,8 @@ void PetscPoissonSolver::set_up_multigrid(MPI_Comm comm) {
       check(KSPGetPC(smoother, &level_pc), "KSPGetPC");
       if (zebra) {
         check(PCSetType(level_pc, PCSHELL), "PCSetType");
-        check(PCShellSetContext(level_pc, &sweeps_[smoother == down ? 0 : 1]), "PCShellSetContext");
+        check(PCShellSetContext(level_pc, &free->sweeps[smoother == down ? 0 : 1]),
+              "PCShellSetContext");
         check(PCShellSetApply(level_pc, salto_apply_zebra_sweep), "PCShellSetApply");
         check(PCShellSetName(level_pc, "zebra y-line Gauss-Seidel"), "PCShellSetName");
       } else {
@@ -211,6 +209,21 @@ void PetscPoissonSolver::set_up_multigrid(MPI_Comm comm) {
       }
     }
   }
+}
+
+std::unique_ptr<PetscPoissonSolver::MatrixFreeLevel>
+PetscPoissonSolver::matrix_free_level(const PressureLevel& level, MPI_Comm comm) {
+  auto free = std::make_unique<MatrixFreeLevel>();
+  free->stencil = std::make_unique<PressureStencil>(grid_, level, comm);
+  free->sweeps = {ZebraSweep{free->stencil.get(), true}, ZebraSweep{free->stencil.get(), false}};
+  const PetscInt rows = static_cast<PetscInt>(level.nx) * grid_.ny * level.nz_local;
+  const PetscInt total = static_cast<PetscInt>(level.nx) * grid_.ny * level.nz;
+  check(MatCreateShell(comm, rows, rows, total, total, free->stencil.get(), free->shell.out()),
+        "MatCreateShell");
+  check(MatShellSetOperation(free->shell.get(), MATOP_MULT,
+                             reinterpret_cast<void (*)(void)>(salto_multiply_stencil)),
+        "MatShellSetOperation");
+  return free;
 }
 
 void PetscPoissonSolver::warm_start() {

@@ -12,10 +12,10 @@
 #include <string>
 #include <vector>
 
-#include "flow/pressure_stencil.hpp"
 #include "flow/petsc_handle.hpp"
 #include "flow/pressure_multigrid.hpp"
 #include "flow/pressure_solver.hpp"
+#include "flow/pressure_stencil.hpp"
 
 namespace salto {
 
@@ -56,6 +56,8 @@ private:
   void set_up_multigrid(MPI_Comm comm);
   void warm_start();
   void remember_solution();
+  struct MatrixFreeLevel;
+  std::unique_ptr<MatrixFreeLevel> matrix_free_level(const PressureLevel& level, MPI_Comm comm);
 
   // The last two solutions of one projection slot (see set_projection_slot).
   struct SlotHistory {
@@ -66,17 +68,21 @@ private:
   const ChannelGrid& grid_;
   std::vector<PressureLevel> levels_;
   PetscHandle<Mat, MatDestroy> matrix_; // assembled, for the preconditioners
-  // Declared before the solver objects that use them, so they outlive them.
-  std::unique_ptr<PressureStencil> stencil_;
-  PetscHandle<Mat, MatDestroy> stencil_matrix_; // the MATSHELL that multiplies with stencil_
+  // Levels multiplied (MATSHELL) and smoothed (PCSHELL zebra sweeps) matrix-free,
+  // finest first, null where a level is assembled. Declared before the solver
+  // objects that use them, so they outlive them.
+  struct MatrixFreeLevel {
+    std::unique_ptr<PressureStencil> stencil;
+    PetscHandle<Mat, MatDestroy> shell;
+    std::array<ZebraSweep, 2> sweeps{};
+  };
+  std::vector<std::unique_ptr<MatrixFreeLevel>> matrix_free_;
   std::vector<PetscHandle<Mat, MatDestroy>> coarse_matrices_, interpolations_;
   PetscHandle<Vec, VecDestroy> rhs_, solution_;
   PetscHandle<KSP, KSPDestroy> ksp_;
   PetscHandle<MatNullSpace, MatNullSpaceDestroy> null_space_;
   int iterations_ = 0;
   int slot_ = -1;
-  // The finest level's smoother and the two orders of its sweep.
-  std::array<ZebraSweep, 2> sweeps_{};
   std::vector<SlotHistory> history_ = std::vector<SlotHistory>(4);
 };
 

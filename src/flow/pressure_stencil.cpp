@@ -4,15 +4,16 @@
 
 namespace salto {
 
-PressureStencil::PressureStencil(const ChannelGrid& g, MPI_Comm comm)
-    : g_(g), comm_(comm), couple_x_(g.ny), couple_z_(g.ny), couple_south_(g.ny),
-      couple_north_(g.ny), diagonal_(g.ny), lower_(g.ny), inv_pivot_(g.ny),
-      upper_prime_(g.ny), below_(static_cast<std::size_t>(g.nx) * g.ny),
-      above_(static_cast<std::size_t>(g.nx) * g.ny) {
-  const double dx2 = 1.0 / (g.dx * g.dx), dz2 = 1.0 / (g.dz * g.dz);
+PressureStencil::PressureStencil(const ChannelGrid& g, const PressureLevel& level, MPI_Comm comm)
+    : nx_(level.nx), ny_(g.ny), k0_(level.k0), nz_local_(level.nz_local), rank_(g.rank),
+      nranks_(g.nranks), comm_(comm), couple_x_(g.ny), couple_z_(g.ny), couple_south_(g.ny),
+      couple_north_(g.ny), diagonal_(g.ny), lower_(g.ny), inv_pivot_(g.ny), upper_prime_(g.ny),
+      below_(static_cast<std::size_t>(level.nx) * g.ny),
+      above_(static_cast<std::size_t>(level.nx) * g.ny) {
+  const double dx2 = 1.0 / (level.dx * level.dx), dz2 = 1.0 / (level.dz * level.dz);
   double previous_upper = 0.0;
   for (int j = 0; j < g.ny; ++j) {
-    const double vol = g.cell_volume(j);
+    const double vol = level.dx * g.dyc(j) * level.dz;
     const double south = j > 0 ? vol / (g.dyf(j) * g.dyc(j)) : 0.0;
     const double north = j < g.ny - 1 ? vol / (g.dyf(j + 1) * g.dyc(j)) : 0.0;
     couple_x_[j] = vol * dx2;
@@ -30,29 +31,29 @@ PressureStencil::PressureStencil(const ChannelGrid& g, MPI_Comm comm)
 }
 
 void PressureStencil::exchange_planes(const double* z) {
-  const int plane = g_.nx * g_.ny;
+  const int plane = nx_ * ny_;
   const double* first = z;
-  const double* last = z + static_cast<std::size_t>(g_.nz_local - 1) * plane;
-  if (g_.nranks == 1) {
+  const double* last = z + static_cast<std::size_t>(nz_local_ - 1) * plane;
+  if (nranks_ == 1) {
     std::copy(last, last + plane, below_.begin());
     std::copy(first, first + plane, above_.begin());
     return;
   }
-  const int down = (g_.rank + g_.nranks - 1) % g_.nranks, up = (g_.rank + 1) % g_.nranks;
-  MPI_Sendrecv(last, plane, MPI_DOUBLE, up, 71, below_.data(), plane, MPI_DOUBLE, down, 71,
-               comm_, MPI_STATUS_IGNORE);
-  MPI_Sendrecv(first, plane, MPI_DOUBLE, down, 72, above_.data(), plane, MPI_DOUBLE, up, 72,
-               comm_, MPI_STATUS_IGNORE);
+  const int down = (rank_ + nranks_ - 1) % nranks_, up = (rank_ + 1) % nranks_;
+  MPI_Sendrecv(last, plane, MPI_DOUBLE, up, 71, below_.data(), plane, MPI_DOUBLE, down, 71, comm_,
+               MPI_STATUS_IGNORE);
+  MPI_Sendrecv(first, plane, MPI_DOUBLE, down, 72, above_.data(), plane, MPI_DOUBLE, up, 72, comm_,
+               MPI_STATUS_IGNORE);
 }
 
 template <bool with_neighbours>
 void PressureStencil::solve_lines(const double* r, double* z, int colour) {
-  const int nx = g_.nx, ny = g_.ny;
+  const int nx = nx_, ny = ny_;
   const std::size_t plane = static_cast<std::size_t>(nx) * ny;
-  for (int k = 0; k < g_.nz_local; ++k) {
+  for (int k = 0; k < nz_local_; ++k) {
     const double* z_below = k > 0 ? z + (k - 1) * plane : below_.data();
-    const double* z_above = k < g_.nz_local - 1 ? z + (k + 1) * plane : above_.data();
-    const int first_i = (colour + g_.k0 + k) % 2; // i + k has the colour's parity
+    const double* z_above = k < nz_local_ - 1 ? z + (k + 1) * plane : above_.data();
+    const int first_i = (colour + k0_ + k) % 2; // i + k has the colour's parity
     for (int i = first_i; i < nx; i += 2) {
       const std::size_t line = k * plane + static_cast<std::size_t>(i) * ny;
       const std::size_t west = static_cast<std::size_t>((i + nx - 1) % nx) * ny;
@@ -78,12 +79,12 @@ void PressureStencil::solve_lines(const double* r, double* z, int colour) {
 }
 
 void PressureStencil::multiply(const double* x, double* y) {
-  const int nx = g_.nx, ny = g_.ny;
+  const int nx = nx_, ny = ny_;
   const std::size_t plane = static_cast<std::size_t>(nx) * ny;
   exchange_planes(x);
-  for (int k = 0; k < g_.nz_local; ++k) {
+  for (int k = 0; k < nz_local_; ++k) {
     const double* x_below = k > 0 ? x + (k - 1) * plane : below_.data();
-    const double* x_above = k < g_.nz_local - 1 ? x + (k + 1) * plane : above_.data();
+    const double* x_above = k < nz_local_ - 1 ? x + (k + 1) * plane : above_.data();
     const double* xp = x + k * plane;
     for (int i = 0; i < nx; ++i) {
       const std::size_t line = static_cast<std::size_t>(i) * ny;
@@ -103,7 +104,7 @@ void PressureStencil::multiply(const double* x, double* y) {
 }
 
 void PressureStencil::zebra_sweep(const double* r, double* z, bool red_first) {
-  const std::size_t n = static_cast<std::size_t>(g_.nx) * g_.ny * g_.nz_local;
+  const std::size_t n = static_cast<std::size_t>(nx_) * ny_ * nz_local_;
   std::fill(z, z + n, 0.0);
   const int first = red_first ? 0 : 1;
   solve_lines<false>(r, z, first); // the other colour is still zero

@@ -14,14 +14,19 @@
 #include <vector>
 
 #include "core/grid.hpp"
+#include "flow/pressure_multigrid.hpp"
 
 namespace salto {
 
 class PressureStencil {
 public:
-  PressureStencil(const ChannelGrid& g, MPI_Comm comm);
-  // Both colourings close around the periodic x and z only for even nx and nz.
-  [[nodiscard]] static bool zebra_applies(const ChannelGrid& g) { return g.nx % 2 == 0 && g.nz % 2 == 0; }
+  // The operator of one level (its x-z cells; y is the grid's). Every rank
+  // must own at least one of the level's z planes.
+  PressureStencil(const ChannelGrid& g, const PressureLevel& level, MPI_Comm comm);
+  // The colouring closes around the periodic x and z only for even nx and nz.
+  [[nodiscard]] static bool zebra_applies(const PressureLevel& level, int nranks) {
+    return level.nx % 2 == 0 && level.nz % 2 == 0 && level.nz >= nranks;
+  }
   // z = M^-1 r, one sweep from z = 0; arrays in the PETSc row order (y fastest,
   // then x, then the local z planes). red_first: lines with i + k even first;
   // the sweep in the other order is its transpose, as a symmetric V-cycle needs.
@@ -33,7 +38,7 @@ private:
   template <bool with_neighbours> void solve_lines(const double* r, double* z, int colour);
   void exchange_planes(const double* z);
 
-  const ChannelGrid& g_;
+  int nx_, ny_, k0_, nz_local_, rank_, nranks_;
   MPI_Comm comm_;
   // Per j: the couplings to the x, z, south and north neighbours, the
   // diagonal, and the Thomas factors of the line operator.
