@@ -18,9 +18,10 @@
 #                  grids up to the thesis grid at CFL 1, and on the
 #                  FLOW_BASE_GRID the CFL target, SGS model and constant;
 #                  FLOW_SETTLE h/u_tau to settle, then FLOW_AVERAGE of statistics
-#   pressure       fft against petsc (CG + GAMG) at three tolerances and CG +
-#                  hypre BoomerAMG: PRESSURE_STEPS fixed steps from the same
-#                  state on the FLOW_BASE_GRID
+#   pressure       fft against petsc: CG + its x-z multigrid at three
+#                  tolerances, CG + GAMG and CG + hypre BoomerAMG at 1e-6:
+#                  PRESSURE_STEPS fixed steps from the same state on the
+#                  FLOW_BASE_GRID
 # Environment: SALTO (build/salto), RANKS (2), ACCURACY_DIR (output/accuracy_cost),
 # FLOW_STATE (a developed smooth 590 checkpoint, any grid; made with
 # tools/develop_590.sh when missing), FLOW_SETTLE (1.0), FLOW_AVERAGE (2.0),
@@ -152,11 +153,15 @@ run_pressure() {
   echo "accuracy-cost: pressure fft ($PRESSURE_STEPS steps)"
   "${MPIRUN[@]}" "$SALTO" run cases/channel590.toml -o "$DIR/pressure/fft" -q "${common[@]}"
   for rtol in 1e-4 1e-6 1e-8; do
-    echo "accuracy-cost: pressure petsc rtol $rtol"
-    "${MPIRUN[@]}" "$SALTO" run cases/channel590.toml -o "$DIR/pressure/petsc_$rtol" -q \
+    echo "accuracy-cost: pressure petsc (x-z multigrid) rtol $rtol"
+    "${MPIRUN[@]}" "$SALTO" run cases/channel590.toml -o "$DIR/pressure/multigrid_$rtol" -q \
       "${common[@]}" --set 'flow.pressure.solver="petsc"' \
-      --set "flow.pressure.petsc_options=\"-ksp_type cg -pc_type gamg -ksp_rtol $rtol\""
+      --set "flow.pressure.petsc_options=\"-ksp_type cg -ksp_rtol $rtol\""
   done
+  echo "accuracy-cost: pressure petsc + GAMG rtol 1e-6"
+  "${MPIRUN[@]}" "$SALTO" run cases/channel590.toml -o "$DIR/pressure/gamg_1e-6" -q \
+    "${common[@]}" --set 'flow.pressure.solver="petsc"' \
+    --set 'flow.pressure.petsc_options="-ksp_type cg -pc_type gamg -ksp_rtol 1e-6"'
   # hypre's BoomerAMG with aggressive coarsening: fewer, cheaper cycles on the stretched grid.
   echo "accuracy-cost: pressure petsc + BoomerAMG rtol 1e-6"
   "${MPIRUN[@]}" "$SALTO" run cases/channel590.toml -o "$DIR/pressure/boomeramg_1e-6" -q \
