@@ -88,12 +88,7 @@ PetscPoissonSolver::PetscPoissonSolver(const ChannelGrid& grid, MPI_Comm comm,
   check(KSPCreate(comm, ksp_.out()), "KSPCreate");
   check(KSPSetOperators(ksp_.get(), fine_shell, matrix_.get()), "KSPSetOperators");
   check(KSPSetType(ksp_.get(), KSPCG), "KSPSetType");
-  PC pc = nullptr;
-  check(KSPGetPC(ksp_.get(), &pc), "KSPGetPC");
   set_up_multigrid(comm);
-  // The residual is vol * (divergence left); rtol is then the fraction of the
-  // divergence before the projection that stays after it.
-  check(KSPSetNormType(ksp_.get(), KSP_NORM_UNPRECONDITIONED), "KSPSetNormType");
   check(KSPSetTolerances(ksp_.get(), 1e-12, 1e-50, PETSC_DEFAULT, 10000), "KSPSetTolerances");
   // Precedence, lowest first: the case file, $PETSC_OPTIONS, the command line.
   const char* env = std::getenv("PETSC_OPTIONS");
@@ -116,6 +111,17 @@ PetscPoissonSolver::PetscPoissonSolver(const ChannelGrid& grid, MPI_Comm comm,
                      std::string(text ? text : "") + "); they come from " + sources);
   };
   check_option(KSPSetFromOptions(ksp_.get()));
+  // The residual is vol * (divergence left); measured unpreconditioned, rtol is
+  // the fraction of the divergence before the projection that stays after it.
+  // CG supports that norm; other methods keep their own unless told.
+  KSPType type = nullptr;
+  PetscBool norm_given = PETSC_FALSE, is_cg = PETSC_FALSE;
+  check(KSPGetType(ksp_.get(), &type), "KSPGetType");
+  check(PetscStrcmp(type, KSPCG, &is_cg), "PetscStrcmp");
+  check(PetscOptionsHasName(nullptr, nullptr, "-ksp_norm_type", &norm_given),
+        "PetscOptionsHasName");
+  if (is_cg && !norm_given)
+    check(KSPSetNormType(ksp_.get(), KSP_NORM_UNPRECONDITIONED), "KSPSetNormType");
   check(KSPSetInitialGuessNonzero(ksp_.get(), PETSC_TRUE), "KSPSetInitialGuessNonzero");
   check_option(KSPSetUp(ksp_.get()));
   // An option no solver object read is a typo (-ksp_rtoll) that would otherwise pass unseen.

@@ -49,9 +49,6 @@ public:
     bool red_first;
   };
 
-  // Multigrid levels, finest first (one level when another preconditioner is chosen).
-  [[nodiscard]] const std::vector<PressureLevel>& levels() const { return levels_; }
-
 private:
   void set_up_multigrid(MPI_Comm comm);
   void warm_start();
