@@ -81,7 +81,8 @@ TEST(Poisson, FftInvertsTheDiscreteOperator) {
   EXPECT_LT(res, 1e-14);
 }
 
-// The PETSc solver with its default preconditioner (the x-z multigrid) and with GAMG.
+// The PETSc solver with its default preconditioner (the x-z multigrid), with
+// GAMG, and the multigrid under GMRES (which keeps its own residual norm).
 class PetscPoisson : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(PetscPoisson, AgreesWithFft) {
@@ -114,13 +115,15 @@ TEST_P(PetscPoisson, AgreesWithFft) {
       }
   const double rel = c.max(diff) / c.max(scale);
   if (c.is_root())
-    std::printf("[ petsc    ] '%s': %d CG iterations, max|phi_fft - phi_petsc| / max|phi| = %.2e\n",
-                GetParam().c_str(), petsc->last_iterations(), rel);
+    std::printf(
+        "[ petsc    ] '%s': %d Krylov iterations, max|phi_fft - phi_petsc| / max|phi| = %.2e\n",
+        GetParam().c_str(), petsc->last_iterations(), rel);
   EXPECT_LT(rel, 1e-9);
 }
 
 INSTANTIATE_TEST_SUITE_P(Preconditioners, PetscPoisson,
-                         ::testing::Values("-ksp_type cg", "-ksp_type cg -pc_type gamg"));
+                         ::testing::Values("-ksp_type cg", "-ksp_type cg -pc_type gamg",
+                                           "-ksp_type gmres"));
 
 namespace {
 int multigrid_iterations(const GridSpec& spec, const std::string& rtol) {
