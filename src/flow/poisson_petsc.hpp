@@ -56,9 +56,9 @@ private:
   struct MatrixFreeLevel;
   std::unique_ptr<MatrixFreeLevel> matrix_free_level(const PressureLevel& level, MPI_Comm comm);
 
-  // The last two solutions of one projection slot (see set_projection_slot).
+  // The last solutions of one projection slot, newest first (see set_projection_slot).
   struct SlotHistory {
-    PetscHandle<Vec, VecDestroy> last, before;
+    std::array<PetscHandle<Vec, VecDestroy>, 3> past;
     int stored = 0;
   };
 
