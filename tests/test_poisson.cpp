@@ -11,6 +11,7 @@
 #include "flow/initial_condition.hpp"
 #include "flow/pressure_multigrid.hpp"
 #include "flow/pressure_solver.hpp"
+#include "flow/pressure_transfer.hpp"
 #include "flow/projection.hpp"
 
 using namespace salto;
@@ -159,7 +160,8 @@ TEST(Poisson, MultigridIterationsHoldAsTheGridIsRefined) {
 
 // The levels of the thesis grid: y kept, x and z coarsened the finer first;
 // interpolation reproduces constants, and its transpose gives each coarse cell
-// rx * rz fine cells' worth (what the coarse operator's volume scaling assumes).
+// rx * rz fine cells' worth (what the coarse operator's volume scaling assumes);
+// the matrix-free transfers are the assembled matrix's products.
 TEST(Poisson, MultigridLevelsAndTransfers) {
   const Comm c;
   GridSpec spec;
@@ -175,6 +177,7 @@ TEST(Poisson, MultigridLevelsAndTransfers) {
   EXPECT_EQ(levels[2].nx, 30);
   EXPECT_EQ(levels[2].nz, 25);
   EXPECT_LE(levels.back().nx * levels.back().nz, 16);
+  int matrix_free_checked = 0;
   for (std::size_t l = 1; l < levels.size(); ++l) {
     const PressureLevel &fine = levels[l - 1], &coarse = levels[l];
     EXPECT_EQ(fine.nx, coarse.nx * coarse.rx);
@@ -196,9 +199,55 @@ TEST(Poisson, MultigridLevelsAndTransfers) {
     VecMax(ones_coarse, nullptr, &hi);
     EXPECT_NEAR(lo, coarse.rx * coarse.rz, 1e-12);
     EXPECT_NEAR(hi, coarse.rx * coarse.rz, 1e-12);
+    // The matrix-free transfer (ratios 1 and 2) is the same product and transpose.
+    if (PressureTransfer::applies(coarse) && coarse.nz >= c.size()) {
+      PressureTransfer free(g, fine, coarse, MPI_COMM_WORLD);
+      Vec x_coarse = nullptr, x_fine = nullptr, y_fine = nullptr, y_coarse = nullptr;
+      MatCreateVecs(p.get(), &x_coarse, &x_fine);
+      VecDuplicate(x_fine, &y_fine);
+      VecDuplicate(x_coarse, &y_coarse);
+      PetscRandom random = nullptr;
+      PetscRandomCreate(MPI_COMM_WORLD, &random);
+      VecSetRandom(x_coarse, random);
+      VecSetRandom(x_fine, random);
+      MatMult(p.get(), x_coarse, y_fine);
+      PetscScalar* out = nullptr;
+      const PetscScalar* in = nullptr;
+      Vec mine = nullptr;
+      VecDuplicate(y_fine, &mine);
+      VecSet(mine, 0.0);
+      VecGetArrayRead(x_coarse, &in);
+      VecGetArray(mine, &out);
+      free.interpolate_add(in, out);
+      VecRestoreArray(mine, &out);
+      VecRestoreArrayRead(x_coarse, &in);
+      VecAXPY(mine, -1.0, y_fine);
+      PetscReal d = 0.0;
+      VecNorm(mine, NORM_INFINITY, &d);
+      EXPECT_LT(d, 1e-14) << "interpolation, level " << l;
+      VecDestroy(&mine);
+      MatMultTranspose(p.get(), x_fine, y_coarse);
+      VecDuplicate(y_coarse, &mine);
+      VecGetArrayRead(x_fine, &in);
+      VecGetArray(mine, &out);
+      free.restrict_to(in, out);
+      VecRestoreArray(mine, &out);
+      VecRestoreArrayRead(x_fine, &in);
+      VecAXPY(mine, -1.0, y_coarse);
+      VecNorm(mine, NORM_INFINITY, &d);
+      EXPECT_LT(d, 1e-13) << "restriction, level " << l;
+      ++matrix_free_checked;
+      VecDestroy(&mine);
+      for (Vec* v : {&x_coarse, &x_fine, &y_fine, &y_coarse})
+        VecDestroy(v);
+      PetscRandomDestroy(&random);
+    }
     VecDestroy(&ones_coarse);
     VecDestroy(&ones_fine);
   }
+  // 120x100 -> 60x50 -> 30x25 on one rank; on two, 60x50's 25 + 25 planes do
+  // not halve, so only the first transfer is matrix-free.
+  EXPECT_GE(matrix_free_checked, c.size() == 1 ? 2 : 1);
 }
 
 class ProjectionTest : public ::testing::TestWithParam<std::string> {};

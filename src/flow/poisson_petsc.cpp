@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/errors.hpp"
+#include "flow/pressure_transfer.hpp"
 
 namespace salto {
 
@@ -29,6 +30,52 @@ extern "C" PetscErrorCode salto_apply_zebra_sweep(PC pc, Vec r, Vec z) {
   sweep->stencil->zebra_sweep(rr, zz, sweep->red_first);
   PetscCall(VecRestoreArray(z, &zz));
   PetscCall(VecRestoreArrayRead(r, &rr));
+  return 0;
+}
+
+// The MATSHELL products of a matrix-free transfer; the context is a PressureTransfer.
+namespace {
+PressureTransfer* transfer_of(Mat p) {
+  void* context = nullptr;
+  MatShellGetContext(p, &context);
+  return static_cast<PressureTransfer*>(context);
+}
+} // namespace
+
+extern "C" PetscErrorCode salto_interpolate_add(Mat p, Vec coarse, Vec fine_in, Vec fine_out) {
+  if (fine_in != fine_out) PetscCall(VecCopy(fine_in, fine_out));
+  const PetscScalar* c = nullptr;
+  PetscScalar* f = nullptr;
+  PetscCall(VecGetArrayRead(coarse, &c));
+  PetscCall(VecGetArray(fine_out, &f));
+  transfer_of(p)->interpolate_add(c, f);
+  PetscCall(VecRestoreArray(fine_out, &f));
+  PetscCall(VecRestoreArrayRead(coarse, &c));
+  return 0;
+}
+
+extern "C" PetscErrorCode salto_interpolate(Mat p, Vec coarse, Vec fine) {
+  PetscCall(VecSet(fine, 0.0));
+  return salto_interpolate_add(p, coarse, fine, fine);
+}
+
+extern "C" PetscErrorCode salto_restrict(Mat p, Vec fine, Vec coarse) {
+  const PetscScalar* f = nullptr;
+  PetscScalar* c = nullptr;
+  PetscCall(VecGetArrayRead(fine, &f));
+  PetscCall(VecGetArray(coarse, &c));
+  transfer_of(p)->restrict_to(f, c);
+  PetscCall(VecRestoreArray(coarse, &c));
+  PetscCall(VecRestoreArrayRead(fine, &f));
+  return 0;
+}
+
+extern "C" PetscErrorCode salto_restrict_add(Mat p, Vec fine, Vec coarse_in, Vec coarse_out) {
+  Vec restricted = nullptr;
+  PetscCall(VecDuplicate(coarse_out, &restricted));
+  PetscCall(salto_restrict(p, fine, restricted));
+  PetscCall(VecWAXPY(coarse_out, 1.0, restricted, coarse_in));
+  PetscCall(VecDestroy(&restricted));
   return 0;
 }
 
@@ -166,7 +213,7 @@ void PetscPoissonSolver::set_up_multigrid(MPI_Comm comm) {
   coarse_matrices_.resize(count);
   for (int l = 1; l < count; ++l) {
     const bool coarsest = l == count - 1;
-    interpolations_.push_back(assemble_interpolation(grid_, levels_[l - 1], levels_[l], comm));
+    interpolations_.push_back(transfer(levels_[l - 1], levels_[l], comm));
     check(PCMGSetInterpolation(pc, count - l, interpolations_.back().get()),
           "PCMGSetInterpolation");
     const bool zebra = !coarsest && PressureStencil::zebra_applies(levels_[l], grid_.nranks);
@@ -215,6 +262,31 @@ void PetscPoissonSolver::set_up_multigrid(MPI_Comm comm) {
       }
     }
   }
+}
+
+// Matrix-free where both levels qualify (ratios 1-2, aligned planes, every
+// rank owning a plane of both), the assembled matrix elsewhere.
+PetscHandle<Mat, MatDestroy> PetscPoissonSolver::transfer(const PressureLevel& fine,
+                                                          const PressureLevel& coarse,
+                                                          MPI_Comm comm) {
+  if (!PressureTransfer::applies(coarse) || coarse.nz < grid_.nranks || fine.nz < grid_.nranks)
+    return assemble_interpolation(grid_, fine, coarse, comm);
+  transfers_.push_back(std::make_unique<PressureTransfer>(grid_, fine, coarse, comm));
+  const PetscInt rows = static_cast<PetscInt>(fine.nx) * grid_.ny * fine.nz_local;
+  const PetscInt cols = static_cast<PetscInt>(coarse.nx) * grid_.ny * coarse.nz_local;
+  PetscHandle<Mat, MatDestroy> p;
+  check(MatCreateShell(comm, rows, cols, PETSC_DETERMINE, PETSC_DETERMINE, transfers_.back().get(),
+                       p.out()),
+        "MatCreateShell");
+  auto op = [&](MatOperation what, auto* fn) {
+    check(MatShellSetOperation(p.get(), what, reinterpret_cast<void (*)(void)>(fn)),
+          "MatShellSetOperation");
+  };
+  op(MATOP_MULT, salto_interpolate);
+  op(MATOP_MULT_ADD, salto_interpolate_add);
+  op(MATOP_MULT_TRANSPOSE, salto_restrict);
+  op(MATOP_MULT_TRANSPOSE_ADD, salto_restrict_add);
+  return p;
 }
 
 std::unique_ptr<PetscPoissonSolver::MatrixFreeLevel>

@@ -16,6 +16,7 @@
 #include "flow/pressure_multigrid.hpp"
 #include "flow/pressure_solver.hpp"
 #include "flow/pressure_stencil.hpp"
+#include "flow/pressure_transfer.hpp"
 
 namespace salto {
 
@@ -55,6 +56,8 @@ private:
   void remember_solution();
   struct MatrixFreeLevel;
   std::unique_ptr<MatrixFreeLevel> matrix_free_level(const PressureLevel& level, MPI_Comm comm);
+  PetscHandle<Mat, MatDestroy> transfer(const PressureLevel& fine, const PressureLevel& coarse,
+                                        MPI_Comm comm);
 
   // The last solutions of one projection slot, newest first (see set_projection_slot).
   struct SlotHistory {
@@ -74,6 +77,7 @@ private:
     std::array<ZebraSweep, 2> sweeps{};
   };
   std::vector<std::unique_ptr<MatrixFreeLevel>> matrix_free_;
+  std::vector<std::unique_ptr<PressureTransfer>> transfers_; // the matrix-free ones
   std::vector<PetscHandle<Mat, MatDestroy>> coarse_matrices_, interpolations_;
   PetscHandle<Vec, VecDestroy> rhs_, solution_;
   PetscHandle<KSP, KSPDestroy> ksp_;

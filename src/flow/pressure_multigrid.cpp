@@ -1,5 +1,6 @@
 #include "flow/pressure_multigrid.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace salto {
@@ -12,11 +13,33 @@ int coarsening_ratio(int n) {
   return 0;
 }
 
-// Coarse levels split their z planes evenly over the ranks (some may own none).
-void own_planes(PressureLevel& lv, int rank, int nranks) {
-  const int base = lv.nz / nranks, extra = lv.nz % nranks;
-  lv.nz_local = base + (rank < extra ? 1 : 0);
-  lv.k0 = rank * base + (rank < extra ? rank : extra);
+// Every rank's z planes on a level: [start, start + size).
+struct Ownership {
+  std::vector<int> starts, sizes;
+};
+
+// A coarse level keeps the finer one's split divided by rz when that divides
+// on every rank (the transfers then stay between neighbours); otherwise the
+// planes are split evenly (some ranks may own none).
+Ownership own_planes(const Ownership& finer, int rz, int nz, PressureLevel& lv, int rank) {
+  const int nranks = static_cast<int>(finer.sizes.size());
+  Ownership o{std::vector<int>(nranks), std::vector<int>(nranks)};
+  lv.aligned = true;
+  for (int r = 0; r < nranks; ++r)
+    lv.aligned = lv.aligned && finer.starts[r] % rz == 0 && finer.sizes[r] % rz == 0;
+  for (int r = 0; r < nranks; ++r) {
+    if (lv.aligned) {
+      o.starts[r] = finer.starts[r] / rz;
+      o.sizes[r] = finer.sizes[r] / rz;
+    } else {
+      const int base = nz / nranks, extra = nz % nranks;
+      o.sizes[r] = base + (r < extra ? 1 : 0);
+      o.starts[r] = r * base + (r < extra ? r : extra);
+    }
+  }
+  lv.k0 = o.starts[rank];
+  lv.nz_local = o.sizes[rank];
+  return o;
 }
 
 struct Weights {
@@ -43,6 +66,7 @@ std::vector<PressureLevel> pressure_levels(const ChannelGrid& g, int min_columns
   fine.dz = g.dz;
   fine.k0 = g.k0;
   fine.nz_local = g.nz_local;
+  Ownership owned{g.slab_starts, g.slab_sizes};
   for (;;) {
     const PressureLevel& cur = levels.back();
     if (cur.nx * cur.nz <= min_columns) break;
@@ -60,10 +84,27 @@ std::vector<PressureLevel> pressure_levels(const ChannelGrid& g, int min_columns
     next.nz = cur.nz / next.rz;
     next.dx = cur.dx * next.rx;
     next.dz = cur.dz * next.rz;
-    own_planes(next, g.rank, g.nranks);
+    owned = own_planes(owned, next.rz, next.nz, next, g.rank);
     levels.push_back(next);
   }
   return levels;
+}
+
+void exchange_neighbour_planes(const double* data, const PressureLevel& level, int ny, int rank,
+                               int nranks, MPI_Comm comm, double* below, double* above) {
+  const int plane = level.nx * ny;
+  const double* first = data;
+  const double* last = data + static_cast<std::size_t>(level.nz_local - 1) * plane;
+  if (nranks == 1) {
+    std::copy(last, last + plane, below);
+    std::copy(first, first + plane, above);
+    return;
+  }
+  const int down = (rank + nranks - 1) % nranks, up = (rank + 1) % nranks;
+  MPI_Sendrecv(last, plane, MPI_DOUBLE, up, 71, below, plane, MPI_DOUBLE, down, 71, comm,
+               MPI_STATUS_IGNORE);
+  MPI_Sendrecv(first, plane, MPI_DOUBLE, down, 72, above, plane, MPI_DOUBLE, up, 72, comm,
+               MPI_STATUS_IGNORE);
 }
 
 PetscHandle<Mat, MatDestroy>

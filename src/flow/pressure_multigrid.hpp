@@ -24,7 +24,16 @@ struct PressureLevel {
   int rx = 1, rz = 1;        // coarsening ratio from the next finer level
   double dx = 0.0, dz = 0.0; // channel units
   int k0 = 0, nz_local = 0;  // z planes owned by this rank
+  // Every rank's planes are the finer level's divided by rz (or the same):
+  // the transfers then need only the neighbouring ranks' boundary planes.
+  bool aligned = true;
 };
+
+// The z planes next to this rank's slab of a level's array (rows y fastest, a
+// plane of nx * ny values): below gets plane k0 - 1, above plane k0 + nz_local,
+// periodic, from the neighbouring ranks. Every rank must own a plane.
+void exchange_neighbour_planes(const double* data, const PressureLevel& level, int ny, int rank,
+                               int nranks, MPI_Comm comm, double* below, double* above);
 
 // Finest first. Coarsening stops when a level has at most min_columns y lines
 // or neither x nor z has a factor 2, 3 or 5 left.

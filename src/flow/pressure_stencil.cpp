@@ -5,7 +5,7 @@
 namespace salto {
 
 PressureStencil::PressureStencil(const ChannelGrid& g, const PressureLevel& level, MPI_Comm comm)
-    : nx_(level.nx), ny_(g.ny), k0_(level.k0), nz_local_(level.nz_local), rank_(g.rank),
+    : level_(level), nx_(level.nx), ny_(g.ny), k0_(level.k0), nz_local_(level.nz_local), rank_(g.rank),
       nranks_(g.nranks), comm_(comm), couple_x_(g.ny), couple_z_(g.ny), couple_south_(g.ny),
       couple_north_(g.ny), diagonal_(g.ny), lower_(g.ny), inv_pivot_(g.ny), upper_prime_(g.ny),
       below_(static_cast<std::size_t>(level.nx) * g.ny),
@@ -31,19 +31,7 @@ PressureStencil::PressureStencil(const ChannelGrid& g, const PressureLevel& leve
 }
 
 void PressureStencil::exchange_planes(const double* z) {
-  const int plane = nx_ * ny_;
-  const double* first = z;
-  const double* last = z + static_cast<std::size_t>(nz_local_ - 1) * plane;
-  if (nranks_ == 1) {
-    std::copy(last, last + plane, below_.begin());
-    std::copy(first, first + plane, above_.begin());
-    return;
-  }
-  const int down = (rank_ + nranks_ - 1) % nranks_, up = (rank_ + 1) % nranks_;
-  MPI_Sendrecv(last, plane, MPI_DOUBLE, up, 71, below_.data(), plane, MPI_DOUBLE, down, 71, comm_,
-               MPI_STATUS_IGNORE);
-  MPI_Sendrecv(first, plane, MPI_DOUBLE, down, 72, above_.data(), plane, MPI_DOUBLE, up, 72, comm_,
-               MPI_STATUS_IGNORE);
+  exchange_neighbour_planes(z, level_, ny_, rank_, nranks_, comm_, below_.data(), above_.data());
 }
 
 template <bool with_neighbours>

@@ -38,6 +38,7 @@ private:
   template <bool with_neighbours> void solve_lines(const double* r, double* z, int colour);
   void exchange_planes(const double* z);
 
+  PressureLevel level_;
   int nx_, ny_, k0_, nz_local_, rank_, nranks_;
   MPI_Comm comm_;
   // Per j: the couplings to the x, z, south and north neighbours, the
