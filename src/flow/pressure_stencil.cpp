@@ -5,10 +5,10 @@
 namespace salto {
 
 PressureStencil::PressureStencil(const ChannelGrid& g, const PressureLevel& level, MPI_Comm comm)
-    : level_(level), nx_(level.nx), ny_(g.ny), k0_(level.k0), nz_local_(level.nz_local), rank_(g.rank),
-      nranks_(g.nranks), comm_(comm), couple_x_(g.ny), couple_z_(g.ny), couple_south_(g.ny),
-      couple_north_(g.ny), diagonal_(g.ny), lower_(g.ny), inv_pivot_(g.ny), upper_prime_(g.ny),
-      below_(static_cast<std::size_t>(level.nx) * g.ny),
+    : level_(level), nx_(level.nx), ny_(g.ny), k0_(level.k0), nz_local_(level.nz_local),
+      rank_(g.rank), nranks_(g.nranks), comm_(comm), couple_x_(g.ny), couple_z_(g.ny),
+      couple_south_(g.ny), couple_north_(g.ny), diagonal_(g.ny), lower_(g.ny), inv_pivot_(g.ny),
+      upper_prime_(g.ny), below_(static_cast<std::size_t>(level.nx) * g.ny),
       above_(static_cast<std::size_t>(level.nx) * g.ny) {
   const double dx2 = 1.0 / (level.dx * level.dx), dz2 = 1.0 / (level.dz * level.dz);
   double previous_upper = 0.0;
@@ -92,10 +92,10 @@ void PressureStencil::multiply(const double* x, double* y) {
 }
 
 void PressureStencil::zebra_sweep(const double* r, double* z, bool red_first) {
-  const std::size_t n = static_cast<std::size_t>(nx_) * ny_ * nz_local_;
-  std::fill(z, z + n, 0.0);
+  // No clearing of z: the first colour's lines are written without reading
+  // neighbours, the second's read only the first's.
   const int first = red_first ? 0 : 1;
-  solve_lines<false>(r, z, first); // the other colour is still zero
+  solve_lines<false>(r, z, first); // the correction starts at zero: no neighbours
   exchange_planes(z);
   solve_lines<true>(r, z, 1 - first);
 }

@@ -15,7 +15,9 @@ Pair pair_of(int f, int ratio) {
   const int near = f / 2;
   return {near, f % 2 == 0 ? near - 1 : near + 1, 0.25};
 }
-int wrap(int i, int n) { return (i + n) % n; }
+int wrap(int i, int n) {
+  return (i + n) % n;
+}
 } // namespace
 
 PressureTransfer::PressureTransfer(const ChannelGrid& g, const PressureLevel& fine,
