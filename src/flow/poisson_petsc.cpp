@@ -33,6 +33,33 @@ extern "C" PetscErrorCode salto_apply_zebra_sweep(PC pc, Vec r, Vec z) {
   return 0;
 }
 
+// The PCSHELL Richardson sweeps of the zebra from the current x (the
+// smoother coming up the V-cycle): line Gauss-Seidel in place, no residual.
+extern "C" PetscErrorCode salto_zebra_richardson(PC pc, Vec b, Vec x, Vec /*work*/,
+                                                 PetscReal /*rtol*/, PetscReal /*abstol*/,
+                                                 PetscReal /*dtol*/, PetscInt sweeps,
+                                                 PetscBool guess_zero, PetscInt* done,
+                                                 PCRichardsonConvergedReason* reason) {
+  void* context = nullptr;
+  PetscCall(PCShellGetContext(pc, &context));
+  const auto* sweep = static_cast<const PetscPoissonSolver::ZebraSweep*>(context);
+  const PetscScalar* bb = nullptr;
+  PetscScalar* xx = nullptr;
+  PetscCall(VecGetArrayRead(b, &bb));
+  PetscCall(VecGetArray(x, &xx));
+  for (PetscInt n = 0; n < sweeps; ++n) {
+    if (n == 0 && guess_zero)
+      sweep->stencil->zebra_sweep(bb, xx, sweep->red_first);
+    else
+      sweep->stencil->zebra_sweep_from(bb, xx, sweep->red_first);
+  }
+  PetscCall(VecRestoreArray(x, &xx));
+  PetscCall(VecRestoreArrayRead(b, &bb));
+  *done = sweeps;
+  *reason = PCRICHARDSON_CONVERGED_ITS;
+  return 0;
+}
+
 // The MATSHELL products of a matrix-free transfer; the context is a PressureTransfer.
 namespace {
 PressureTransfer* transfer_of(Mat p) {
@@ -126,8 +153,11 @@ PetscPoissonSolver::PetscPoissonSolver(const ChannelGrid& grid, MPI_Comm comm,
   check(MatCreateVecs(matrix_.get(), solution_.out(), rhs_.out()), "MatCreateVecs");
   // The Krylov method and the finest level multiply matrix-free; the
   // assembled matrix stays for what preconditioners build from it.
+  // The Krylov method's copy carries the null space; the multigrid level's
+  // does not (PETSc then lets the zebra sweep in place, residual-free).
   matrix_free_.push_back(matrix_free_level(levels_[0], comm));
-  const Mat fine_shell = matrix_free_[0]->shell.get();
+  krylov_matrix_ = stencil_shell(*matrix_free_[0]->stencil, levels_[0], comm);
+  const Mat fine_shell = krylov_matrix_.get();
   check(MatNullSpaceCreate(comm, PETSC_TRUE, 0, nullptr, null_space_.out()), "MatNullSpaceCreate");
   check(MatSetNullSpace(matrix_.get(), null_space_.get()), "MatSetNullSpace");
   check(MatSetNullSpace(fine_shell, null_space_.get()), "MatSetNullSpace");
@@ -224,7 +254,11 @@ void PetscPoissonSolver::set_up_multigrid(MPI_Comm comm) {
     const int level = count - 1 - l;
     MatrixFreeLevel* free = matrix_free_[l].get();
     const Mat a = free ? free->shell.get() : coarse_matrices_[l].get();
-    const Mat pa = l == 0 ? matrix_.get() : a;
+    const bool zebra_level = free && PressureStencil::zebra_applies(levels_[l], grid_.nranks);
+    // A zebra level's preconditioning matrix is its own MATSHELL: PETSc sweeps
+    // in place only when that matrix has no null space attached (the assembled
+    // one has, for the preconditioners that are built from it).
+    const Mat pa = l == 0 && !zebra_level ? matrix_.get() : a;
     if (l == count - 1) {
       // The coarsest level is small and pinned (nonsingular): a direct solve.
       KSP coarse = nullptr;
@@ -238,9 +272,10 @@ void PetscPoissonSolver::set_up_multigrid(MPI_Comm comm) {
     }
     // Going down the error starts at zero, so one application is the whole
     // sweep; coming up, one Richardson sweep from the interpolated
-    // correction. The zebra goes red first down and black first up, its
-    // transpose, so the V-cycle stays symmetric for CG.
-    const bool zebra = free && PressureStencil::zebra_applies(levels_[l], grid_.nranks);
+    // correction (the zebra's in place, without forming the residual). The
+    // zebra goes red first down and black first up, its transpose, so the
+    // V-cycle stays symmetric for CG.
+    const bool zebra = zebra_level;
     KSP down = nullptr, up = nullptr;
     check(PCMGGetSmootherDown(pc, level, &down), "PCMGGetSmootherDown");
     check(PCMGGetSmootherUp(pc, level, &up), "PCMGGetSmootherUp");
@@ -256,6 +291,8 @@ void PetscPoissonSolver::set_up_multigrid(MPI_Comm comm) {
         check(PCShellSetContext(level_pc, &free->sweeps[smoother == down ? 0 : 1]),
               "PCShellSetContext");
         check(PCShellSetApply(level_pc, salto_apply_zebra_sweep), "PCShellSetApply");
+        check(PCShellSetApplyRichardson(level_pc, salto_zebra_richardson),
+              "PCShellSetApplyRichardson");
         check(PCShellSetName(level_pc, "zebra y-line Gauss-Seidel"), "PCShellSetName");
       } else {
         check(PCSetType(level_pc, PCBJACOBI), "PCSetType");
@@ -294,14 +331,21 @@ PetscPoissonSolver::matrix_free_level(const PressureLevel& level, MPI_Comm comm)
   auto free = std::make_unique<MatrixFreeLevel>();
   free->stencil = std::make_unique<PressureStencil>(grid_, level, comm);
   free->sweeps = {ZebraSweep{free->stencil.get(), true}, ZebraSweep{free->stencil.get(), false}};
+  free->shell = stencil_shell(*free->stencil, level, comm);
+  return free;
+}
+
+PetscHandle<Mat, MatDestroy> PetscPoissonSolver::stencil_shell(PressureStencil& stencil,
+                                                               const PressureLevel& level,
+                                                               MPI_Comm comm) {
   const PetscInt rows = static_cast<PetscInt>(level.nx) * grid_.ny * level.nz_local;
   const PetscInt total = static_cast<PetscInt>(level.nx) * grid_.ny * level.nz;
-  check(MatCreateShell(comm, rows, rows, total, total, free->stencil.get(), free->shell.out()),
-        "MatCreateShell");
-  check(MatShellSetOperation(free->shell.get(), MATOP_MULT,
+  PetscHandle<Mat, MatDestroy> shell;
+  check(MatCreateShell(comm, rows, rows, total, total, &stencil, shell.out()), "MatCreateShell");
+  check(MatShellSetOperation(shell.get(), MATOP_MULT,
                              reinterpret_cast<void (*)(void)>(salto_multiply_stencil)),
         "MatShellSetOperation");
-  return free;
+  return shell;
 }
 
 void PetscPoissonSolver::warm_start() {

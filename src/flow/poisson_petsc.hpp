@@ -58,6 +58,8 @@ private:
   std::unique_ptr<MatrixFreeLevel> matrix_free_level(const PressureLevel& level, MPI_Comm comm);
   PetscHandle<Mat, MatDestroy> transfer(const PressureLevel& fine, const PressureLevel& coarse,
                                         MPI_Comm comm);
+  PetscHandle<Mat, MatDestroy> stencil_shell(PressureStencil& stencil, const PressureLevel& level,
+                                             MPI_Comm comm);
 
   // The last solutions of one projection slot, newest first (see set_projection_slot).
   struct SlotHistory {
@@ -78,6 +80,7 @@ private:
   };
   std::vector<std::unique_ptr<MatrixFreeLevel>> matrix_free_;
   std::vector<std::unique_ptr<PressureTransfer>> transfers_; // the matrix-free ones
+  PetscHandle<Mat, MatDestroy> krylov_matrix_;               // the finest stencil's MATSHELL for CG
   std::vector<PetscHandle<Mat, MatDestroy>> coarse_matrices_, interpolations_;
   PetscHandle<Vec, VecDestroy> rhs_, solution_;
   PetscHandle<KSP, KSPDestroy> ksp_;

@@ -91,6 +91,16 @@ void PressureStencil::multiply(const double* x, double* y) {
   }
 }
 
+void PressureStencil::zebra_sweep_from(const double* b, double* x, bool red_first) {
+  // Line Gauss-Seidel: each line solved with its neighbours' current values,
+  // the other colour's old ones first, then the new ones.
+  const int first = red_first ? 0 : 1;
+  exchange_planes(x);
+  solve_lines<true>(b, x, first);
+  exchange_planes(x);
+  solve_lines<true>(b, x, 1 - first);
+}
+
 void PressureStencil::zebra_sweep(const double* r, double* z, bool red_first) {
   // No clearing of z: the first colour's lines are written without reading
   // neighbours, the second's read only the first's.

@@ -31,6 +31,9 @@ public:
   // then x, then the local z planes). red_first: lines with i + k even first;
   // the sweep in the other order is its transpose, as a symmetric V-cycle needs.
   void zebra_sweep(const double* r, double* z, bool red_first);
+  // One zebra sweep of A x = b from the x given, in place: the same as
+  // x += M^-1 (b - A x) with zebra_sweep's M, without forming the residual.
+  void zebra_sweep_from(const double* b, double* x, bool red_first);
   // y = -vol L x, the assembled matrix's product (same row order).
   void multiply(const double* x, double* y);
 
