@@ -18,19 +18,39 @@ namespace {
 const auto check = petsc_check;
 } // namespace
 
+namespace {
+// Runs work(in, out) on the local arrays of a vector read and one written:
+// the body of every matrix-free callback below.
+template <class Work> PetscErrorCode with_arrays(Vec in, Vec out, Work work) {
+  const PetscScalar* read = nullptr;
+  PetscScalar* written = nullptr;
+  PetscCall(VecGetArrayRead(in, &read));
+  PetscCall(VecGetArray(out, &written));
+  work(read, written);
+  PetscCall(VecRestoreArray(out, &written));
+  PetscCall(VecRestoreArrayRead(in, &read));
+  return 0;
+}
+
+const PetscPoissonSolver::ZebraSweep* sweep_of(PC pc) {
+  void* context = nullptr;
+  PCShellGetContext(pc, &context);
+  return static_cast<const PetscPoissonSolver::ZebraSweep*>(context);
+}
+
+template <class T> T* shell_context(Mat m) {
+  void* context = nullptr;
+  MatShellGetContext(m, &context);
+  return static_cast<T*>(context);
+}
+} // namespace
+
 // The PCSHELL application of one zebra sweep; the context is a ZebraSweep.
 extern "C" PetscErrorCode salto_apply_zebra_sweep(PC pc, Vec r, Vec z) {
-  void* context = nullptr;
-  PetscCall(PCShellGetContext(pc, &context));
-  const auto* sweep = static_cast<const PetscPoissonSolver::ZebraSweep*>(context);
-  const PetscScalar* rr = nullptr;
-  PetscScalar* zz = nullptr;
-  PetscCall(VecGetArrayRead(r, &rr));
-  PetscCall(VecGetArray(z, &zz));
-  sweep->stencil->zebra_sweep(rr, zz, sweep->red_first);
-  PetscCall(VecRestoreArray(z, &zz));
-  PetscCall(VecRestoreArrayRead(r, &rr));
-  return 0;
+  const auto* sweep = sweep_of(pc);
+  return with_arrays(r, z, [&](const double* rr, double* zz) {
+    sweep->stencil->zebra_sweep(rr, zz, sweep->red_first);
+  });
 }
 
 // The PCSHELL Richardson sweeps of the zebra from the current x (the
@@ -40,45 +60,26 @@ extern "C" PetscErrorCode salto_zebra_richardson(PC pc, Vec b, Vec x, Vec /*work
                                                  PetscReal /*dtol*/, PetscInt sweeps,
                                                  PetscBool guess_zero, PetscInt* done,
                                                  PCRichardsonConvergedReason* reason) {
-  void* context = nullptr;
-  PetscCall(PCShellGetContext(pc, &context));
-  const auto* sweep = static_cast<const PetscPoissonSolver::ZebraSweep*>(context);
-  const PetscScalar* bb = nullptr;
-  PetscScalar* xx = nullptr;
-  PetscCall(VecGetArrayRead(b, &bb));
-  PetscCall(VecGetArray(x, &xx));
-  for (PetscInt n = 0; n < sweeps; ++n) {
-    if (n == 0 && guess_zero)
-      sweep->stencil->zebra_sweep(bb, xx, sweep->red_first);
-    else
-      sweep->stencil->zebra_sweep_from(bb, xx, sweep->red_first);
-  }
-  PetscCall(VecRestoreArray(x, &xx));
-  PetscCall(VecRestoreArrayRead(b, &bb));
+  const auto* sweep = sweep_of(pc);
+  PetscCall(with_arrays(b, x, [&](const double* bb, double* xx) {
+    for (PetscInt n = 0; n < sweeps; ++n) {
+      if (n == 0 && guess_zero)
+        sweep->stencil->zebra_sweep(bb, xx, sweep->red_first);
+      else
+        sweep->stencil->zebra_sweep_from(bb, xx, sweep->red_first);
+    }
+  }));
   *done = sweeps;
   *reason = PCRICHARDSON_CONVERGED_ITS;
   return 0;
 }
 
 // The MATSHELL products of a matrix-free transfer; the context is a PressureTransfer.
-namespace {
-PressureTransfer* transfer_of(Mat p) {
-  void* context = nullptr;
-  MatShellGetContext(p, &context);
-  return static_cast<PressureTransfer*>(context);
-}
-} // namespace
-
 extern "C" PetscErrorCode salto_interpolate_add(Mat p, Vec coarse, Vec fine_in, Vec fine_out) {
   if (fine_in != fine_out) PetscCall(VecCopy(fine_in, fine_out));
-  const PetscScalar* c = nullptr;
-  PetscScalar* f = nullptr;
-  PetscCall(VecGetArrayRead(coarse, &c));
-  PetscCall(VecGetArray(fine_out, &f));
-  transfer_of(p)->interpolate_add(c, f);
-  PetscCall(VecRestoreArray(fine_out, &f));
-  PetscCall(VecRestoreArrayRead(coarse, &c));
-  return 0;
+  return with_arrays(coarse, fine_out, [&](const double* c, double* f) {
+    shell_context<PressureTransfer>(p)->interpolate_add(c, f);
+  });
 }
 
 extern "C" PetscErrorCode salto_interpolate(Mat p, Vec coarse, Vec fine) {
@@ -87,14 +88,9 @@ extern "C" PetscErrorCode salto_interpolate(Mat p, Vec coarse, Vec fine) {
 }
 
 extern "C" PetscErrorCode salto_restrict(Mat p, Vec fine, Vec coarse) {
-  const PetscScalar* f = nullptr;
-  PetscScalar* c = nullptr;
-  PetscCall(VecGetArrayRead(fine, &f));
-  PetscCall(VecGetArray(coarse, &c));
-  transfer_of(p)->restrict_to(f, c);
-  PetscCall(VecRestoreArray(coarse, &c));
-  PetscCall(VecRestoreArrayRead(fine, &f));
-  return 0;
+  return with_arrays(fine, coarse, [&](const double* f, double* c) {
+    shell_context<PressureTransfer>(p)->restrict_to(f, c);
+  });
 }
 
 extern "C" PetscErrorCode salto_restrict_add(Mat p, Vec fine, Vec coarse_in, Vec coarse_out) {
@@ -106,18 +102,11 @@ extern "C" PetscErrorCode salto_restrict_add(Mat p, Vec fine, Vec coarse_in, Vec
   return 0;
 }
 
-// The MATSHELL product with the matrix-free fine operator; the context is a PressureStencil.
+// The MATSHELL product with a matrix-free level operator; the context is a PressureStencil.
 extern "C" PetscErrorCode salto_multiply_stencil(Mat a, Vec x, Vec y) {
-  void* context = nullptr;
-  PetscCall(MatShellGetContext(a, &context));
-  const PetscScalar* xx = nullptr;
-  PetscScalar* yy = nullptr;
-  PetscCall(VecGetArrayRead(x, &xx));
-  PetscCall(VecGetArray(y, &yy));
-  static_cast<PressureStencil*>(context)->multiply(xx, yy);
-  PetscCall(VecRestoreArray(y, &yy));
-  PetscCall(VecRestoreArrayRead(x, &xx));
-  return 0;
+  return with_arrays(x, y, [&](const double* xx, double* yy) {
+    shell_context<PressureStencil>(a)->multiply(xx, yy);
+  });
 }
 
 std::string& command_line_petsc_options() {
@@ -275,7 +264,6 @@ void PetscPoissonSolver::set_up_multigrid(MPI_Comm comm) {
     // correction (the zebra's in place, without forming the residual). The
     // zebra goes red first down and black first up, its transpose, so the
     // V-cycle stays symmetric for CG.
-    const bool zebra = zebra_level;
     KSP down = nullptr, up = nullptr;
     check(PCMGGetSmootherDown(pc, level, &down), "PCMGGetSmootherDown");
     check(PCMGGetSmootherUp(pc, level, &up), "PCMGGetSmootherUp");
@@ -286,7 +274,7 @@ void PetscPoissonSolver::set_up_multigrid(MPI_Comm comm) {
             "KSPSetTolerances");
       PC level_pc = nullptr;
       check(KSPGetPC(smoother, &level_pc), "KSPGetPC");
-      if (zebra) {
+      if (zebra_level) {
         check(PCSetType(level_pc, PCSHELL), "PCSetType");
         check(PCShellSetContext(level_pc, &free->sweeps[smoother == down ? 0 : 1]),
               "PCShellSetContext");

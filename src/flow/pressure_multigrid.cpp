@@ -42,19 +42,6 @@ Ownership own_planes(const Ownership& finer, int rz, int nz, PressureLevel& lv, 
   return o;
 }
 
-struct Weights {
-  int lo, hi;  // coarse cells
-  double w_hi; // weight of hi; lo gets 1 - w_hi
-};
-
-// Linear interpolation between coarse cell centres, periodic: fine cell f
-// sits at (f + 0.5) / r - 0.5 in coarse cell units.
-Weights linear_weights(int f, int r, int n_coarse) {
-  if (r == 1) return {f, f, 0.0};
-  const double s = (f + 0.5) / r - 0.5;
-  const int lo = static_cast<int>(std::floor(s));
-  return {(lo + n_coarse) % n_coarse, (lo + 1) % n_coarse, s - lo};
-}
 } // namespace
 
 std::vector<PressureLevel> pressure_levels(const ChannelGrid& g, int min_columns) {
@@ -150,6 +137,26 @@ assemble_pressure_operator(const ChannelGrid& g, const PressureLevel& lv, MPI_Co
   return a;
 }
 
+namespace {
+struct Wrapped {
+  int lo, hi;  // coarse cells, periodic
+  double w_hi; // weight of hi; lo gets 1 - w_hi
+};
+// Without a second cell (ratio 1) hi is lo, so no zero entry is stored.
+Wrapped wrapped(LinearWeights w, int n_coarse) {
+  const int lo = (w.lo + n_coarse) % n_coarse;
+  return {lo, w.w_hi > 0.0 ? (w.lo + 1) % n_coarse : lo, w.w_hi};
+}
+} // namespace
+
+LinearWeights linear_weights(int f, int ratio) {
+  if (ratio == 1) return {f, 0.0};
+  // Fine cell f sits at (f + 0.5) / ratio - 0.5 in coarse cell units.
+  const double s = (f + 0.5) / ratio - 0.5;
+  const int lo = static_cast<int>(std::floor(s));
+  return {lo, s - lo};
+}
+
 PetscHandle<Mat, MatDestroy> assemble_interpolation(const ChannelGrid& g, const PressureLevel& fine,
                                                     const PressureLevel& coarse, MPI_Comm comm) {
   const PetscInt rows = static_cast<PetscInt>(fine.nx) * g.ny * fine.nz_local;
@@ -161,9 +168,9 @@ PetscHandle<Mat, MatDestroy> assemble_interpolation(const ChannelGrid& g, const 
       MatCreateAIJ(comm, rows, cols_local, rows_total, cols_total, 4, nullptr, 4, nullptr, p.out()),
       "MatCreateAIJ");
   for (int k = fine.k0; k < fine.k0 + fine.nz_local; ++k) {
-    const Weights wz = linear_weights(k, coarse.rz, coarse.nz);
+    const Wrapped wz = wrapped(linear_weights(k, coarse.rz), coarse.nz);
     for (int i = 0; i < fine.nx; ++i) {
-      const Weights wx = linear_weights(i, coarse.rx, coarse.nx);
+      const Wrapped wx = wrapped(linear_weights(i, coarse.rx), coarse.nx);
       for (int j = 0; j < g.ny; ++j) {
         const PetscInt row = level_index(g, fine, i, j, k);
         const PetscInt cols[4] = {

@@ -51,6 +51,15 @@ inline PetscInt level_index(const ChannelGrid& g, const PressureLevel& lv, int i
 PetscHandle<Mat, MatDestroy>
 assemble_pressure_operator(const ChannelGrid& g, const PressureLevel& lv, MPI_Comm comm, bool pin);
 
+// Cell-centred linear interpolation along one direction from cells coarser by
+// ratio: fine cell f takes 1 - w_hi of coarse cell lo and w_hi of lo + 1 (lo not
+// wrapped: -1 and n are the periodic neighbours; ratio 1 gives f itself).
+struct LinearWeights {
+  int lo;
+  double w_hi;
+};
+LinearWeights linear_weights(int f, int ratio);
+
 // Cell-centred linear interpolation in x and z (periodic) from coarse to fine,
 // the identity in y. Its transpose restricts: each coarse cell sums rx * rz
 // fine residuals' worth, as its volume asks.

@@ -5,10 +5,9 @@
 namespace salto {
 
 PressureStencil::PressureStencil(const ChannelGrid& g, const PressureLevel& level, MPI_Comm comm)
-    : level_(level), nx_(level.nx), ny_(g.ny), k0_(level.k0), nz_local_(level.nz_local),
-      rank_(g.rank), nranks_(g.nranks), comm_(comm), couple_x_(g.ny), couple_z_(g.ny),
-      couple_south_(g.ny), couple_north_(g.ny), diagonal_(g.ny), lower_(g.ny), inv_pivot_(g.ny),
-      upper_prime_(g.ny), below_(static_cast<std::size_t>(level.nx) * g.ny),
+    : level_(level), ny_(g.ny), rank_(g.rank), nranks_(g.nranks), comm_(comm), couple_x_(g.ny),
+      couple_z_(g.ny), couple_south_(g.ny), couple_north_(g.ny), diagonal_(g.ny), lower_(g.ny),
+      inv_pivot_(g.ny), upper_prime_(g.ny), below_(static_cast<std::size_t>(level.nx) * g.ny),
       above_(static_cast<std::size_t>(level.nx) * g.ny) {
   const double dx2 = 1.0 / (level.dx * level.dx), dz2 = 1.0 / (level.dz * level.dz);
   double previous_upper = 0.0;
@@ -36,12 +35,12 @@ void PressureStencil::exchange_planes(const double* z) {
 
 template <bool with_neighbours>
 void PressureStencil::solve_lines(const double* r, double* z, int colour) {
-  const int nx = nx_, ny = ny_;
+  const int nx = level_.nx, ny = ny_;
   const std::size_t plane = static_cast<std::size_t>(nx) * ny;
-  for (int k = 0; k < nz_local_; ++k) {
+  for (int k = 0; k < level_.nz_local; ++k) {
     const double* z_below = k > 0 ? z + (k - 1) * plane : below_.data();
-    const double* z_above = k < nz_local_ - 1 ? z + (k + 1) * plane : above_.data();
-    const int first_i = (colour + k0_ + k) % 2; // i + k has the colour's parity
+    const double* z_above = k < level_.nz_local - 1 ? z + (k + 1) * plane : above_.data();
+    const int first_i = (colour + level_.k0 + k) % 2; // i + k has the colour's parity
     for (int i = first_i; i < nx; i += 2) {
       const std::size_t line = k * plane + static_cast<std::size_t>(i) * ny;
       const std::size_t west = static_cast<std::size_t>((i + nx - 1) % nx) * ny;
@@ -67,12 +66,12 @@ void PressureStencil::solve_lines(const double* r, double* z, int colour) {
 }
 
 void PressureStencil::multiply(const double* x, double* y) {
-  const int nx = nx_, ny = ny_;
+  const int nx = level_.nx, ny = ny_;
   const std::size_t plane = static_cast<std::size_t>(nx) * ny;
   exchange_planes(x);
-  for (int k = 0; k < nz_local_; ++k) {
+  for (int k = 0; k < level_.nz_local; ++k) {
     const double* x_below = k > 0 ? x + (k - 1) * plane : below_.data();
-    const double* x_above = k < nz_local_ - 1 ? x + (k + 1) * plane : above_.data();
+    const double* x_above = k < level_.nz_local - 1 ? x + (k + 1) * plane : above_.data();
     const double* xp = x + k * plane;
     for (int i = 0; i < nx; ++i) {
       const std::size_t line = static_cast<std::size_t>(i) * ny;

@@ -3,18 +3,6 @@
 namespace salto {
 
 namespace {
-// The two coarse cells a fine cell f interpolates from, and the weight of the
-// second: ratio 2 puts f = 2F + a at 3/4 of F and 1/4 of its neighbour on
-// a's side (F - 1 for a = 0, F + 1 for a = 1); ratio 1 is the identity.
-struct Pair {
-  int near, far;
-  double far_weight;
-};
-Pair pair_of(int f, int ratio) {
-  if (ratio == 1) return {f, f, 0.0};
-  const int near = f / 2;
-  return {near, f % 2 == 0 ? near - 1 : near + 1, 0.25};
-}
 int wrap(int i, int n) {
   return (i + n) % n;
 }
@@ -40,22 +28,21 @@ void PressureTransfer::interpolate_add(const double* coarse, double* fine) {
     return coarse + k_local * coarse_plane;
   };
   for (int k = 0; k < fine_.nz_local; ++k) {
-    // Aligned levels: local fine plane k belongs to local coarse plane k / rz.
-    const Pair pz = pair_of(k, coarse_.rz);
-    const double* near_plane = plane(pz.near);
-    const double* far_plane = plane(pz.far);
-    const double wz_near = 1.0 - pz.far_weight, wz_far = pz.far_weight;
+    // Aligned levels: local fine plane k interpolates from local coarse
+    // planes lo and lo + 1 (-1 and nz_local being the neighbours' planes).
+    const LinearWeights wz = linear_weights(k, coarse_.rz);
+    const double* lo_plane = plane(wz.lo);
+    const double* hi_plane = plane(wz.lo + 1);
     for (int i = 0; i < fine_.nx; ++i) {
-      const Pair px = pair_of(i, coarse_.rx);
-      const std::size_t near_x = static_cast<std::size_t>(px.near) * ny;
-      const std::size_t far_x = static_cast<std::size_t>(wrap(px.far, ncx)) * ny;
-      const double wx_near = 1.0 - px.far_weight, wx_far = px.far_weight;
-      const double w_nn = wx_near * wz_near, w_fn = wx_far * wz_near;
-      const double w_nf = wx_near * wz_far, w_ff = wx_far * wz_far;
+      const LinearWeights wx = linear_weights(i, coarse_.rx);
+      const std::size_t lo_x = static_cast<std::size_t>(wrap(wx.lo, ncx)) * ny;
+      const std::size_t hi_x = static_cast<std::size_t>(wrap(wx.lo + 1, ncx)) * ny;
+      const double w_ll = (1.0 - wx.w_hi) * (1.0 - wz.w_hi), w_hl = wx.w_hi * (1.0 - wz.w_hi);
+      const double w_lh = (1.0 - wx.w_hi) * wz.w_hi, w_hh = wx.w_hi * wz.w_hi;
       double* out = fine + k * fine_plane + static_cast<std::size_t>(i) * ny;
       for (int j = 0; j < ny; ++j)
-        out[j] += w_nn * near_plane[near_x + j] + w_fn * near_plane[far_x + j] +
-                  w_nf * far_plane[near_x + j] + w_ff * far_plane[far_x + j];
+        out[j] += w_ll * lo_plane[lo_x + j] + w_hl * lo_plane[hi_x + j] +
+                  w_lh * hi_plane[lo_x + j] + w_hh * hi_plane[hi_x + j];
     }
   }
 }
