@@ -210,34 +210,35 @@ TEST(Poisson, MultigridLevelsAndTransfers) {
       PetscRandomCreate(MPI_COMM_WORLD, &random);
       VecSetRandom(x_coarse, random);
       VecSetRandom(x_fine, random);
+      // max |free(in) - expected| over the cells, free writing into a fresh vector.
+      auto difference = [](Vec in, Vec expected, auto free_product) {
+        Vec mine = nullptr;
+        VecDuplicate(expected, &mine);
+        VecSet(mine, 0.0);
+        const PetscScalar* read = nullptr;
+        PetscScalar* written = nullptr;
+        VecGetArrayRead(in, &read);
+        VecGetArray(mine, &written);
+        free_product(read, written);
+        VecRestoreArray(mine, &written);
+        VecRestoreArrayRead(in, &read);
+        VecAXPY(mine, -1.0, expected);
+        PetscReal d = 0.0;
+        VecNorm(mine, NORM_INFINITY, &d);
+        VecDestroy(&mine);
+        return d;
+      };
       MatMult(p.get(), x_coarse, y_fine);
-      PetscScalar* out = nullptr;
-      const PetscScalar* in = nullptr;
-      Vec mine = nullptr;
-      VecDuplicate(y_fine, &mine);
-      VecSet(mine, 0.0);
-      VecGetArrayRead(x_coarse, &in);
-      VecGetArray(mine, &out);
-      free.interpolate_add(in, out);
-      VecRestoreArray(mine, &out);
-      VecRestoreArrayRead(x_coarse, &in);
-      VecAXPY(mine, -1.0, y_fine);
-      PetscReal d = 0.0;
-      VecNorm(mine, NORM_INFINITY, &d);
-      EXPECT_LT(d, 1e-14) << "interpolation, level " << l;
-      VecDestroy(&mine);
+      EXPECT_LT(difference(x_coarse, y_fine,
+                           [&](const double* in, double* out) { free.interpolate_add(in, out); }),
+                1e-14)
+          << "interpolation, level " << l;
       MatMultTranspose(p.get(), x_fine, y_coarse);
-      VecDuplicate(y_coarse, &mine);
-      VecGetArrayRead(x_fine, &in);
-      VecGetArray(mine, &out);
-      free.restrict_to(in, out);
-      VecRestoreArray(mine, &out);
-      VecRestoreArrayRead(x_fine, &in);
-      VecAXPY(mine, -1.0, y_coarse);
-      VecNorm(mine, NORM_INFINITY, &d);
-      EXPECT_LT(d, 1e-13) << "restriction, level " << l;
+      EXPECT_LT(difference(x_fine, y_coarse,
+                           [&](const double* in, double* out) { free.restrict_to(in, out); }),
+                1e-13)
+          << "restriction, level " << l;
       ++matrix_free_checked;
-      VecDestroy(&mine);
       for (Vec* v : {&x_coarse, &x_fine, &y_fine, &y_coarse})
         VecDestroy(v);
       PetscRandomDestroy(&random);
