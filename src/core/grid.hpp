@@ -10,6 +10,9 @@ struct GridSpec {
   int nx = 32, ny = 32, nz = 32;
   double lx = 6.283185307179586, lz = 3.141592653589793;
   double stretching = 0.0; // tanh parameter gamma; 0 gives a uniform y grid
+  [[nodiscard]] double cells() const {
+    return static_cast<double>(nx) * static_cast<double>(ny) * static_cast<double>(nz);
+  }
 };
 
 // Solves for the tanh parameter that puts the first face at dy1 (channel units).

@@ -22,6 +22,13 @@ struct FlowSnapshot {
   Field3 cx, cy, cz; // (u . grad) u at centres (only when needed)
   double time = 0.0; // h/u_tau
 
+  // Bytes of one snapshot on this rank with every derived field present (an
+  // upper bound: the derived fields are allocated only when needed).
+  [[nodiscard]] static double max_bytes(const ChannelGrid& g) {
+    constexpr int kFields = 9;
+    return kFields * 8.0 * (g.nx + 2.0) * (g.ny + 2.0) * (g.nz_local + 2.0 * kVelocityGhosts);
+  }
+
   // Copies the velocity (ghosts included) and computes what `needs` asks for.
   void capture(const FlowState& s, const ChannelGrid& g, const SampleNeeds& needs, MPI_Comm comm);
   void compute_derived(const ChannelGrid& g, const SampleNeeds& needs, MPI_Comm comm);

@@ -21,14 +21,37 @@ EddyViscosity::EddyViscosity(const ChannelGrid& g, SgsParams params)
 }
 
 void EddyViscosity::update(const FlowState& s, double nu, double u_tau, MPI_Comm comm) {
+  edge_strain_rates(s);
+  for (int k = 0; k < g_.nz_local; ++k)
+    for (int j = 0; j < g_.ny; ++j) {
+      double* nt = nu_t_.data() + s.u.index(0, j, k);
+      switch (params_.model) {
+      case SgsModel::Smagorinsky:
+        smagorinsky_row(s, j, k, damped_length2(j, nu, u_tau), nt);
+        break;
+      case SgsModel::Wale:
+        wale_row(s, j, k, nt);
+        break;
+      case SgsModel::Dynamic:
+        smagorinsky_row(s, j, k, 1.0, nt);
+        break; // |S|; C Delta^2 below
+      }
+    }
+  if (params_.model == SgsModel::Dynamic) apply_dynamic_coefficient(s, comm);
+  max_rate_ = largest_diffusion_rate();
+  exchange_halo(nu_t_, comm);
+  edge_stresses(s);
+}
+
+void EddyViscosity::edge_strain_rates(const FlowState& s) {
   const int nx = g_.nx, ny = g_.ny, nzl = g_.nz_local;
-  const double idx = 1.0 / g_.dx, idz = 1.0 / g_.dz;
+  const double hx = 0.5 / g_.dx, hz = 0.5 / g_.dz;
   const std::ptrdiff_t sy = s.u.stride_y(), sz = s.u.stride_z();
-  // Edge strain rates. s12 at (x face i, y face j, z_c k), j = 0..ny;
-  // s13 at (x face i, y_c j, z face k), k = 0..nzl; s23 at (x_c i, y face j, z face k).
+  // s12 at (x face i, y face j, z_c k), j = 0..ny; s13 at (x face i, y_c j,
+  // z face k), k = 0..nzl; s23 at (x_c i, y face j, z face k).
   for (int k = 0; k <= nzl; ++k)
     for (int j = 0; j <= ny; ++j) {
-      const double idyf = 0.5 / g_.dyf(j), hx = 0.5 * idx, hz = 0.5 * idz;
+      const double idyf = 0.5 / g_.dyf(j);
       const auto o = s.u.index(0, j, k);
       const double* u = s.u.data() + o;
       const double* v = s.v.data() + o;
@@ -45,65 +68,60 @@ void EddyViscosity::update(const FlowState& s, double nu, double u_tau, MPI_Comm
       for (int i = 0; i <= nx; ++i)
         e23[i] = (v[i] - v[i - sz]) * hz + (w[i] - w[i - sy]) * idyf;
     }
-  double max_rate = 0.0;
-  for (int k = 0; k < nzl; ++k)
-    for (int j = 0; j < ny; ++j) {
-      const double idyc = 1.0 / g_.dyc(j);
-      const double wall_distance = std::min(g_.yc(j), 2.0 - g_.yc(j));
-      const double y_plus = wall_distance * u_tau / nu;
-      const double damping = 1.0 - std::exp(-y_plus / params_.a_plus);
-      const double delta = std::cbrt(g_.dx * g_.dyc(j) * g_.dz);
-      const bool dynamic = params_.model == SgsModel::Dynamic; // |S| now, C Delta^2 later
-      const double length2 = dynamic ? 1.0 : std::pow(params_.cs * delta * damping, 2);
-      const double rate = idx * idx + idyc * idyc + idz * idz;
-      const auto o = s.u.index(0, j, k);
-      const double* u = s.u.data() + o;
-      const double* v = s.v.data() + o;
-      const double* w = s.w.data() + o;
-      const double* e12 = s12_.data() + o;
-      const double* e13 = s13_.data() + o;
-      const double* e23 = s23_.data() + o;
-      double* nt = nu_t_.data() + o;
-      double row_max = 0.0;
-      if (params_.model == SgsModel::Wale) {
-        wale_row(s, j, k, nt);
-        for (int i = 0; i < nx; ++i)
-          row_max = std::max(row_max, nt[i]);
-        max_rate = std::max(max_rate, row_max * rate);
-        continue;
-      }
-      for (int i = 0; i < nx; ++i) {
-        const double s11 = (u[i + 1] - u[i]) * idx;
-        const double s22 = (v[i + sy] - v[i]) * idyc;
-        const double s33 = (w[i + sz] - w[i]) * idz;
-        const double a12 = 0.25 * (e12[i] + e12[i + 1] + e12[i + sy] + e12[i + 1 + sy]);
-        const double a13 = 0.25 * (e13[i] + e13[i + 1] + e13[i + sz] + e13[i + 1 + sz]);
-        const double a23 = 0.25 * (e23[i] + e23[i + sy] + e23[i + sz] + e23[i + sy + sz]);
-        const double s2 =
-            s11 * s11 + s22 * s22 + s33 * s33 + 2.0 * (a12 * a12 + a13 * a13 + a23 * a23);
-        nt[i] = length2 * std::sqrt(2.0 * s2);
-        row_max = std::max(row_max, nt[i]);
-        if (dynamic) {
-          const double parts[6] = {s11, s22, s33, a12, a13, a23};
-          for (int c = 0; c < 6; ++c)
-            dyn_->s[c](i, j, k) = parts[c];
-        }
-      }
-      max_rate = std::max(max_rate, row_max * rate);
+}
+
+double EddyViscosity::damped_length2(int j, double nu, double u_tau) const {
+  const double wall_distance = std::min(g_.yc(j), 2.0 - g_.yc(j));
+  const double y_plus = wall_distance * u_tau / nu;
+  const double damping = 1.0 - std::exp(-y_plus / params_.a_plus);
+  const double delta = std::cbrt(g_.dx * g_.dyc(j) * g_.dz);
+  return std::pow(params_.cs * delta * damping, 2);
+}
+
+void EddyViscosity::smagorinsky_row(const FlowState& s, int j, int k, double length2,
+                                    double* nu_t_row) {
+  const double idx = 1.0 / g_.dx, idz = 1.0 / g_.dz, idyc = 1.0 / g_.dyc(j);
+  const std::ptrdiff_t sy = s.u.stride_y(), sz = s.u.stride_z();
+  const auto o = s.u.index(0, j, k);
+  const double* u = s.u.data() + o;
+  const double* v = s.v.data() + o;
+  const double* w = s.w.data() + o;
+  const double* e12 = s12_.data() + o;
+  const double* e13 = s13_.data() + o;
+  const double* e23 = s23_.data() + o;
+  for (int i = 0; i < g_.nx; ++i) {
+    const double s11 = (u[i + 1] - u[i]) * idx;
+    const double s22 = (v[i + sy] - v[i]) * idyc;
+    const double s33 = (w[i + sz] - w[i]) * idz;
+    const double a12 = 0.25 * (e12[i] + e12[i + 1] + e12[i + sy] + e12[i + 1 + sy]);
+    const double a13 = 0.25 * (e13[i] + e13[i + 1] + e13[i + sz] + e13[i + 1 + sz]);
+    const double a23 = 0.25 * (e23[i] + e23[i + sy] + e23[i + sz] + e23[i + sy + sz]);
+    const double s2 = s11 * s11 + s22 * s22 + s33 * s33 + 2.0 * (a12 * a12 + a13 * a13 + a23 * a23);
+    nu_t_row[i] = length2 * std::sqrt(2.0 * s2);
+    if (dyn_) { // the dynamic model's test filter needs the centred strain
+      const double parts[6] = {s11, s22, s33, a12, a13, a23};
+      for (int c = 0; c < 6; ++c)
+        dyn_->s[c](i, j, k) = parts[c];
     }
-  if (params_.model == SgsModel::Dynamic) {
-    apply_dynamic_coefficient(s, comm);
-    max_rate = 0.0;
-    for (int k = 0; k < nzl; ++k)
-      for (int j = 0; j < ny; ++j) {
-        const double idyc = 1.0 / g_.dyc(j), rate = idx * idx + idyc * idyc + idz * idz;
-        for (int i = 0; i < nx; ++i)
-          max_rate = std::max(max_rate, nu_t_(i, j, k) * rate);
-      }
   }
-  max_rate_ = max_rate;
+}
+
+double EddyViscosity::largest_diffusion_rate() const {
+  const double idx = 1.0 / g_.dx, idz = 1.0 / g_.dz;
+  double max_rate = 0.0;
+  for (int k = 0; k < g_.nz_local; ++k)
+    for (int j = 0; j < g_.ny; ++j) {
+      const double idyc = 1.0 / g_.dyc(j), rate = idx * idx + idyc * idyc + idz * idz;
+      for (int i = 0; i < g_.nx; ++i)
+        max_rate = std::max(max_rate, nu_t_(i, j, k) * rate);
+    }
+  return max_rate;
+}
+
+void EddyViscosity::edge_stresses(const FlowState& s) {
+  const int nx = g_.nx, ny = g_.ny, nzl = g_.nz_local;
+  const std::ptrdiff_t sy = s.u.stride_y(), sz = s.u.stride_z();
   // nu_t vanishes on the walls, so the stresses on wall edges are zero.
-  exchange_halo(nu_t_, comm);
   for (int k = 0; k <= nzl; ++k)
     for (int j = 0; j <= ny; ++j) {
       const bool wall = (j == 0 || j == ny);

@@ -49,11 +49,22 @@ public:
   [[nodiscard]] const std::vector<double>& dynamic_coefficient() const { return coefficient_; }
 
 private:
+  // The off-diagonal S_ij on the cell edges, from the staggered velocity.
+  void edge_strain_rates(const FlowState& s);
+  // (C_s Delta f)^2 of cell row j, f the van Driest damping at its y+.
+  [[nodiscard]] double damped_length2(int j, double nu, double u_tau) const;
+  // nu_t = length2 |S| on the cells of row (j, k); with the dynamic model also
+  // the centred S_ij its test filter reads.
+  void smagorinsky_row(const FlowState& s, int j, int k, double length2, double* nu_t_row);
   // nu_t on the cells of row (j, k) by WALE, from the staggered velocity.
   void wale_row(const FlowState& s, int j, int k, double* nu_t_row) const;
   // Dynamic model: nu_t_ holds |S| and dyn_.s the centred S_ij on entry;
   // multiplies each plane by C(y) Delta^2.
   void apply_dynamic_coefficient(const FlowState& s, MPI_Comm comm);
+  // max of nu_t (1/dx^2 + 1/dy^2 + 1/dz^2) over the slab (the explicit diffusion limit).
+  [[nodiscard]] double largest_diffusion_rate() const;
+  // The edge S_ij become the stresses 2 nu_t S_ij (nu_t's halo exchanged).
+  void edge_stresses(const FlowState& s);
   const ChannelGrid& g_;
   SgsParams params_;
   Field3 nu_t_, s12_, s13_, s23_; // s_ij on edges become 2 nu_t s_ij after update()

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/halo.hpp"
+
 namespace salto {
 
 namespace {
@@ -77,21 +79,14 @@ std::vector<PressureLevel> pressure_levels(const ChannelGrid& g, int min_columns
   return levels;
 }
 
-void exchange_neighbour_planes(const double* data, const PressureLevel& level, int ny, int rank,
-                               int nranks, MPI_Comm comm, double* below, double* above) {
+void exchange_neighbour_planes(const double* data, const PressureLevel& level, int ny,
+                               MPI_Comm comm, double* below, double* above) {
   const int plane = level.nx * ny;
   const double* first = data;
   const double* last = data + static_cast<std::size_t>(level.nz_local - 1) * plane;
-  if (nranks == 1) {
-    std::copy(last, last + plane, below);
-    std::copy(first, first + plane, above);
-    return;
-  }
-  const int down = (rank + nranks - 1) % nranks, up = (rank + 1) % nranks;
-  MPI_Sendrecv(last, plane, MPI_DOUBLE, up, 71, below, plane, MPI_DOUBLE, down, 71, comm,
-               MPI_STATUS_IGNORE);
-  MPI_Sendrecv(first, plane, MPI_DOUBLE, down, 72, above, plane, MPI_DOUBLE, up, 72, comm,
-               MPI_STATUS_IGNORE);
+  // The first plane goes down and comes back from above as the up neighbour's
+  // first; the last goes up and arrives below as the down neighbour's last.
+  exchange_with_neighbours(first, last, above, below, plane, comm);
 }
 
 PetscHandle<Mat, MatDestroy>

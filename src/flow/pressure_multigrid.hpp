@@ -32,8 +32,9 @@ struct PressureLevel {
 // The z planes next to this rank's slab of a level's array (rows y fastest, a
 // plane of nx * ny values): below gets plane k0 - 1, above plane k0 + nz_local,
 // periodic, from the neighbouring ranks. Every rank must own a plane.
-void exchange_neighbour_planes(const double* data, const PressureLevel& level, int ny, int rank,
-                               int nranks, MPI_Comm comm, double* below, double* above);
+// The exchange itself is core's exchange_with_neighbours.
+void exchange_neighbour_planes(const double* data, const PressureLevel& level, int ny,
+                               MPI_Comm comm, double* below, double* above);
 
 // Finest first. Coarsening stops when a level has at most min_columns y lines
 // or neither x nor z has a factor 2, 3 or 5 left.

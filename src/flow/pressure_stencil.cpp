@@ -5,9 +5,9 @@
 namespace salto {
 
 PressureStencil::PressureStencil(const ChannelGrid& g, const PressureLevel& level, MPI_Comm comm)
-    : level_(level), ny_(g.ny), rank_(g.rank), nranks_(g.nranks), comm_(comm), couple_x_(g.ny),
-      couple_z_(g.ny), couple_south_(g.ny), couple_north_(g.ny), diagonal_(g.ny), lower_(g.ny),
-      inv_pivot_(g.ny), upper_prime_(g.ny), below_(static_cast<std::size_t>(level.nx) * g.ny),
+    : level_(level), ny_(g.ny), comm_(comm), couple_x_(g.ny), couple_z_(g.ny), couple_south_(g.ny),
+      couple_north_(g.ny), diagonal_(g.ny), lower_(g.ny), inv_pivot_(g.ny), upper_prime_(g.ny),
+      below_(static_cast<std::size_t>(level.nx) * g.ny),
       above_(static_cast<std::size_t>(level.nx) * g.ny) {
   const double dx2 = 1.0 / (level.dx * level.dx), dz2 = 1.0 / (level.dz * level.dz);
   double previous_upper = 0.0;
@@ -30,7 +30,7 @@ PressureStencil::PressureStencil(const ChannelGrid& g, const PressureLevel& leve
 }
 
 void PressureStencil::exchange_planes(const double* z) {
-  exchange_neighbour_planes(z, level_, ny_, rank_, nranks_, comm_, below_.data(), above_.data());
+  exchange_neighbour_planes(z, level_, ny_, comm_, below_.data(), above_.data());
 }
 
 template <bool with_neighbours>

@@ -42,7 +42,7 @@ private:
   void exchange_planes(const double* z);
 
   PressureLevel level_;
-  int ny_, rank_, nranks_;
+  int ny_;
   MPI_Comm comm_;
   // Per j: the couplings to the x, z, south and north neighbours, the
   // diagonal, and the Thomas factors of the line operator.

@@ -10,13 +10,13 @@ int wrap(int i, int n) {
 
 PressureTransfer::PressureTransfer(const ChannelGrid& g, const PressureLevel& fine,
                                    const PressureLevel& coarse, MPI_Comm comm)
-    : fine_(fine), coarse_(coarse), ny_(g.ny), rank_(g.rank), nranks_(g.nranks), comm_(comm),
+    : fine_(fine), coarse_(coarse), ny_(g.ny), comm_(comm),
       coarse_below_(static_cast<std::size_t>(coarse.nx) * g.ny),
       coarse_above_(coarse_below_.size()), fine_below_(static_cast<std::size_t>(fine.nx) * g.ny),
       fine_above_(fine_below_.size()) {}
 
 void PressureTransfer::interpolate_add(const double* coarse, double* fine) {
-  exchange_neighbour_planes(coarse, coarse_, ny_, rank_, nranks_, comm_, coarse_below_.data(),
+  exchange_neighbour_planes(coarse, coarse_, ny_, comm_, coarse_below_.data(),
                             coarse_above_.data());
   const int ny = ny_, ncx = coarse_.nx;
   const std::size_t coarse_plane = static_cast<std::size_t>(ncx) * ny;
@@ -48,8 +48,7 @@ void PressureTransfer::interpolate_add(const double* coarse, double* fine) {
 }
 
 void PressureTransfer::restrict_to(const double* fine, double* coarse) {
-  exchange_neighbour_planes(fine, fine_, ny_, rank_, nranks_, comm_, fine_below_.data(),
-                            fine_above_.data());
+  exchange_neighbour_planes(fine, fine_, ny_, comm_, fine_below_.data(), fine_above_.data());
   const int ny = ny_, nfx = fine_.nx;
   const std::size_t coarse_plane = static_cast<std::size_t>(coarse_.nx) * ny;
   const std::size_t fine_plane = static_cast<std::size_t>(nfx) * ny;

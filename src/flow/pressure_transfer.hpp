@@ -29,7 +29,7 @@ public:
 
 private:
   PressureLevel fine_, coarse_;
-  int ny_, rank_, nranks_;
+  int ny_;
   MPI_Comm comm_;
   std::vector<double> coarse_below_, coarse_above_, fine_below_, fine_above_;
 };

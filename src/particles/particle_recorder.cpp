@@ -226,11 +226,8 @@ ParticleRecorder::Result ParticleRecorder::finish(const ParticleSystem& system,
 
   // The key results again as flat TOML, for `salto sweep` to gather.
   toml::table flat;
-  for (const char* k : {"H_mean", "H_std", "L_mean", "L_std", "up_mean", "up_std", "jumps",
-                        "u_fluid_1d", "u_fluid_2d", "up_over_u_hop", "collisions_per_particle",
-                        "gamma_x_local", "gamma_x_inter", "gamma_z_local", "gamma_z_inter"})
-    flat[k] = pt.at(k);
-  flat["particle_ns_per_particle_step"] = r.ns_per_particle_step;
+  for (const char* k : kResultColumns)
+    flat[k] = pt.contains(k) ? pt.at(k) : r.timing.at(k);
   AtomicFile res(output / "results.toml");
   res.stream() << toml::value(flat);
   res.commit();

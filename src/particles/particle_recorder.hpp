@@ -4,6 +4,7 @@
 // `particles` and timing tables of summary.json.
 #include <mpi.h>
 
+#include <array>
 #include <filesystem>
 #include <fstream>
 #include <toml.hpp>
@@ -13,6 +14,25 @@
 #include "particles/particle_system.hpp"
 
 namespace salto {
+
+// A particle run's key results: results.toml holds them, and `salto sweep`'s
+// results.csv lists them in this order.
+inline constexpr std::array<const char*, 16> kResultColumns = {"H_mean",
+                                                               "H_std",
+                                                               "L_mean",
+                                                               "L_std",
+                                                               "up_mean",
+                                                               "up_std",
+                                                               "jumps",
+                                                               "collisions_per_particle",
+                                                               "gamma_x_local",
+                                                               "gamma_x_inter",
+                                                               "gamma_z_local",
+                                                               "gamma_z_inter",
+                                                               "particle_ns_per_particle_step",
+                                                               "u_fluid_1d",
+                                                               "u_fluid_2d",
+                                                               "up_over_u_hop"};
 
 // What is recorded and how the statistics are taken (particles.stats.*).
 struct RecorderParams {
