@@ -35,15 +35,16 @@ int check_case(const RunOptions& options) {
   // As strong as run and sweep: every sweep combination, the stored LES of a replay.
   const PreparedRun r = prepare(options);
   const std::size_t combinations = sweep_combinations(options, r.scene).size();
-  const std::string& mode = r.settings.flow_mode;
-  std::string what = mode + " flow, " + std::to_string(r.grain_count()) + " grains";
+  const FlowMode mode = r.settings.flow_mode;
+  std::string what =
+      std::string(flow_mode_name(mode)) + " flow, " + std::to_string(r.grain_count()) + " grains";
   if (r.scene.has_groups()) what += " in " + std::to_string(r.groups.size()) + " groups";
-  if (mode == "les" || mode == "replay") {
+  if (in_channel(mode)) {
     const GridSpec grid = grid_spec_from_case(r.scene);
     what += ", " + std::to_string(grid.nx) + " x " + std::to_string(grid.ny) + " x " +
             std::to_string(grid.nz) + " cells";
-    if (mode == "les") what += ", solver " + flow_params_from_case(r.scene).pressure_solver;
-    if (mode == "replay") {
+    if (mode == FlowMode::Les) what += ", solver " + flow_params_from_case(r.scene).pressure_solver;
+    if (mode == FlowMode::Replay) {
       const Comm world;
       const ChannelGrid g(grid, world.rank(), world.size());
       (void)snapshot_times(r.settings.replay_file, g, world.get(),
@@ -59,9 +60,15 @@ int check_case(const RunOptions& options) {
 
 int run_case(const RunOptions& options) {
   const PreparedRun run = prepare(options);
-  const std::string& mode = run.settings.flow_mode;
-  if (mode == "les") return run_flow_case(run, options);
-  if (mode == "replay") return run_replay_case(run, options);
+  switch (run.settings.flow_mode) {
+  case FlowMode::Les:
+    return run_flow_case(run, options);
+  case FlowMode::Replay:
+    return run_replay_case(run, options);
+  case FlowMode::LogLaw:
+  case FlowMode::Quiescent:
+    break;
+  }
   return run_particle_case(run, options);
 }
 

@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "app/flow_history.hpp"
+#include "app/group_outputs.hpp"
 #include "app/run_support.hpp"
 #include "core/atomic_file.hpp"
 #include "core/errors.hpp"
@@ -78,197 +79,250 @@ toml::value summary_table(const PreparedRun& run, const ChannelFlow& flow,
   return toml::value(root);
 }
 
-} // namespace
+// What a run has to say of the flow at its end (stderr, root rank).
+void print_flow_report(const ChannelFlow& flow, const FlowStatistics& stats, double wall_s,
+                       double flow_step_s, long long timed_steps) {
+  const FlowSummary s = stats.summary(flow);
+  std::fprintf(stderr,
+               "\nsalto: done: %lld steps to t = %.3f h/u_tau in %s\n"
+               "  flow:   Re_tau = %.2f (nominal %.0f), U_bulk+ = %.3f, U_centre+ = %.3f\n"
+               "          averaged over %.2f h/u_tau (%lld samples)\n"
+               "  cost:   %.1f ns/cell/step on %d rank(s); by phase:",
+               flow.state().step, flow.state().time, format_duration(wall_s).c_str(), s.re_tau,
+               flow.params().re_tau, s.u_bulk_plus, s.u_centre_plus, s.averaging_time, s.samples,
+               timed_steps ? flow_step_s * 1e9 / (double(flow.grid().cells()) * double(timed_steps))
+                           : 0.0,
+               Comm().size());
+  for (const auto& [name, t] : flow.timers().phases())
+    std::fprintf(stderr, " %s %.0f%%,", name.c_str(), flow_step_s > 0 ? 100 * t / flow_step_s : 0);
+  std::fprintf(stderr, "\n");
+}
 
-int run_flow_case(const PreparedRun& run, const RunOptions& options) {
-  const auto t_start = std::chrono::steady_clock::now();
-  const CaseFile& scene = run.scene;
-  const RunSettings& rs = run.settings;
-  const Comm world;
-  const ChannelGrid grid(grid_spec_from_case(scene), world.rank(), world.size());
-  ChannelFlow flow(grid, flow_params_from_case(scene), world.get());
-  FlowStatistics stats(grid);
+// Where a run stands between steps: what the loop counts and what it keeps
+// for its messages.
+struct FlowLoopState {
+  double flow_step_s = 0.0;     // wall time of the timed flow steps
+  double particle_wall_s = 0.0; // wall time of the grains, sampling included
+  long long timed_steps = 0;    // steps after the first (which carries start-up costs)
+  long long done = 0;           // steps of this run
+  std::string last_good;        // the newest checkpoint on disk
+  double last_good_time = 0.0;  // its time, h/u_tau
+  int stopped = 0;              // the signal that ended the run early
+};
 
-  if (!rs.restart.empty()) {
-    read_checkpoint(rs.restart, flow, stats);
-    // The checkpoint's averages cover this scene only from flow.stats.start_time
-    // on: a continuation onto another scene (a rough wall, another drive) that
-    // starts its statistics later begins them afresh.
-    if (stats.samples() > 0 && stats.first_time() < rs.stats_start - 1e-9) {
-      if (world.is_root() && !options.quiet)
-        std::printf("salto: the checkpoint's statistics began at t = %s h/u_tau, before "
-                    "flow.stats.start_time = %s: they start afresh\n",
-                    short_number(stats.first_time()).c_str(), short_number(rs.stats_start).c_str());
-      stats.reset();
+// One live LES run: the flow, its statistics and outputs, and the grain
+// groups it carries.
+class FlowRun {
+public:
+  FlowRun(const PreparedRun& run, const RunOptions& options)
+      : run_(run), options_(options), rs_(run.settings),
+        grid_(grid_spec_from_case(run.scene), world_.rank(), world_.size()),
+        flow_(grid_, flow_params_from_case(run.scene), world_.get()), stats_(grid_),
+        clock_(rs_.end_time, rs_.steps) {}
+
+  int run() {
+    start_flow();
+    open_outputs();
+    loop();
+    return finish();
+  }
+
+private:
+  bool talks() const { return world_.is_root() && !options_.quiet; }
+
+  // From a checkpoint (same grid), a state on any grid, or the initial condition.
+  void start_flow() {
+    if (!rs_.restart.empty()) {
+      read_checkpoint(rs_.restart, flow_, stats_);
+      // The checkpoint's averages cover this scene only from flow.stats.start_time
+      // on: a continuation onto another scene (a rough wall, another drive) that
+      // starts its statistics later begins them afresh.
+      if (stats_.samples() > 0 && stats_.first_time() < rs_.stats_start - 1e-9) {
+        if (talks())
+          std::printf("salto: the checkpoint's statistics began at t = %s h/u_tau, before "
+                      "flow.stats.start_time = %s: they start afresh\n",
+                      short_number(stats_.first_time()).c_str(),
+                      short_number(rs_.stats_start).c_str());
+        stats_.reset();
+      }
+    } else if (rs_.init.type == "state") {
+      interpolate_checkpoint(rs_.init_file, flow_);
+    } else {
+      set_initial_condition(flow_, rs_.init);
     }
-  } else if (rs.init.type == "state") {
-    interpolate_checkpoint(rs.init_file, flow);
-  } else {
-    set_initial_condition(flow, rs.init);
+    loop_.last_good = rs_.restart;
+    loop_.last_good_time = flow_.state().time;
+    start_time_ = flow_.state().time;
   }
-  // Input is valid: from here on files are written.
-  // A continued run keeps the checkpoint it started from and extends its history.
-  std::vector<fs::path> keep;
-  if (!rs.restart.empty()) keep = {rs.restart, run.output / "history.csv"};
-  open_output_folder(run.output, keep);
-  const std::string checkpoint = (run.output / "checkpoint.h5").string();
-  FlowHistory history(run.output / "history.csv", rs.history_interval, !rs.restart.empty(),
-                      world.is_root());
-  // Grains in the live flow, and snapshots for a later replay, when asked for.
-  std::optional<GrainsInFlow> grains;
-  if (!run.groups.empty()) {
-    std::vector<GrainGroupSpec> specs;
-    for (const auto& g : run.groups)
-      specs.push_back(grain_group_from_case(g.name, g.scene));
-    grains.emplace(specs, grid, flow.params().re_tau, world.get());
-    for (std::size_t i = 0; i < run.groups.size(); ++i) {
-      const fs::path folder = run.groups[i].folder(run.output);
-      if (folder != run.output) open_output_folder(folder);
-      grains->groups()[i].recorder().set_output(folder);
+
+  // Input is valid: from here on files are written. A continued run keeps the
+  // checkpoint it started from and extends its history.
+  void open_outputs() {
+    const bool continued = !rs_.restart.empty();
+    std::vector<fs::path> keep;
+    if (continued) keep = {rs_.restart, run_.output / "history.csv"};
+    open_output_folder(run_.output, keep);
+    history_.emplace(run_.output / "history.csv", rs_.history_interval, continued,
+                     world_.is_root());
+    if (!run_.groups.empty()) {
+      grains_.emplace(group_specs(run_), grid_, flow_.params().re_tau, world_.get());
+      open_group_outputs(run_, grains_->groups());
+      if (continued && world_.is_root())
+        std::fprintf(stderr,
+                     "salto: warning: checkpoints hold the flow, not the grains: the %lld grains "
+                     "are seeded afresh after the restart (t = %.6g h/u_tau) and their jump and "
+                     "dispersion statistics count from there\n",
+                     run_.grain_count(), flow_.state().time);
     }
+    if (rs_.snapshot_interval > 0) {
+      snapshots_.emplace((run_.output / "snapshots.h5").string(), grid_, world_.get(),
+                         flow_.params().roughness.height);
+      snapshots_->write(flow_.state());
+    }
+    if (grains_) grains_->step(flow_);
+    if (talks())
+      std::fprintf(stderr,
+                   "salto: case '%s', %d x %d x %d cells on %d rank(s), %s pressure, out %s\n",
+                   run_.scene.name().c_str(), grid_.nx, grid_.ny, grid_.nz, world_.size(),
+                   flow_.pressure_solver().name().c_str(), run_.output.string().c_str());
   }
-  if (grains && !rs.restart.empty() && world.is_root())
-    std::fprintf(stderr,
-                 "salto: warning: checkpoints hold the flow, not the grains: the %lld grains are "
-                 "seeded afresh after the restart (t = %.6g h/u_tau) and their jump and dispersion "
-                 "statistics count from there\n",
-                 run.grain_count(), flow.state().time);
-  std::optional<SnapshotWriter> snapshots;
-  if (rs.snapshot_interval > 0) {
-    snapshots.emplace((run.output / "snapshots.h5").string(), grid, world.get(),
-                      flow.params().roughness.height);
-    snapshots->write(flow.state());
+
+  void loop() {
+    ProgressReporter progress(talks(), rs_.progress_interval_s, flow_.state().step + rs_.steps,
+                              rs_.end_time);
+    flow_.timers().reset();
+    while (clock_.running(flow_.state().time, loop_.done)) {
+      const auto t0 = std::chrono::steady_clock::now();
+      if (loop_.done == 1) flow_.timers().reset(); // the first step carries start-up costs
+      step_flow();
+      if (loop_.done >= 1) {
+        loop_.flow_step_s += seconds_since(t0);
+        ++loop_.timed_steps;
+      }
+      ++loop_.done;
+      after_step();
+      progress.update(flow_.state().step, flow_.state().time, flow_.last_dt(), flow_.last_cfl());
+      if ((loop_.stopped = stop_signal(world_)) != 0) break;
+    }
+    progress.update(flow_.state().step, flow_.state().time, flow_.last_dt(), flow_.last_cfl(),
+                    true);
   }
-  if (grains) grains->step(flow);
 
-  const RunClock clock(rs.end_time, rs.steps);
-  const double start_time = flow.state().time;
-  const bool adaptive_dt = flow.params().fixed_dt <= 0.0;
-  ProgressReporter progress(world.is_root() && !options.quiet, rs.progress_interval_s,
-                            flow.state().step + rs.steps, rs.end_time);
-  if (world.is_root() && !options.quiet)
-    std::fprintf(stderr,
-                 "salto: case '%s', %d x %d x %d cells on %d rank(s), %s pressure, out %s\n",
-                 scene.name().c_str(), grid.nx, grid.ny, grid.nz, world.size(),
-                 flow.pressure_solver().name().c_str(), run.output.string().c_str());
-
-  double flow_step_s = 0.0, particle_wall_s = 0.0;
-  long long timed_steps = 0, done = 0;
-  std::string last_good = rs.restart; // the newest checkpoint on disk
-  double last_good_time = flow.state().time;
-  int stopped = 0; // the signal that ended the run early
-  flow.timers().reset();
-  while (clock.running(flow.state().time, done)) {
-    const auto t0 = std::chrono::steady_clock::now();
-    if (done == 1) flow.timers().reset(); // the first step carries start-up costs
-    // The LES step (adaptive steps land exactly on the end time).
+  // The LES step; adaptive steps land exactly on the end time.
+  void step_flow() {
     try {
-      if (adaptive_dt && clock.has_end_time())
-        flow.step_with_dt(clock.landing_step(flow.state().time, flow.stable_dt()));
+      if (flow_.params().fixed_dt <= 0.0 && clock_.has_end_time())
+        flow_.step_with_dt(clock_.landing_step(flow_.state().time, flow_.stable_dt()));
       else
-        flow.step();
+        flow_.step();
     } catch (const NumericalError& e) {
       // Nothing more is written: say where the last good state is.
       throw NumericalError(std::string(e.what()) + "; " +
-                           (last_good.empty()
+                           (loop_.last_good.empty()
                                 ? std::string("no checkpoint was written (run.checkpoint_interval)")
-                                : "the last good state, " + last_good +
-                                      " (t = " + short_number(last_good_time) +
+                                : "the last good state, " + loop_.last_good +
+                                      " (t = " + short_number(loop_.last_good_time) +
                                       " h/u_tau), is intact: continue from it with run.restart"));
     }
-    if (done >= 1) {
-      flow_step_s += seconds_since(t0);
-      ++timed_steps;
-    }
-    ++done;
-    const long long step = flow.state().step;
-    if (flow.state().time >= rs.stats_start && step % rs.stats_interval == 0) stats.sample(flow);
-    history.record(flow);
-    if (RunClock::due(step, rs.checkpoint_interval)) {
-      write_checkpoint(checkpoint, flow, stats);
-      last_good = checkpoint;
-      last_good_time = flow.state().time;
-    }
-    if (snapshots && RunClock::due(step, rs.snapshot_interval)) snapshots->write(flow.state());
-    if (grains) {
-      ScopedTimer t(particle_wall_s);
-      grains->step(flow); // release if due, advance to the flow's time, feed back
-    }
-    progress.update(step, flow.state().time, flow.last_dt(), flow.last_cfl());
-    if ((stopped = stop_signal(world)) != 0) break;
   }
-  progress.update(flow.state().step, flow.state().time, flow.last_dt(), flow.last_cfl(), true);
 
-  write_checkpoint(checkpoint, flow, stats);
-  if (rs.write_fields)
-    write_fields((run.output / "fields.h5").string(), (run.output / "fields.xdmf").string(), flow);
-  const double wall_s = seconds_since(t_start);
-  toml::value summary =
-      summary_table(run, flow, stats, start_time, wall_s, flow_step_s, timed_steps);
-  if (stopped) summary.as_table()["status"] = std::string("stopped by ") + signal_name(stopped);
-  std::vector<std::pair<std::string, ParticleRecorder::Result>> grain_results;
-  if (grains) {
+  // Statistics, history, checkpoint and snapshot when due; then the grains.
+  void after_step() {
+    const long long step = flow_.state().step;
+    if (flow_.state().time >= rs_.stats_start && step % rs_.stats_interval == 0)
+      stats_.sample(flow_);
+    history_->record(flow_);
+    if (RunClock::due(step, rs_.checkpoint_interval)) {
+      write_checkpoint(checkpoint_path(), flow_, stats_);
+      loop_.last_good = checkpoint_path();
+      loop_.last_good_time = flow_.state().time;
+    }
+    if (snapshots_ && RunClock::due(step, rs_.snapshot_interval)) snapshots_->write(flow_.state());
+    if (grains_) {
+      ScopedTimer t(loop_.particle_wall_s);
+      grains_->step(flow_); // release if due, advance to the flow's time, feed back
+    }
+  }
+
+  [[nodiscard]] std::string checkpoint_path() const {
+    return (run_.output / "checkpoint.h5").string();
+  }
+
+  int finish() {
+    write_checkpoint(checkpoint_path(), flow_, stats_);
+    if (rs_.write_fields)
+      write_fields((run_.output / "fields.h5").string(), (run_.output / "fields.xdmf").string(),
+                   flow_);
+    const double wall_s = seconds_since(t_start_);
+    toml::value summary = summary_table(run_, flow_, stats_, start_time_, wall_s, loop_.flow_step_s,
+                                        loop_.timed_steps);
+    const int stopped = loop_.stopped;
+    if (stopped) summary.as_table()["status"] = std::string("stopped by ") + signal_name(stopped);
+    FinishedGroups groups;
+    if (grains_) {
+      groups = finish_groups(run_, grains_->groups(), wall_s, stopped);
+      add_grains_to_summary(groups, summary);
+    }
+    if (world_.is_root()) {
+      stats_.write_csv((run_.output / "profiles.csv").string(), flow_);
+      write_summary_json(run_.output, summary);
+      if (!options_.quiet) report(groups, wall_s);
+      if (stopped)
+        std::fprintf(stderr,
+                     "salto: stopped by %s at step %lld, t = %.6g h/u_tau; outputs so far and the "
+                     "checkpoint are written: continue with --set 'run.restart=\"%s\"'\n",
+                     signal_name(stopped), flow_.state().step, flow_.state().time,
+                     checkpoint_path().c_str());
+    }
+    return stopped ? stopped_exit_code(stopped) : 0;
+  }
+
+  // The scene's own grains go in summary.json's `particles`, the named groups in `groups`.
+  void add_grains_to_summary(const FinishedGroups& groups, toml::value& summary) const {
     auto& timing = summary.as_table()["timing"].as_table();
-    toml::table groups_t;
-    double particle_step_s = 0.0;
-    for (std::size_t i = 0; i < grains->groups().size(); ++i) {
-      GrainGroup& g = grains->groups()[i];
-      if (!g.released()) continue;
-      const fs::path folder = run.groups[i].folder(run.output);
-      ParticleRecorder::Result r =
-          g.recorder().finish(*g.system(), folder, g.step_seconds(), g.particle_steps());
-      r.particles["d_over_h"] = g.d_over_h();
-      particle_step_s += g.step_seconds();
-      if (g.name().empty()) {
+    for (const auto& [name, r] : groups.results)
+      if (name.empty()) {
         summary.as_table()["particles"] = r.particles;
         for (const auto& [k, v] : r.timing)
           timing[k] = v;
-      } else {
-        groups_t[g.name()] = group_entry(g.name(), r);
-        if (world.is_root())
-          write_group_summary(folder, run.groups[i].scene, r, seconds_since(t_start), stopped);
       }
-      grain_results.emplace_back(g.name(), std::move(r));
-    }
-    if (!groups_t.empty()) summary.as_table()["groups"] = groups_t;
-    timing["particles_with_sampling_s"] = particle_wall_s;
-    timing["particle_step_s_all_groups"] = particle_step_s;
+    if (!groups.summary_groups.empty()) summary.as_table()["groups"] = groups.summary_groups;
+    timing["particles_with_sampling_s"] = loop_.particle_wall_s;
+    timing["particle_step_s_all_groups"] = groups.particle_step_s;
   }
-  if (world.is_root()) {
-    stats.write_csv((run.output / "profiles.csv").string(), flow);
-    write_summary_json(run.output, summary);
-    const FlowSummary s = stats.summary(flow);
-    if (!options.quiet) {
-      std::fprintf(
-          stderr,
-          "\nsalto: done: %lld steps to t = %.3f h/u_tau in %s\n"
-          "  flow:   Re_tau = %.2f (nominal %.0f), U_bulk+ = %.3f, U_centre+ = %.3f\n"
-          "          averaged over %.2f h/u_tau (%lld samples)\n"
-          "  cost:   %.1f ns/cell/step on %d rank(s); by phase:",
-          flow.state().step, flow.state().time, format_duration(wall_s).c_str(), s.re_tau,
-          flow.params().re_tau, s.u_bulk_plus, s.u_centre_plus, s.averaging_time, s.samples,
-          timed_steps ? flow_step_s * 1e9 / (double(grid.cells()) * double(timed_steps)) : 0.0,
-          world.size());
-      for (const auto& [name, t] : flow.timers().phases())
-        std::fprintf(stderr, " %s %.0f%%,", name.c_str(),
-                     flow_step_s > 0 ? 100 * t / flow_step_s : 0);
-      std::fprintf(stderr, "\n");
-      for (const auto& [name, r] : grain_results) {
-        if (!name.empty()) std::fprintf(stderr, "  group %s:\n  ", name.c_str());
-        print_particle_result(r, name.empty() ? run.output : run.output / "groups" / name);
-      }
-      std::fprintf(
-          stderr,
-          "  output: %s (summary.json, profiles.csv, history.csv, fields.xdmf, checkpoint.h5%s)\n",
-          run.output.string().c_str(), grain_results.empty() ? "" : ", jumps.csv, dispersion.csv");
+
+  void report(const FinishedGroups& groups, double wall_s) const {
+    print_flow_report(flow_, stats_, wall_s, loop_.flow_step_s, loop_.timed_steps);
+    for (const auto& [name, r] : groups.results) {
+      if (!name.empty()) std::fprintf(stderr, "  group %s:\n  ", name.c_str());
+      print_particle_result(r, name.empty() ? run_.output : run_.output / "groups" / name);
     }
-    if (stopped)
-      std::fprintf(stderr,
-                   "salto: stopped by %s at step %lld, t = %.6g h/u_tau; outputs so far and the "
-                   "checkpoint are written: continue with --set 'run.restart=\"%s\"'\n",
-                   signal_name(stopped), flow.state().step, flow.state().time, checkpoint.c_str());
+    std::fprintf(
+        stderr,
+        "  output: %s (summary.json, profiles.csv, history.csv, fields.xdmf, checkpoint.h5%s)\n",
+        run_.output.string().c_str(), groups.results.empty() ? "" : ", jumps.csv, dispersion.csv");
   }
-  return stopped ? stopped_exit_code(stopped) : 0;
+
+  const std::chrono::steady_clock::time_point t_start_ = std::chrono::steady_clock::now();
+  const PreparedRun& run_;
+  const RunOptions& options_;
+  const RunSettings& rs_;
+  const Comm world_;
+  const ChannelGrid grid_;
+  ChannelFlow flow_;
+  FlowStatistics stats_;
+  const RunClock clock_;
+  double start_time_ = 0.0; // h/u_tau, the flow's time when this run began
+  std::optional<FlowHistory> history_;
+  std::optional<GrainsInFlow> grains_;
+  std::optional<SnapshotWriter> snapshots_;
+  FlowLoopState loop_;
+};
+
+} // namespace
+
+int run_flow_case(const PreparedRun& run, const RunOptions& options) {
+  return FlowRun(run, options).run();
 }
 
 } // namespace salto

@@ -24,8 +24,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::unique_ptr<FlowSampler> make_sampler(const std::string& mode, const ParticleRunSetup& s) {
-  if (mode == "quiescent") return std::make_unique<QuiescentSampler>();
+std::unique_ptr<FlowSampler> make_sampler(FlowMode mode, const ParticleRunSetup& s) {
+  if (mode == FlowMode::Quiescent) return std::make_unique<QuiescentSampler>();
   return std::make_unique<LogLawSampler>(s.params.re_star(), s.bed_virtual_origin, s.bed_roughness);
 }
 

@@ -5,7 +5,9 @@
 #include <fstream>
 
 #include "core/errors.hpp"
+#include "core/machine_memory.hpp"
 #include "core/mpi_comm.hpp"
+#include "coupling/flow_snapshot.hpp"
 #include "flow/channel_flow.hpp"
 #include "flow/poisson_petsc.hpp"
 #include "particles/particle_setup.hpp"
@@ -16,7 +18,7 @@ namespace fs = std::filesystem;
 
 RunSettings run_settings_from_case(const CaseFile& scene) {
   RunSettings r;
-  r.flow_mode = scene.text("flow.mode");
+  r.flow_mode = flow_mode_from_text(scene.text("flow.mode"));
   r.steps = scene.integer("run.steps");
   r.end_time = scene.real("run.end_time");
   r.progress_interval_s = scene.real("run.progress_interval_s");
@@ -74,22 +76,50 @@ void open_output_folder(const fs::path& folder, const std::vector<fs::path>& kee
                      (why.empty() ? "see rank 0" : why) + "); choose another with -o");
 }
 
-namespace {
-// Bytes this machine can still give (MemAvailable), 0 when unknown.
-double available_memory_bytes() {
-  std::ifstream meminfo("/proc/meminfo");
-  std::string key;
-  double kib = 0.0;
-  std::string unit;
-  while (meminfo >> key >> kib >> unit)
-    if (key == "MemAvailable:") return kib * 1024.0;
-  return 0.0;
+FlowMode flow_mode_from_text(const std::string& text) {
+  if (text == "les") return FlowMode::Les;
+  if (text == "replay") return FlowMode::Replay;
+  if (text == "loglaw") return FlowMode::LogLaw;
+  if (text == "quiescent") return FlowMode::Quiescent;
+  throw InputError("key 'flow.mode': unknown flow '" + text + "'"); // the schema refuses it first
 }
 
-// The run's memory before anything is allocated, from measured footprints
-// (bench machine, 2026-12): about 180 B per LES cell, 2.7 kB per grain (its
-// Basset history), 50 MB per process (MPI, PETSc, HDF5). Refused when the
-// ranks on this machine would need more than it has available.
+const char* flow_mode_name(FlowMode mode) {
+  switch (mode) {
+  case FlowMode::Les:
+    return "les";
+  case FlowMode::Replay:
+    return "replay";
+  case FlowMode::LogLaw:
+    return "loglaw";
+  case FlowMode::Quiescent:
+    return "quiescent";
+  }
+  return "?";
+}
+
+namespace {
+
+// Measured footprints (bench machine, 2026-12): about 180 B per LES cell,
+// 2.7 kB per grain (its Basset history), 50 MB per process (MPI, PETSc, HDF5).
+constexpr double kBytesPerLesCell = 200.0, kBytesPerGrain = 3000.0, kBytesPerProcess = 50e6;
+
+// One rank's memory before anything is allocated, by what its flow mode holds:
+// the LES's fields, a replay's two snapshots and the state they are read into
+// (counted as a third snapshot), or grains alone.
+double estimated_bytes_per_rank(const PreparedRun& r) {
+  const Comm world;
+  double bytes =
+      kBytesPerGrain * static_cast<double>(r.grain_count()) / world.size() + kBytesPerProcess;
+  if (r.settings.flow_mode == FlowMode::Les)
+    bytes += kBytesPerLesCell * grid_spec_from_case(r.scene).cells() / world.size();
+  if (r.settings.flow_mode == FlowMode::Replay)
+    bytes += 3.0 * FlowSnapshot::max_bytes(
+                       ChannelGrid(grid_spec_from_case(r.scene), world.rank(), world.size()));
+  return bytes;
+}
+
+// Refused when the ranks on this machine would need more than it has available.
 void check_memory(const PreparedRun& r) {
   const Comm world;
   MPI_Comm node = MPI_COMM_NULL;
@@ -97,18 +127,9 @@ void check_memory(const PreparedRun& r) {
   int ranks_here = 1;
   MPI_Comm_size(node, &ranks_here);
   MPI_Comm_free(&node);
-  const std::string& mode = r.settings.flow_mode;
-  const bool in_channel = mode == "les" || mode == "replay";
-  const double cells = in_channel ? static_cast<double>(r.scene.integer("flow.grid.nx")) *
-                                        static_cast<double>(r.scene.integer("flow.grid.ny")) *
-                                        static_cast<double>(r.scene.integer("flow.grid.nz"))
-                                  : 0.0;
-  constexpr double kBytesPerCell = 200.0, kBytesPerGrain = 3000.0, kBytesPerProcess = 50e6;
-  const double per_rank =
-      (kBytesPerCell * cells + kBytesPerGrain * static_cast<double>(r.grain_count())) /
-          world.size() +
-      kBytesPerProcess;
-  const double needed = per_rank * ranks_here;
+  const double cells =
+      in_channel(r.settings.flow_mode) ? grid_spec_from_case(r.scene).cells() : 0.0;
+  const double needed = estimated_bytes_per_rank(r) * ranks_here;
   const double available = available_memory_bytes();
   if (available > 0.0 && needed > available)
     throw InputError(r.scene.origin() + ": the scene needs about " +
@@ -119,6 +140,91 @@ void check_memory(const PreparedRun& r) {
                      " GiB are available: fewer cells (flow.grid.*) or grains (particles.count), "
                      "or more machines");
 }
+
+// The grains the run carries: the scene's groups, else its own grains.
+void collect_groups(PreparedRun& r) {
+  if (r.scene.has_groups()) {
+    if (!in_channel(r.settings.flow_mode))
+      throw InputError(r.scene.origin() +
+                       ": [[particles.group]] needs a flow the groups share "
+                       "(flow.mode = \"les\" or \"replay\"); over the " +
+                       flow_mode_name(r.settings.flow_mode) +
+                       " flow, run each group as its own scene (salto sweep)");
+    for (auto& g : r.scene.groups()) {
+      r.groups.push_back({g.name, g.scene, particle_setup_from_case(g.scene)});
+      if (r.groups.back().particles.count == 0)
+        throw InputError(g.scene.origin() + ": key 'particles.count' is 0: a group needs grains");
+    }
+  } else if (r.particles.count > 0) {
+    r.groups.push_back({"", r.scene, r.particles});
+  }
+}
+
+// Each group's particle keys, and how densely it seeds its bed: the channel's
+// floor in d, or particles.lx x lz.
+void check_groups(const PreparedRun& r) {
+  const bool channel = in_channel(r.settings.flow_mode);
+  if (!channel) check_particle_setup(r.particles, r.scene.origin());
+  for (const auto& g : r.groups) {
+    const ParticleRunSetup& particles = g.particles;
+    const std::string& origin = g.scene.origin();
+    check_particle_setup(particles, origin);
+    const double d_over_h = particles.params.re_star() / r.scene.real("flow.re_tau");
+    const double fraction =
+        channel ? check_seeding_density(particles, r.scene.real("flow.grid.lx") / d_over_h,
+                                        r.scene.real("flow.grid.lz") / d_over_h, origin)
+                : check_seeding_density(particles, particles.lx, particles.lz, origin);
+    if (particles.collisions && fraction > kDiluteLimit && Comm().is_root())
+      std::fprintf(stderr,
+                   "salto: warning: %s: the grains fill %s %% of their seeding layer by volume, "
+                   "past the dilute range (%s %%) the binary collision model stands for; "
+                   "results there are the model's, not a dense granular flow's\n",
+                   origin.c_str(), short_number(100.0 * fraction).c_str(),
+                   short_number(100.0 * kDiluteLimit).c_str());
+  }
+}
+
+// The channel's grid against the rank count and the FFT.
+void check_channel(const PreparedRun& r) {
+  const FlowMode mode = r.settings.flow_mode;
+  if (mode == FlowMode::Replay && r.settings.replay_file.empty())
+    throw InputError(r.scene.origin() + ": key 'flow.replay.file' must name the snapshots.h5 "
+                                        "of an earlier run for flow.mode = \"replay\"");
+  if (!in_channel(mode)) return;
+  const GridSpec spec = grid_spec_from_case(r.scene);
+  const Comm world;
+  if (!r.groups.empty() && spec.nz < 2 * world.size())
+    throw InputError(r.scene.origin() + ": key 'flow.grid.nz' must give every rank at least 2 "
+                                        "z-planes when grains are in the flow");
+  ChannelGrid grid(spec, world.rank(), world.size()); // checks nz against the rank count
+  if (spec.nx % 2 != 0)
+    throw InputError(r.scene.origin() + ": key 'flow.grid.nx' must be even for the real FFT");
+}
+
+// The files the flow starts from: a checkpoint to continue, or a state to interpolate.
+void check_start_files(const PreparedRun& r) {
+  const std::string& restart = r.settings.restart;
+  if (!restart.empty() && !fs::exists(restart))
+    throw InputError(r.scene.where("run.restart") + ": key 'run.restart': file '" + restart +
+                     "' not found");
+  if (!restart.empty() && !fs::is_regular_file(restart))
+    throw InputError(r.scene.where("run.restart") + ": key 'run.restart': '" + restart +
+                     "' is not a checkpoint file (a folder or a device)");
+  if (r.settings.init.type != "state" || r.settings.flow_mode != FlowMode::Les) return;
+  const std::string& file = r.settings.init_file;
+  if (!restart.empty())
+    throw InputError(r.scene.where("flow.init.type") +
+                     ": key 'flow.init.type': \"state\" and run.restart both start the flow "
+                     "from a file: give one (run.restart continues on the same grid)");
+  if (file.empty())
+    throw InputError(r.scene.where("flow.init.type") +
+                     ": key 'flow.init.file': flow.init.type = \"state\" needs the checkpoint "
+                     "to interpolate");
+  if (!fs::is_regular_file(file))
+    throw InputError(r.scene.where("flow.init.file") + ": key 'flow.init.file': file '" + file +
+                     "' not found (or not a file)");
+}
+
 } // namespace
 
 PreparedRun prepare(const RunOptions& options) {
@@ -130,81 +236,14 @@ PreparedRun prepare_scene(const CaseFile& scene, const RunOptions& options) {
   r.settings = run_settings_from_case(r.scene);
   r.output = options.output_dir.empty() ? fs::path("output") / r.scene.name()
                                         : fs::path(options.output_dir);
-  const std::string& mode = r.settings.flow_mode;
   r.particles = particle_setup_from_case(r.scene);
-  const bool in_channel = mode == "les" || mode == "replay";
-  if (r.scene.has_groups()) {
-    if (!in_channel)
-      throw InputError(r.scene.origin() +
-                       ": [[particles.group]] needs a flow the groups share "
-                       "(flow.mode = \"les\" or \"replay\"); over the " +
-                       mode + " flow, run each group as its own scene (salto sweep)");
-    for (auto& g : r.scene.groups()) {
-      r.groups.push_back({g.name, g.scene, particle_setup_from_case(g.scene)});
-      if (r.groups.back().particles.count == 0)
-        throw InputError(g.scene.origin() + ": key 'particles.count' is 0: a group needs grains");
-    }
-  } else if (r.particles.count > 0) {
-    r.groups.push_back({"", r.scene, r.particles});
-  }
-  if (!in_channel) check_particle_setup(r.particles, r.scene.origin());
-  for (const auto& g : r.groups) {
-    const ParticleRunSetup& particles = g.particles;
-    const std::string& origin = g.scene.origin();
-    check_particle_setup(particles, origin);
-    // The bed the grains start on: the channel's floor, in d, or particles.lx x lz.
-    const double d_over_h = particles.params.re_star() / r.scene.real("flow.re_tau");
-    const double fraction =
-        in_channel ? check_seeding_density(particles, r.scene.real("flow.grid.lx") / d_over_h,
-                                           r.scene.real("flow.grid.lz") / d_over_h, origin)
-                   : check_seeding_density(particles, particles.lx, particles.lz, origin);
-    if (particles.collisions && fraction > kDiluteLimit && Comm().is_root())
-      std::fprintf(stderr,
-                   "salto: warning: %s: the grains fill %s %% of their seeding layer by volume, "
-                   "past the dilute range (%s %%) the binary collision model stands for; "
-                   "results there are the model's, not a dense granular flow's\n",
-                   origin.c_str(), short_number(100.0 * fraction).c_str(),
-                   short_number(100.0 * kDiluteLimit).c_str());
-  }
-  if (mode == "replay" && r.settings.replay_file.empty())
-    throw InputError(r.scene.origin() + ": key 'flow.replay.file' must name the snapshots.h5 "
-                                        "of an earlier run for flow.mode = \"replay\"");
-  if (in_channel && !r.groups.empty()) {
-    if (grid_spec_from_case(r.scene).nz < 2 * Comm().size())
-      throw InputError(r.scene.origin() + ": key 'flow.grid.nz' must give every rank at least 2 "
-                                          "z-planes when grains are in the flow");
-  }
-  if (mode == "les" || mode == "replay") {
-    const GridSpec spec = grid_spec_from_case(r.scene);
-    const Comm world;
-    ChannelGrid grid(spec, world.rank(), world.size()); // checks nz against the rank count
-    if (spec.nx % 2 != 0)
-      throw InputError(r.scene.origin() + ": key 'flow.grid.nx' must be even for the real FFT");
-  }
+  collect_groups(r);
+  check_groups(r);
+  check_channel(r);
   (void)r.scene.sweep_entries(); // a malformed [sweep] table is an input error too
-  const std::string& restart = r.settings.restart;
-  if (!restart.empty() && !fs::exists(restart))
-    throw InputError(r.scene.where("run.restart") + ": key 'run.restart': file '" + restart +
-                     "' not found");
-  if (!restart.empty() && !fs::is_regular_file(restart))
-    throw InputError(r.scene.where("run.restart") + ": key 'run.restart': '" + restart +
-                     "' is not a checkpoint file (a folder or a device)");
-  if (r.settings.init.type == "state" && (mode == "les")) {
-    const std::string& file = r.settings.init_file;
-    if (!restart.empty())
-      throw InputError(r.scene.where("flow.init.type") +
-                       ": key 'flow.init.type': \"state\" and run.restart both start the flow "
-                       "from a file: give one (run.restart continues on the same grid)");
-    if (file.empty())
-      throw InputError(r.scene.where("flow.init.type") +
-                       ": key 'flow.init.file': flow.init.type = \"state\" needs the checkpoint "
-                       "to interpolate");
-    if (!fs::is_regular_file(file))
-      throw InputError(r.scene.where("flow.init.file") + ": key 'flow.init.file': file '" + file +
-                       "' not found (or not a file)");
-  }
+  check_start_files(r);
   if (!command_line_petsc_options().empty() &&
-      (mode != "les" || r.scene.text("flow.pressure.solver") != "petsc"))
+      (r.settings.flow_mode != FlowMode::Les || r.scene.text("flow.pressure.solver") != "petsc"))
     throw InputError("PETSc options on the command line ('" + command_line_petsc_options() +
                      "') act only on flow.pressure.solver = \"petsc\" in an LES; this scene "
                      "does not use PETSc");

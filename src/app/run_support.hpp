@@ -14,9 +14,18 @@
 
 namespace salto {
 
+// The flow the grains see (flow.mode), parsed once.
+enum class FlowMode { Les, Replay, LogLaw, Quiescent };
+FlowMode flow_mode_from_text(const std::string& text); // a schema choice
+const char* flow_mode_name(FlowMode mode);             // as the case file spells it
+// The modes with a channel grid (a live or a stored LES).
+[[nodiscard]] inline bool in_channel(FlowMode mode) {
+  return mode == FlowMode::Les || mode == FlowMode::Replay;
+}
+
 // The run.* keys and the flow's run-time schedule, read once.
 struct RunSettings {
-  std::string flow_mode;             // les, replay, loglaw, quiescent
+  FlowMode flow_mode = FlowMode::Les;
   long long steps = 0;               // cap on steps
   double end_time = 1e30;            // h/u_tau (flow and live grains)
   double progress_interval_s = 1.0;  // wall seconds between progress lines

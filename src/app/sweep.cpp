@@ -51,23 +51,6 @@ std::string csv_field(const std::string& text) {
   return out + "\"";
 }
 
-const char* const kResultColumns[] = {"H_mean",
-                                      "H_std",
-                                      "L_mean",
-                                      "L_std",
-                                      "up_mean",
-                                      "up_std",
-                                      "jumps",
-                                      "collisions_per_particle",
-                                      "gamma_x_local",
-                                      "gamma_x_inter",
-                                      "gamma_z_local",
-                                      "gamma_z_inter",
-                                      "particle_ns_per_particle_step",
-                                      "u_fluid_1d",
-                                      "u_fluid_2d",
-                                      "up_over_u_hop"};
-
 struct SweepRun {
   std::vector<std::string> values; // one per swept key
   fs::path folder;
@@ -192,7 +175,7 @@ void write_results_csv(const fs::path& output,
 // combinations become grain groups of one run (groups/run_NNN).
 bool sweeps_groups(const PreparedRun& base,
                    const std::vector<std::pair<std::string, std::vector<std::string>>>& entries) {
-  if (base.settings.flow_mode != "les" || base.scene.has_groups()) return false;
+  if (base.settings.flow_mode != FlowMode::Les || base.scene.has_groups()) return false;
   if (base.scene.boolean("particles.two_way")) return false;
   for (const auto& [key, values] : entries)
     if (key.rfind("particles.", 0) != 0 || key == "particles.two_way" || key == "particles.group")

@@ -1,0 +1,45 @@
+#include "app/group_outputs.hpp"
+
+#include "core/mpi_comm.hpp"
+
+namespace salto {
+
+namespace fs = std::filesystem;
+
+std::vector<GrainGroupSpec> group_specs(const PreparedRun& run) {
+  std::vector<GrainGroupSpec> specs;
+  for (const auto& g : run.groups)
+    specs.push_back(grain_group_from_case(g.name, g.scene));
+  return specs;
+}
+
+void open_group_outputs(const PreparedRun& run, std::vector<GrainGroup>& groups) {
+  for (std::size_t i = 0; i < groups.size(); ++i) {
+    const fs::path folder = run.groups[i].folder(run.output);
+    if (folder != run.output) open_output_folder(folder);
+    groups[i].recorder().set_output(folder);
+  }
+}
+
+FinishedGroups finish_groups(const PreparedRun& run, std::vector<GrainGroup>& groups, double wall_s,
+                             int stopped) {
+  const bool root = Comm().is_root();
+  FinishedGroups done;
+  for (std::size_t i = 0; i < groups.size(); ++i) {
+    GrainGroup& g = groups[i];
+    if (!g.released()) continue;
+    const fs::path folder = run.groups[i].folder(run.output);
+    ParticleRecorder::Result r =
+        g.recorder().finish(*g.system(), folder, g.step_seconds(), g.particle_steps());
+    r.particles["d_over_h"] = g.d_over_h();
+    done.particle_step_s += g.step_seconds();
+    if (!g.name().empty()) {
+      done.summary_groups[g.name()] = group_entry(g.name(), r);
+      if (root) write_group_summary(folder, run.groups[i].scene, r, wall_s, stopped);
+    }
+    done.results.emplace_back(g.name(), std::move(r));
+  }
+  return done;
+}
+
+} // namespace salto

@@ -1,0 +1,34 @@
+#pragma once
+// What the live-LES and the replay loops do alike for their grain groups:
+// build them from the scene, give each its output folder, and at the end
+// finish each group's statistics into its files and summary tables.
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "app/run_support.hpp"
+#include "coupling/grains_in_flow.hpp"
+
+namespace salto {
+
+// The groups of the run as the coupling builds them (one per GroupRun).
+std::vector<GrainGroupSpec> group_specs(const PreparedRun& run);
+
+// Collective: opens every group's folder (DIR/groups/NAME; the scene's own
+// grains write into DIR itself) and points its recorder there.
+void open_group_outputs(const PreparedRun& run, std::vector<GrainGroup>& groups);
+
+// The released groups at the end of a run, in the run's order.
+struct FinishedGroups {
+  // Each group's result (its particles table with d_over_h), "" for the scene's own grains.
+  std::vector<std::pair<std::string, ParticleRecorder::Result>> results;
+  toml::table summary_groups;   // summary.json `groups`: the named groups' entries
+  double particle_step_s = 0.0; // the groups' particle steps, summed
+};
+
+// Collective: writes each group's jumps, dispersion and results; on the root
+// also each named group's summary.json in its folder.
+FinishedGroups finish_groups(const PreparedRun& run, std::vector<GrainGroup>& groups, double wall_s,
+                             int stopped);
+
+} // namespace salto
