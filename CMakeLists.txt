@@ -33,6 +33,11 @@ find_package(GTest REQUIRED)
 find_package(benchmark QUIET)
 
 set(SALTO_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+# CI builds with every warning an error (make test SALTO_WERROR=ON).
+option(SALTO_WERROR "treat warnings as errors" OFF)
+if(SALTO_WERROR)
+  list(APPEND SALTO_WARNINGS -Werror)
+endif()
 
 file(GLOB SALTO_LIB_SOURCES CONFIGURE_DEPENDS
   src/core/*.cpp src/flow/*.cpp src/particles/*.cpp src/coupling/*.cpp)

@@ -2,12 +2,15 @@
 BUILD_DIR ?= build
 JOBS ?= 2
 CASE ?= cases/quickstart.toml
+# ON in CI: every compiler warning is an error.
+SALTO_WERROR ?= OFF
 APT_PACKAGES = cmake g++ make pkg-config petsc-dev libeigen3-dev libhdf5-openmpi-dev \
   libfftw3-dev libfftw3-mpi-dev libopenmpi-dev openmpi-bin libgtest-dev libbenchmark-dev \
-  libtoml11-dev libcli11-dev nlohmann-json3-dev librandom123-dev clang-format python3-numpy python3-matplotlib \
-  python3-h5py
+  libtoml11-dev libcli11-dev nlohmann-json3-dev librandom123-dev clang-format codespell \
+  python3-numpy python3-matplotlib python3-h5py
 
-.PHONY: setup build run test bench clean format format-check developed-590 sanitize fuzz thesis
+.PHONY: setup build run test bench clean format format-check lint spell tidy keys-page \
+  developed-590 sanitize fuzz thesis
 
 setup:
 	@missing=""; for p in $(APT_PACKAGES); do \
@@ -20,7 +23,7 @@ setup:
 	fi
 
 build: setup
-	@cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release > /dev/null
+	@cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release -DSALTO_WERROR=$(SALTO_WERROR) > /dev/null
 	@cmake --build $(BUILD_DIR) -j $(JOBS)
 
 run: build
@@ -30,38 +33,36 @@ test: build
 	cd $(BUILD_DIR) && OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 \
 	  ctest --output-on-failure -j $(JOBS)
 
-# A developed Re_tau = 590 state on the thesis grid, for later runs to start
-# from turbulence (--set 'run.restart="build/developed/channel590.h5"'): a build
-# artefact, never committed. About 50 minutes on 2 ranks of a 2-core laptop.
-# The flow rate is held at the bulk velocity this LES settles at under the
-# nominal pressure gradient (U_bulk+ = 17.85, README, Re_tau 590 validation), so
-# the walls' shear is nominal and the state skips the slow (~9 h/u_tau)
-# relaxation of the bulk velocity a pressure-driven start goes through.
-DEVELOP_TIME ?= 12.0
+# A developed smooth Re_tau = 590 state (cases/channel590.toml) for later runs
+# to start from turbulence on any grid of the box (--set 'flow.init.type="state"'
+# --set 'flow.init.file="build/developed/channel590.h5"'): a build artefact,
+# never committed. The one recipe, studies/develop_state.sh: 60 x 56 x 50 cells
+# for DEVELOP_TIME = 30 h/u_tau, about 6 minutes on 2 ranks of a 2-core laptop.
+DEVELOP_TIME ?= 30.0
 developed-590: build
-	OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -np $(JOBS) \
-	  $(BUILD_DIR)/salto run cases/channel590.toml -o $(BUILD_DIR)/developed/channel590_run \
-	  --set run.end_time=$(DEVELOP_TIME) --set run.write_fields=false \
-	  --set 'flow.driving.mode="flow_rate"' --set flow.driving.u_bulk=17.85
-	cp $(BUILD_DIR)/developed/channel590_run/checkpoint.h5 $(BUILD_DIR)/developed/channel590.h5
+	RANKS=$(JOBS) DEVELOP_TIME=$(DEVELOP_TIME) bash studies/develop_state.sh cases/channel590.toml build/developed/channel590.h5
 
-# The thesis's studies at Re_tau = 590 in one command (tools/thesis.sh): develops
+# The thesis's studies at Re_tau = 590 in one command (studies/thesis.sh): develops
 # the rough-walled LES on a coarse grid and carries it onto the thesis grid
 # unless THESIS_STATE holds a developed state, runs every grain group of
 # cases/thesis.toml in the one LES, writes the figures and tables into
 # output/thesis (thesis_report.md). About an hour on 2 ranks of a 2-core laptop.
 thesis: build
-	RANKS=$(JOBS) tools/thesis.sh
+	RANKS=$(JOBS) studies/thesis.sh
 
 # The test suite built with AddressSanitizer + UBSan (build-sanitize/): any
 # memory error or undefined behaviour fails the test it occurs in. Leak checks
 # are off: Open MPI and PETSc keep allocations to exit by design.
+# SANITIZE_LABELS: a ctest label regex (CI: "unit|verification"); empty: all.
+# SANITIZE_TARGETS: what to build (CI: the unit tests and the corpus replays).
+SANITIZE_LABELS ?=
+SANITIZE_TARGETS ?= all
 sanitize: setup
 	@cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSALTO_SANITIZE=ON > /dev/null
-	@cmake --build build-sanitize -j $(JOBS)
+	@cmake --build build-sanitize -j $(JOBS) --target $(SANITIZE_TARGETS)
 	cd build-sanitize && OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 \
 	  ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
-	  ctest --output-on-failure -j $(JOBS)
+	  ctest --output-on-failure -j $(JOBS) $(if $(SANITIZE_LABELS),-L "$(SANITIZE_LABELS)")
 
 # libFuzzer on the case reader and the HDF5 readers (build-fuzz/, clang with
 # ASan + UBSan), FUZZ_SECONDS each, starting from the seed corpora in
@@ -90,6 +91,29 @@ format:
 
 format-check: setup
 	clang-format --dry-run --Werror $$(git ls-files '*.cpp' '*.hpp')
+
+# The habits CI holds the tree to besides formatting (docs/developer-guide.md):
+# short run-loop functions, spelling, and a manual whose links all resolve.
+lint: spell
+	/usr/bin/python3 tools/function_lengths.py --max 60 src/app/*.cpp
+	/usr/bin/python3 tools/check_docs.py
+
+# codespell over what people read; .codespell-ignore holds the words that are
+# right (variable names, the thesis's Spanish quotations).
+spell: setup
+	codespell --ignore-words=.codespell-ignore --skip='*.png,*.h5,*.csv,*.json,corpus' \
+	  README.md CONTRIBUTING.md docs src tests tools bench studies cases Makefile CMakeLists.txt
+
+# clang-tidy with .clang-tidy over the library and the app (compile_commands.json of build/).
+tidy: build
+	@command -v clang-tidy > /dev/null || { SUDO=""; [ "$$(id -u)" -ne 0 ] && SUDO=sudo; \
+	  $$SUDO apt-get install -y -qq --no-install-recommends clang-tidy; }
+	clang-tidy -p $(BUILD_DIR) --quiet $$(git ls-files 'src/*.cpp')
+
+# docs/case-keys.md's table again from the schema (test_docs fails when they differ).
+keys-page: build
+	sed -i '/^<!-- generated: /q' docs/case-keys.md
+	$(BUILD_DIR)/salto keys >> docs/case-keys.md
 
 clean:
 	rm -rf $(BUILD_DIR)

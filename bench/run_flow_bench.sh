@@ -16,14 +16,7 @@ for solver in fft petsc; do
     mpirun --oversubscribe --allow-run-as-root -np $np build/salto run cases/channel590.toml \
       -o "$out/$solver$np" -q --set run.steps=$steps --set run.write_fields=false \
       --set flow.pressure.solver=$solver
-    /usr/bin/python3 - "$out/$solver$np/summary.json" $solver $np <<'PY'
-import json, sys
-d = json.load(open(sys.argv[1]))
-t = d["timing"]
-cells, n = d["flow"]["cells"], t["timed_steps"]
-ph = ", ".join(f"{k} {v / n / cells * 1e9:.1f}" for k, v in sorted(t["phases_s"].items(), key=lambda kv: -kv[1]))
-print(f"| {sys.argv[2]} | {sys.argv[3]} | {t['flow_ns_per_cell_step']:.1f} | {ph} |")
-PY
+    /usr/bin/python3 tools/bench_tables.py flow "$out/$solver$np/summary.json" $solver $np
   done
 done
 echo
@@ -32,12 +25,5 @@ echo "|---|---|---|"
 for model in none smagorinsky wale; do
   build/salto run cases/channel590.toml -o "$out/sgs_$model" -q --set run.steps=$steps \
     --set run.write_fields=false --set "flow.sgs.model=\"$model\""
-  /usr/bin/python3 - "$out/sgs_$model/summary.json" $model <<'PY'
-import json, sys
-d = json.load(open(sys.argv[1]))
-t = d["timing"]
-cells, n = d["flow"]["cells"], t["timed_steps"]
-sgs = t["phases_s"].get("sgs_viscosity", 0.0) / n / cells * 1e9
-print(f"| {sys.argv[2]} | {t['flow_ns_per_cell_step']:.1f} | {sgs:.1f} |")
-PY
+  /usr/bin/python3 tools/bench_tables.py sgs "$out/sgs_$model/summary.json" $model
 done

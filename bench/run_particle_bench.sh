@@ -10,15 +10,7 @@ trap 'rm -rf "$out"' EXIT
 CASE=cases/saltation_concentration.toml
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs); 1 rank"
 report() { # label, folder
-  /usr/bin/python3 - "$2/summary.json" "$1" <<'PY'
-import json, sys
-d = json.load(open(sys.argv[1]))
-t, p = d["timing"], d["particles"]
-n = p["count"] * p["steps"]
-ph = ", ".join(f"{k} {v / n * 1e9:.0f}" for k, v in sorted(t["phases_s"].items(), key=lambda kv: -kv[1]))
-print(f"| {sys.argv[2]} | {p['count']} | {t['particle_ns_per_particle_step']:.0f} | "
-      f"{p['collisions_per_particle']:.2f} | {ph} |")
-PY
+  /usr/bin/python3 tools/bench_tables.py particles "$2/summary.json" "$1"
 }
 echo
 echo "| forces | grains | ns/particle/step | collisions/grain | phases (ns/particle/step) |"

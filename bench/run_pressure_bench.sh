@@ -18,7 +18,7 @@ RANK_COUNTS=${RANK_COUNTS:-"1 2"}
 RTOLS=${RTOLS:-"1e-4 1e-6 1e-8 1e-10"}
 OUT=${OUT:-output/pressure_bench}
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-[ -f "$FLOW_STATE" ] || bash tools/develop_590.sh cases/channel590.toml "$FLOW_STATE"
+[ -f "$FLOW_STATE" ] || bash studies/develop_state.sh cases/channel590.toml "$FLOW_STATE"
 mkdir -p "$OUT"
 machine="$(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)"
 echo "machine: $machine" | tee "$OUT/machine.txt"
@@ -42,33 +42,4 @@ for rep in $(seq "$REPEATS"); do
     done
   done
 done
-/usr/bin/python3 - "$OUT" "$machine" <<'PY'
-import glob, json, os, sys
-out, machine = sys.argv[1], sys.argv[2]
-best = {}
-for path in glob.glob(f"{out}/runs/*/summary.json"):
-    name = os.path.basename(os.path.dirname(path))
-    ranks, label = name.split("_", 1)
-    label = label.rsplit("_", 1)[0].replace("_", " ")
-    d = json.load(open(path))
-    key = (int(ranks[2:]), label)
-    row = dict(ns=d["timing"]["flow_ns_per_cell_step"], its=d["flow"]["pressure_iterations_last"],
-               div=d["flow"]["max_divergence"])
-    if key not in best or row["ns"] < best[key]["ns"]:
-        best[key] = row
-def order(key):
-    n, label = key
-    return (n, label != "fft", label.startswith("GAMG"), -float(label.split()[-1]) if label != "fft" else 0)
-lines = [f"Machine: {machine}; thesis grid 120 x 110 x 100, fastest of the repeats.", "",
-         "| ranks | solver | ns/cell/step | x fft | CG iterations | max div u (u_tau/h) |",
-         "|---|---|---|---|---|---|"]
-csv = ["ranks,solver,ns_per_cell_step,ratio_to_fft,iterations,max_divergence"]
-for key in sorted(best, key=order):
-    n, label = key
-    r, fft = best[key], best[(n, "fft")]["ns"]
-    lines.append(f"| {n} | {label} | {r['ns']:.0f} | {r['ns'] / fft:.1f} | {r['its']} | {r['div']:.1e} |")
-    csv.append(f"{n},{label},{r['ns']:.1f},{r['ns'] / fft:.3f},{r['its']},{r['div']:.3e}")
-open(f"{out}/pressure_bench.md", "w").write("\n".join(lines) + "\n")
-open(f"{out}/pressure_bench.csv", "w").write("\n".join(csv) + "\n")
-print("\n".join(lines))
-PY
+/usr/bin/python3 tools/bench_tables.py pressure "$OUT" "$machine"

@@ -4,7 +4,7 @@
 # with GRAINS grains (collisions on) in the live flow, STEPS steps on 1 and on
 # 2 ranks (or RANK_COUNTS); prints wall per step, flow ns/cell/step and grain
 # ns/grain/step with the parallel efficiency, and the communication volumes
-# per rank and step that the weak-scaling projection in the README uses.
+# per rank and step that the weak-scaling projection in docs/performance.md uses.
 #   bash bench/run_scaling.sh   (environment: SALTO, FLOW_STATE, STEPS, GRAINS, RANK_COUNTS)
 set -euo pipefail
 SALTO=${SALTO:-build/salto}
@@ -13,7 +13,7 @@ STEPS=${STEPS:-40}
 GRAINS=${GRAINS:-6500}
 RANK_COUNTS=${RANK_COUNTS:-"1 2"}
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-[ -f "$FLOW_STATE" ] || bash tools/develop_590.sh cases/channel590.toml "$FLOW_STATE"
+[ -f "$FLOW_STATE" ] || bash studies/develop_state.sh cases/channel590.toml "$FLOW_STATE"
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)"
@@ -24,24 +24,4 @@ for n in $RANK_COUNTS; do
     --set particles.count="$GRAINS" --set particles.collisions=true --set particles.tau_ratio=2.43 \
     --set particles.rp=73.0 --set particles.seed_height=3.0
 done
-/usr/bin/python3 - "$out" $RANK_COUNTS <<'PY'
-import json, sys
-out, counts = sys.argv[1], [int(c) for c in sys.argv[2:]]
-rows = {}
-for n in counts:
-    d = json.load(open(f"{out}/np{n}/summary.json"))
-    t = d["timing"]
-    steps = t["timed_steps"]
-    grains = d["particles"]["count"] if "particles" in d else 0
-    rows[n] = dict(step=(t["flow_step_s"] + t.get("particles_with_sampling_s", 0.0)) / steps,
-                   flow=t["flow_ns_per_cell_step"],
-                   grain=t.get("particles_with_sampling_s", 0.0) / steps / max(grains, 1) * 1e9,
-                   cells=d["flow"]["cells"], grains=grains)
-base = counts[0]
-print("\n| ranks | wall s/step | speed-up | efficiency | flow ns/cell/step | grains ns/grain/step |")
-print("|---|---|---|---|---|---|")
-for n in counts:
-    r = rows[n]
-    s = rows[base]["step"] / r["step"]
-    print(f"| {n} | {r['step']:.3f} | {s:.2f} | {s / (n / base):.2f} | {r['flow']:.0f} | {r['grain']:.0f} |")
-PY
+/usr/bin/python3 tools/bench_tables.py scaling "$out" $RANK_COUNTS

@@ -5,7 +5,7 @@
 # tools/accuracy_cost.py turns ACCURACY_DIR into accuracy_cost.csv, a table
 # (accuracy_cost.md) and a log-log figure (accuracy_cost.png).
 #
-#   bash bench/run_accuracy_cost.sh [particles] [interpolation] [flow] [pressure]
+#   bash studies/accuracy_cost.sh [particles] [interpolation] [flow] [pressure]
 #
 # (no argument: all four). Parts:
 #   particles      cases/study_particles.toml in the log-law flow: particle dt,
@@ -24,7 +24,7 @@
 #                  FLOW_BASE_GRID
 # Environment: SALTO (build/salto), RANKS (2), ACCURACY_DIR (output/accuracy_cost),
 # FLOW_STATE (a developed smooth 590 checkpoint, any grid; made with
-# tools/develop_590.sh when missing), FLOW_SETTLE (1.0), FLOW_AVERAGE (2.0),
+# studies/develop_state.sh when missing), FLOW_SETTLE (1.0), FLOW_AVERAGE (2.0),
 # FLOW_BASE_GRID ("60 56 50"), PRESSURE_STEPS (40).
 set -euo pipefail
 SALTO=${SALTO:-build/salto}
@@ -35,17 +35,13 @@ FLOW_SETTLE=${FLOW_SETTLE:-1.0}
 FLOW_AVERAGE=${FLOW_AVERAGE:-2.0}
 FLOW_BASE_GRID=${FLOW_BASE_GRID:-"60 56 50"}
 PRESSURE_STEPS=${PRESSURE_STEPS:-40}
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 MPIRUN=(mpirun --oversubscribe -np "$RANKS")
 parts=("$@")
 [ ${#parts[@]} -gt 0 ] || parts=(particles interpolation flow pressure)
 mkdir -p "$DIR"
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)" \
   > "$DIR/machine.txt"
-py() { /usr/bin/python3 "$@"; }
-checkpoint_time() { # h/u_tau of a checkpoint
-  py -c "import h5py, sys; print(float(h5py.File(sys.argv[1], 'r')['time'][()]))" "$1"
-}
+source "$(dirname "$0")/common.sh"
 
 # A sweep of one particle knob: the study scene with a [sweep] table.
 particle_knob() { # name, key, values (TOML array)
@@ -94,7 +90,7 @@ run_interpolation() {
 FLOW_T0=""
 flow_state() {
   [ -n "$FLOW_T0" ] && return
-  [ -f "$FLOW_STATE" ] || bash tools/develop_590.sh cases/channel590.toml "$FLOW_STATE"
+  [ -f "$FLOW_STATE" ] || bash studies/develop_state.sh cases/channel590.toml "$FLOW_STATE"
   FLOW_T0=$(checkpoint_time "$FLOW_STATE")
 }
 
@@ -177,7 +173,7 @@ for part in "${parts[@]}"; do
     interpolation) run_interpolation ;;
     flow) run_flow ;;
     pressure) run_pressure ;;
-    *) echo "run_accuracy_cost.sh: unknown part '$part' (particles, interpolation, flow, pressure)" >&2
+    *) echo "accuracy_cost.sh: unknown part '$part' (particles, interpolation, flow, pressure)" >&2
        exit 2 ;;
   esac
 done

@@ -7,7 +7,7 @@
 # h/u_tau, and the errors of U_bulk+, the rms peaks and L2(U+).
 # salto's CFL sums |u|/dx + |v|/dy + |w|/dz; RK3's stability bound for central
 # convection is sqrt(3) = 1.73 in that measure.
-# Usage: bench/run_cfl_study.sh [DEVELOP_TIME] [AVERAGE_TIME]   (repository root)
+# Usage: studies/cfl_study.sh [DEVELOP_TIME] [AVERAGE_TIME]   (repository root)
 set -euo pipefail
 develop=${1:-20.0}
 average=${2:-15.0}
@@ -43,20 +43,5 @@ for c in "${targets[@]}"; do
     continue
   fi
   /usr/bin/python3 tools/compare_mkm.py "$out/cfl_$c" > /dev/null
-  /usr/bin/python3 - "$out/cfl_$c" "$c" <<'PY'
-import csv, json, sys
-d = sys.argv[1]
-s = json.load(open(d + "/summary.json"))
-v = json.load(open(d + "/validation.json"))["quantities"]
-l2 = json.load(open(d + "/validation.json"))["U_plus_relative_L2"]
-rows = list(csv.DictReader(open(d + "/history.csv")))
-t0 = float(s["case"]["flow"]["stats"]["start_time"])
-rows = [r for r in rows if float(r["t"]) > t0]
-cfl = max(float(r["cfl"]) for r in rows)
-dt = sum(float(r["dt"]) for r in rows) / len(rows)
-ns = s["timing"]["flow_ns_per_cell_step"]
-e = lambda k: f"{100 * v[k]['relative_error']:+.1f} %"
-print(f"| {sys.argv[2]} | 0 | {cfl:.2f} | {dt:.2e} | {ns:.0f} | {ns / dt:.3g} | {e('U_bulk+')} | "
-      f"{e('peak u_rms+')} | {e('max v_rms+')} | {e('max w_rms+')} | {100 * l2:.1f} % |")
-PY
+  /usr/bin/python3 tools/bench_tables.py cfl "$out/cfl_$c" "$c"
 done

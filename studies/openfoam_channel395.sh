@@ -7,7 +7,7 @@
 # and simulated time, both from a developed state, each scored against MKM
 # chan395 (tools/compare_mkm.py) with one figure of both profiles.
 #
-#   bash bench/openfoam/run_channel395.sh [--quick]
+#   bash studies/openfoam_channel395.sh [--quick]
 #
 # --quick: 200 OpenFOAM time units (1.6 h/u_tau) instead of the tutorial's
 # 1000 (7.9 h/u_tau), a few minutes in all. The tutorial starts from its own
@@ -17,7 +17,7 @@
 # RANKS (2), OPENFOAM_DIR (output/openfoam395), SALTO (build/salto),
 # OF_END (OpenFOAM end time, s), SALTO_DEVELOP (10).
 set -euo pipefail
-cd "$(dirname "$0")/../.."
+cd "$(dirname "$0")/.."
 RANKS=${RANKS:-2}
 WORK=${OPENFOAM_DIR:-output/openfoam395}
 SALTO=${SALTO:-build/salto}
@@ -27,8 +27,7 @@ OF_END=${OF_END:-1000}
 TUTORIAL=/usr/share/doc/openfoam-examples/examples/incompressible/pimpleFoam/LES/channel395
 NU=2e-5
 UBAR=0.1335 # m/s: the tutorial's bulk velocity (h = 1 m)
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-py() { /usr/bin/python3 "$@"; }
+source studies/common.sh
 
 if [ ! -d "$TUTORIAL" ] || ! command -v pimpleFoam >/dev/null; then
   echo "run_channel395: installing Debian's openfoam and openfoam-examples"
@@ -121,13 +120,4 @@ grain_keys=(--set flow.mode=replay --set particles.count="$GRAINS" --set particl
   --set "flow.replay.file=\"$of\"" --set flow.replay.openfoam_u_tau="$of_u_tau"
 "$SALTO" run cases/channel395.toml -o "$WORK/grains_salto" -q "${grain_keys[@]}" \
   --set "flow.replay.file=\"$WORK/salto_replay/snapshots.h5\""
-py - "$WORK" <<'PY' | tee -a "$WORK/scores.md"
-import sys, tomllib
-work = sys.argv[1]
-res = {n: tomllib.load(open(f"{work}/grains_{n}/results.toml", "rb")) for n in ("salto", "openfoam")}
-print("\n| grains (tau*/tau*c = 2.43, Rp = 73) driven by | H/d | L/d | u_p/u* | jumps |")
-print("|---|---|---|---|---|")
-for n, label in (("salto", "salto LES"), ("openfoam", "OpenFOAM LES (replay of its U)")):
-    r = res[n]
-    print(f"| {label} | {r['H_mean']:.3f} | {r['L_mean']:.2f} | {r['up_mean']:.2f} | {r['jumps']} |")
-PY
+py tools/bench_tables.py grains "$WORK" | tee -a "$WORK/scores.md"

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The log-law saltation validation sweep (five thesis stresses) under the
-# model variants whose effect the README shows: bed roughness law and ks, the
-# Basset initial-slip impulse and reset, the Magnus form. About a minute on 2
-# cores. Usage: bash tools/saltation_variants.sh [OUT] (default output/variants)
+# model variants whose effect docs/validation/saltation-loglaw.md shows: bed
+# roughness law and ks, the Basset initial-slip impulse and reset, the Magnus form. About a minute on 2
+# cores. Usage: bash studies/saltation_variants.sh [OUT] (default output/variants)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 S=build/salto

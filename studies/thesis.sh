@@ -3,7 +3,7 @@
 #  1. a developed rough-walled 590 LES: the state in THESIS_STATE when there
 #     is one (on the thesis grid: the run continues from it), else developed
 #     here from the initial condition on a grid half as fine in each direction
-#     (tools/develop_590.sh: cases/thesis_flow.toml at the flow rate of
+#     (studies/develop_state.sh: cases/thesis_flow.toml at the flow rate of
 #     cases/thesis.toml, THESIS_DEVELOP_TIME h/u_tau, about 16 times cheaper
 #     per h/u_tau), whose
 #     state the thesis grid starts from (flow.init.type = "state") and grows
@@ -21,18 +21,14 @@ THESIS_DEVELOP_TIME=${THESIS_DEVELOP_TIME:-30.0}
 THESIS_SETTLE_TIME=${THESIS_SETTLE_TIME:-2.0}
 THESIS_GRAIN_TIME=${THESIS_GRAIN_TIME:-5.0}
 THESIS_COARSE_GRID=${THESIS_COARSE_GRID:-"60 56 50"}
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+source "$(dirname "$0")/common.sh"
 MPIRUN=(mpirun --oversubscribe -np "$RANKS")
-py() { /usr/bin/python3 "$@"; }
-state_time() {
-  py -c "import h5py, sys; print(float(h5py.File(sys.argv[1], 'r')['time'][()]))" "$1"
-}
 start=$(date +%s)
 timing=()
 start_keys=()
 if [ -f "$THESIS_STATE" ]; then
   echo "thesis: starting from the developed state $THESIS_STATE"
-  t0=$(state_time "$THESIS_STATE")
+  t0=$(checkpoint_time "$THESIS_STATE")
   start_keys=(--set "run.restart=\"$THESIS_STATE\"")
   settle=0
 else
@@ -40,10 +36,10 @@ else
        "initial condition for $THESIS_DEVELOP_TIME h/u_tau on the coarse grid $THESIS_COARSE_GRID"
   u_bulk=$(sed -n 's/^u_bulk *= *\([0-9.]*\).*/\1/p' cases/thesis.toml | head -1)
   SALTO=$SALTO RANKS=$RANKS DEVELOP_TIME=$THESIS_DEVELOP_TIME DEVELOP_GRID=$THESIS_COARSE_GRID \
-    bash tools/develop_590.sh cases/thesis_flow.toml "$THESIS_STATE" \
+    bash studies/develop_state.sh cases/thesis_flow.toml "$THESIS_STATE" \
     --set 'flow.driving.mode="flow_rate"' --set flow.driving.u_bulk="$u_bulk"
   timing+=("develop from the initial condition on $THESIS_COARSE_GRID ($THESIS_DEVELOP_TIME h/u_tau): $(( $(date +%s) - start )) s")
-  t0=$(state_time "$THESIS_STATE")
+  t0=$(checkpoint_time "$THESIS_STATE")
   start_keys=(--set 'flow.init.type="state"' --set "flow.init.file=\"$THESIS_STATE\"")
   settle=$THESIS_SETTLE_TIME
 fi

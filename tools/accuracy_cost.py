@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""The accuracy-cost ladder from the runs of bench/run_accuracy_cost.sh.
+"""The accuracy-cost ladder from the runs of studies/accuracy_cost.sh.
 
 Usage: /usr/bin/python3 tools/accuracy_cost.py DIR
 
@@ -261,7 +261,7 @@ def main():
         raise SystemExit("usage: tools/accuracy_cost.py DIR")
     base = Path(sys.argv[1])
     if not base.is_dir():
-        raise SystemExit(f"{base}: not a folder of bench/run_accuracy_cost.sh runs")
+        raise SystemExit(f"{base}: not a folder of studies/accuracy_cost.sh runs")
     rows = flow_rows(base) + pressure_rows(base) + particle_rows(base)
     if not rows:
         raise SystemExit(f"{base}: no finished rungs found")

@@ -97,7 +97,7 @@ def validation_figure(d, rows):
 
 
 def concentration_table(d, rows, counts, stresses):
-    """The README's table: H, L and collisions per grain by stress and grain count."""
+    """The concentration table (docs/validation/concentration.md): H, L and collisions per grain by stress and grain count."""
     def cell(s, n, key, fmt):
         for r in rows:
             if float(r["particles.tau_ratio"]) == s and int(float(r["particles.count"])) == n:

@@ -5,7 +5,7 @@ above the crests and u_p over the fluid speed at the mean hop's apex.
 
 Usage: /usr/bin/python3 tools/variants_table.py FOLDER [FOLDER ...]
 (each a `salto sweep cases/saltation_validation.toml` output; its name labels
-the rows). tools/saltation_variants.sh makes the folders.
+the rows). studies/saltation_variants.sh makes the folders.
 """
 import csv
 import sys

@@ -51,7 +51,7 @@ const std::vector<KeySpec>& case_schema() {
       text("flow.walls.top", "no_slip", {"no_slip", "free_slip"}, "top wall condition"),
       real("flow.time.cfl", 1.0, 1e-6, 3.0,
            "convective CFL target of the adaptive step (sum over i of abs(u_i)/dx_i; "
-           "bench/run_cfl_study.sh)"),
+           "studies/cfl_study.sh)"),
       real("flow.time.dt_max", 0.01, 1e-12, inf, "largest time step, in h/u_tau"),
       real("flow.time.fixed_dt", 0.0, 0, inf, "fixed time step (0: adaptive from the CFL)"),
       boolean("flow.time.implicit_y_diffusion", true,

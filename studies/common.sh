@@ -1,0 +1,7 @@
+# What the study scripts share (sourced): Open MPI as root, Debian's python
+# for tools/, and the simulated time a checkpoint holds.
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+py() { /usr/bin/python3 "$@"; }
+checkpoint_time() { # h/u_tau of the checkpoint $1
+  py -c "import h5py, sys; print(float(h5py.File(sys.argv[1], 'r')['time'][()]))" "$1"
+}

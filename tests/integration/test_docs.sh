@@ -1,0 +1,26 @@
+#!/bin/bash
+# The manual against the code: docs/case-keys.md's table is what `salto keys`
+# prints (the schema), and every link of the manual resolves with no orphan
+# under docs/ (tools/check_docs.py).
+source "$(dirname "$0")/common.sh" "$@"
+page=$SRC/docs/case-keys.md
+grep -q '^<!-- generated: ' "$page" || fail "$page: no '<!-- generated: ' line before the table"
+sed '1,/^<!-- generated: /d' "$page" > "$WORK/page_keys.md"
+"$SALTO" keys > "$WORK/schema_keys.md"
+if ! diff -u "$WORK/page_keys.md" "$WORK/schema_keys.md" > "$WORK/keys.diff"; then
+  head -40 "$WORK/keys.diff"
+  fail "docs/case-keys.md differs from 'salto keys' (make keys-page writes it again)"
+fi
+/usr/bin/python3 "$SRC/tools/check_docs.py" "$SRC" || fail "the manual has broken links or orphans"
+# The check itself must see a broken link and an orphan.
+mkdir -p "$WORK/tree/docs"
+printf '# x\n\n[gone](docs/missing.md) [here](#x)\n' > "$WORK/tree/README.md"
+touch "$WORK/tree/docs/orphan.png"
+set +e
+report=$(/usr/bin/python3 "$SRC/tools/check_docs.py" "$WORK/tree")
+rc=$?
+set -e
+[ $rc -eq 1 ] || fail "check_docs passed a tree with a broken link (exit $rc)"
+grep -q 'missing file: docs/missing.md' <<< "$report" || fail "broken link not reported: $report"
+grep -q 'docs/orphan.png: linked from no page' <<< "$report" || fail "orphan not reported: $report"
+echo "docs: case-keys page equals the schema; links and orphans checked"
