@@ -93,10 +93,12 @@ format-check: setup
 	clang-format --dry-run --Werror $$(git ls-files '*.cpp' '*.hpp')
 
 # The habits CI holds the tree to besides formatting (docs/developer-guide.md):
-# short run-loop functions, spelling, and a manual whose links all resolve.
+# short run-loop functions, spelling, a manual whose links all resolve, and
+# commit subjects of at most 72 characters.
 lint: spell
 	/usr/bin/python3 tools/function_lengths.py --max 60 src/app/*.cpp
 	/usr/bin/python3 tools/check_docs.py
+	bash tools/check_commit_subjects.sh
 
 # codespell over what people read; .codespell-ignore holds the words that are
 # right (variable names, the thesis's Spanish quotations).
