@@ -68,7 +68,12 @@ sanitize: setup
 # ASan + UBSan), FUZZ_SECONDS each, starting from the seed corpora in
 # tests/fuzz/corpus (copied: the repository's corpus is not grown). A crash
 # leaves its input as build-fuzz/crash-*; add it to the corpus once fixed.
+# allocator_may_return_null: a corrupt HDF5 file can make libhdf5 ask for
+# terabytes; outside ASan malloc returns NULL and HDF5 reports an error (our
+# InputError), so the fuzzer must see the same, not an ASan abort.
 FUZZ_SECONDS ?= 60
+# FUZZ_SEED: libFuzzer's seed (0: a new one each run; CI fixes it, so a CI run repeats).
+FUZZ_SEED ?= 0
 fuzz: setup
 	@command -v clang++ > /dev/null || { SUDO=""; [ "$$(id -u)" -ne 0 ] && SUDO=sudo; \
 	  $$SUDO apt-get install -y -qq --no-install-recommends clang; }
@@ -79,7 +84,8 @@ fuzz: setup
 	  [ $$t = case_file ] && cp cases/*.toml cases/hard/*.toml build-fuzz/corpus_$$t/; \
 	  echo "fuzz: $$t for $(FUZZ_SECONDS) s"; \
 	  (cd build-fuzz && OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 \
-	    ASAN_OPTIONS=detect_leaks=0 ./tests/fuzz_$$t -max_total_time=$(FUZZ_SECONDS) \
+	    ASAN_OPTIONS=detect_leaks=0:allocator_may_return_null=1 \
+	    ./tests/fuzz_$$t -max_total_time=$(FUZZ_SECONDS) -seed=$(FUZZ_SEED) \
 	    -timeout=10 -rss_limit_mb=4096 corpus_$$t) || exit 1; \
 	done
 

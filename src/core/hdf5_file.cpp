@@ -1,5 +1,6 @@
 #include "core/hdf5_file.hpp"
 
+#include <filesystem>
 #include <stdexcept>
 
 #include "core/errors.hpp"
@@ -125,6 +126,14 @@ std::vector<double> H5File::read_array(const std::string& name) {
   if (!dset.valid()) throw InputError(path_ + ": no dataset '" + name + "'");
   H5Handle space(H5Dget_space(dset.get()), H5Sclose);
   const hssize_t n = H5Sget_simple_extent_npoints(space.get());
+  // salto's files store their datasets whole and uncompressed: a size the
+  // file cannot hold is a corrupt header, refused before it is allocated.
+  std::error_code ec;
+  const auto file_bytes = std::filesystem::file_size(path_, ec);
+  if (n < 0 || (!ec && static_cast<double>(n) * sizeof(double) > static_cast<double>(file_bytes)))
+    throw InputError(path_ + ": dataset '" + name + "' claims " +
+                     (n < 0 ? std::string("no readable size") : std::to_string(n) + " values") +
+                     ", more than the file holds (a corrupt file)");
   std::vector<double> values(static_cast<std::size_t>(n));
   H5Handle dxpl = collective_transfer();
   if (H5Dread(dset.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, dxpl.get(), values.data()) < 0)
