@@ -52,7 +52,8 @@ thesis: build
 
 # The test suite built with AddressSanitizer + UBSan (build-sanitize/): any
 # memory error or undefined behaviour fails the test it occurs in. Leak checks
-# are off: Open MPI and PETSc keep allocations to exit by design.
+# are off: Open MPI and PETSc keep allocations to exit by design; a huge
+# allocation returns NULL as it does outside ASan (see fuzz below).
 # SANITIZE_LABELS: a ctest label regex (CI: "unit|verification"); empty: all.
 # SANITIZE_TARGETS: what to build (CI: the unit tests and the corpus replays).
 SANITIZE_LABELS ?=
@@ -61,7 +62,8 @@ sanitize: setup
 	@cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSALTO_SANITIZE=ON > /dev/null
 	@cmake --build build-sanitize -j $(JOBS) --target $(SANITIZE_TARGETS)
 	cd build-sanitize && OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 \
-	  ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
+	  ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:allocator_may_return_null=1 \
+	  UBSAN_OPTIONS=print_stacktrace=1 \
 	  ctest --output-on-failure -j $(JOBS) $(if $(SANITIZE_LABELS),-L "$(SANITIZE_LABELS)")
 
 # libFuzzer on the case reader and the HDF5 readers (build-fuzz/, clang with
