@@ -31,6 +31,13 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// The flow's cost over the timed steps (0 before any).
+double ns_per_cell_step(const ChannelGrid& g, double flow_step_s, long long timed_steps) {
+  return timed_steps > 0 ? flow_step_s * 1e9 /
+                               (static_cast<double>(g.cells()) * static_cast<double>(timed_steps))
+                         : 0.0;
+}
+
 toml::value summary_table(const PreparedRun& run, const ChannelFlow& flow,
                           const FlowStatistics& stats, double start_time, double wall_s,
                           double flow_step_s, long long timed_steps) {
@@ -63,10 +70,7 @@ toml::value summary_table(const PreparedRun& run, const ChannelFlow& flow,
   timing["flow_step_s"] = flow_step_s;
   timing["timed_steps"] = static_cast<std::int64_t>(timed_steps);
   timing["mpi_ranks"] = Comm().size();
-  timing["flow_ns_per_cell_step"] =
-      timed_steps > 0
-          ? flow_step_s * 1e9 / (static_cast<double>(g.cells()) * static_cast<double>(timed_steps))
-          : 0.0;
+  timing["flow_ns_per_cell_step"] = ns_per_cell_step(g, flow_step_s, timed_steps);
   toml::table phases;
   for (const auto& [name, t] : flow.timers().phases())
     phases[name] = t;
@@ -90,9 +94,7 @@ void print_flow_report(const ChannelFlow& flow, const FlowStatistics& stats, dou
                "  cost:   %.1f ns/cell/step on %d rank(s); by phase:",
                flow.state().step, flow.state().time, format_duration(wall_s).c_str(), s.re_tau,
                flow.params().re_tau, s.u_bulk_plus, s.u_centre_plus, s.averaging_time, s.samples,
-               timed_steps ? flow_step_s * 1e9 / (double(flow.grid().cells()) * double(timed_steps))
-                           : 0.0,
-               Comm().size());
+               ns_per_cell_step(flow.grid(), flow_step_s, timed_steps), Comm().size());
   for (const auto& [name, t] : flow.timers().phases())
     std::fprintf(stderr, " %s %.0f%%,", name.c_str(), flow_step_s > 0 ? 100 * t / flow_step_s : 0);
   std::fprintf(stderr, "\n");
@@ -280,7 +282,7 @@ private:
   // The scene's own grains go in summary.json's `particles`, the named groups in `groups`.
   void add_grains_to_summary(const FinishedGroups& groups, toml::value& summary) const {
     auto& timing = summary.as_table()["timing"].as_table();
-    for (const auto& [name, r] : groups.results)
+    for (const auto& [name, folder, r] : groups.results)
       if (name.empty()) {
         summary.as_table()["particles"] = r.particles;
         for (const auto& [k, v] : r.timing)
@@ -293,9 +295,9 @@ private:
 
   void report(const FinishedGroups& groups, double wall_s) const {
     print_flow_report(flow_, stats_, wall_s, loop_.flow_step_s, loop_.timed_steps);
-    for (const auto& [name, r] : groups.results) {
+    for (const auto& [name, folder, r] : groups.results) {
       if (!name.empty()) std::fprintf(stderr, "  group %s:\n  ", name.c_str());
-      print_particle_result(r, name.empty() ? run_.output : run_.output / "groups" / name);
+      print_particle_result(r, folder);
     }
     std::fprintf(
         stderr,

@@ -37,7 +37,7 @@ FinishedGroups finish_groups(const PreparedRun& run, std::vector<GrainGroup>& gr
       done.summary_groups[g.name()] = group_entry(g.name(), r);
       if (root) write_group_summary(folder, run.groups[i].scene, r, wall_s, stopped);
     }
-    done.results.emplace_back(g.name(), std::move(r));
+    done.results.push_back({g.name(), folder, std::move(r)});
   }
   return done;
 }

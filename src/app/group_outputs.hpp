@@ -2,6 +2,7 @@
 // What the live-LES and the replay loops do alike for their grain groups:
 // build them from the scene, give each its output folder, and at the end
 // finish each group's statistics into its files and summary tables.
+#include <filesystem>
 #include <string>
 #include <utility>
 #include <vector>
@@ -20,8 +21,12 @@ void open_group_outputs(const PreparedRun& run, std::vector<GrainGroup>& groups)
 
 // The released groups at the end of a run, in the run's order.
 struct FinishedGroups {
-  // Each group's result (its particles table with d_over_h), "" for the scene's own grains.
-  std::vector<std::pair<std::string, ParticleRecorder::Result>> results;
+  struct Group {
+    std::string name;                // "" for the scene's own grains
+    std::filesystem::path folder;    // where its files went
+    ParticleRecorder::Result result; // its particles table with d_over_h
+  };
+  std::vector<Group> results;
   toml::table summary_groups;   // summary.json `groups`: the named groups' entries
   double particle_step_s = 0.0; // the groups' particle steps, summed
 };

@@ -35,9 +35,9 @@ namespace {
 // periods); otherwise two at a time are read in turn.
 class StoredFlow {
 public:
-  StoredFlow(const PreparedRun& run, const ChannelGrid& grid, MPI_Comm comm)
-      : file_(run.settings.replay_file), grid_(grid), fp_(flow_params_from_case(run.scene)),
-        comm_(comm), state_(grid), earlier_(grid), later_(grid) {
+  StoredFlow(const PreparedRun& run, const ChannelGrid& grid, const FlowParams& fp, MPI_Comm comm)
+      : file_(run.settings.replay_file), grid_(grid), fp_(fp), comm_(comm), state_(grid),
+        earlier_(grid), later_(grid) {
     if (is_openfoam_case(file_))
       foam_.emplace(file_, grid, run.scene.real("flow.replay.openfoam_u_tau"),
                     run.scene.real("flow.replay.openfoam_h"));
@@ -88,7 +88,7 @@ private:
 
   std::string file_;
   const ChannelGrid& grid_;
-  FlowParams fp_;
+  const FlowParams& fp_;
   MPI_Comm comm_;
   std::optional<OpenFoamChannel> foam_;
   std::vector<double> times_;
@@ -171,12 +171,12 @@ void finish_replay(const PreparedRun& run, const RunOptions& options,
                    std::vector<GrainGroup>& groups, double wall_s, int stopped) {
   const FinishedGroups done = finish_groups(run, groups, wall_s, stopped);
   if (!Comm().is_root()) return;
-  for (const auto& [name, r] : done.results) {
+  for (const auto& [name, folder, r] : done.results) {
     if (name.empty()) {
       write_particle_summary(run, options, r, wall_s, 0.0, stopped); // d_over_h is in r
     } else if (!options.quiet) {
       std::fprintf(stderr, "  group %s:\n  ", name.c_str());
-      print_particle_result(r, run.output / "groups" / name);
+      print_particle_result(r, folder);
     }
   }
   if (done.summary_groups.empty()) return;
@@ -197,14 +197,14 @@ int run_replay_case(const PreparedRun& run, const RunOptions& options) {
   const auto t_start = std::chrono::steady_clock::now();
   const Comm world;
   const ChannelGrid grid(grid_spec_from_case(run.scene), world.rank(), world.size());
-  StoredFlow stored(run, grid, world.get());
-  std::vector<GrainGroup> groups = make_grain_groups(
-      group_specs(run), grid, flow_params_from_case(run.scene).re_tau, world.get());
+  const FlowParams fp = flow_params_from_case(run.scene);
+  StoredFlow stored(run, grid, fp, world.get());
+  std::vector<GrainGroup> groups =
+      make_grain_groups(group_specs(run), grid, fp.re_tau, world.get());
   check_period(groups, stored);
   const FlowSnapshot* first = stored.start(combined_needs(groups));
-  const double roughness = flow_params_from_case(run.scene).roughness.height;
   for (auto& g : groups)
-    g.release(first, first, stored.times().front(), roughness);
+    g.release(first, first, stored.times().front(), fp.roughness.height);
   open_output_folder(run.output, {run.settings.replay_file}); // the stored LES may sit in it
   open_group_outputs(run, groups);
   if (world.is_root() && !options.quiet) print_replay_header(run, groups, stored);

@@ -22,6 +22,7 @@ EddyViscosity::EddyViscosity(const ChannelGrid& g, SgsParams params)
 
 void EddyViscosity::update(const FlowState& s, double nu, double u_tau, MPI_Comm comm) {
   edge_strain_rates(s);
+  double max_rate = 0.0;
   for (int k = 0; k < g_.nz_local; ++k)
     for (int j = 0; j < g_.ny; ++j) {
       double* nt = nu_t_.data() + s.u.index(0, j, k);
@@ -36,9 +37,14 @@ void EddyViscosity::update(const FlowState& s, double nu, double u_tau, MPI_Comm
         smagorinsky_row(s, j, k, 1.0, nt);
         break; // |S|; C Delta^2 below
       }
+      max_rate = std::max(max_rate, *std::max_element(nt, nt + g_.nx) * diffusion_rate(j));
     }
-  if (params_.model == SgsModel::Dynamic) apply_dynamic_coefficient(s, comm);
-  max_rate_ = largest_diffusion_rate();
+  // The dynamic coefficient rescales nu_t: its bound is taken again afterwards.
+  if (params_.model == SgsModel::Dynamic) {
+    apply_dynamic_coefficient(s, comm);
+    max_rate = largest_diffusion_rate();
+  }
+  max_rate_ = max_rate;
   exchange_halo(nu_t_, comm);
   edge_stresses(s);
 }
@@ -106,14 +112,17 @@ void EddyViscosity::smagorinsky_row(const FlowState& s, int j, int k, double len
   }
 }
 
+double EddyViscosity::diffusion_rate(int j) const {
+  const double idx = 1.0 / g_.dx, idyc = 1.0 / g_.dyc(j), idz = 1.0 / g_.dz;
+  return idx * idx + idyc * idyc + idz * idz;
+}
+
 double EddyViscosity::largest_diffusion_rate() const {
-  const double idx = 1.0 / g_.dx, idz = 1.0 / g_.dz;
   double max_rate = 0.0;
   for (int k = 0; k < g_.nz_local; ++k)
     for (int j = 0; j < g_.ny; ++j) {
-      const double idyc = 1.0 / g_.dyc(j), rate = idx * idx + idyc * idyc + idz * idz;
-      for (int i = 0; i < g_.nx; ++i)
-        max_rate = std::max(max_rate, nu_t_(i, j, k) * rate);
+      const double* nt = nu_t_.data() + nu_t_.index(0, j, k);
+      max_rate = std::max(max_rate, *std::max_element(nt, nt + g_.nx) * diffusion_rate(j));
     }
   return max_rate;
 }

@@ -61,7 +61,9 @@ private:
   // Dynamic model: nu_t_ holds |S| and dyn_.s the centred S_ij on entry;
   // multiplies each plane by C(y) Delta^2.
   void apply_dynamic_coefficient(const FlowState& s, MPI_Comm comm);
-  // max of nu_t (1/dx^2 + 1/dy^2 + 1/dz^2) over the slab (the explicit diffusion limit).
+  // 1/dx^2 + 1/dy^2 + 1/dz^2 of cell row j.
+  [[nodiscard]] double diffusion_rate(int j) const;
+  // max of nu_t diffusion_rate over the slab (the explicit diffusion limit).
   [[nodiscard]] double largest_diffusion_rate() const;
   // The edge S_ij become the stresses 2 nu_t S_ij (nu_t's halo exchanged).
   void edge_stresses(const FlowState& s);
