@@ -7,7 +7,7 @@ add_executable(salto_tests
   test_main.cpp test_case_file.cpp test_poisson.cpp test_laminar.cpp test_orders.cpp
   test_channel.cpp test_particle_forces.cpp test_collisions.cpp test_interpolation.cpp
   test_two_way.cpp test_grain_flight.cpp test_state_interpolation.cpp
-  test_openfoam_channel.cpp test_orr_sommerfeld.cpp)
+  test_openfoam_channel.cpp test_orr_sommerfeld.cpp test_xz_scheme.cpp)
 target_link_libraries(salto_tests PRIVATE salto_lib GTest::gtest)
 target_compile_options(salto_tests PRIVATE ${SALTO_WARNINGS})
 
@@ -20,7 +20,7 @@ target_link_libraries(hold_file_semaphore PRIVATE pthread)
 # `-L verification` (convergence orders, solver agreement, conservation),
 # `-L integration` (the salto executable on whole scenes).
 set(VERIFICATION_SUITES
-  "Poisson*:*Poiseuille*:Orders*:Channel*:*Projection*:Interpolation*:TwoWay*")
+  "Poisson*:*Poiseuille*:Orders*:Channel*:*Projection*:Interpolation*:TwoWay*:XzScheme*:Schemes/*")
 foreach(np 1 2)
   add_test(NAME unit_np${np}
            COMMAND ${MPIEXEC_BIN} ${MPI_FLAGS} -np ${np} $<TARGET_FILE:salto_tests>

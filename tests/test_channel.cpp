@@ -26,7 +26,7 @@ double kinetic_energy(const ChannelGrid& g, const FlowState& s) {
   return Comm().sum(e) * g.dx * g.dz;
 }
 
-double energy_drift(double dt, int steps) {
+double energy_drift(double dt, int steps, XzScheme scheme = XzScheme::Fd2) {
   const Comm c;
   GridSpec s;
   s.nx = 16;
@@ -39,6 +39,7 @@ double energy_drift(double dt, int steps) {
   p.sgs = false;
   p.implicit_y_diffusion = false;
   p.bottom = p.top = WallCondition::FreeSlip; // impermeable walls, no viscous stress
+  p.scheme = scheme;
   ChannelFlow flow(g, p, MPI_COMM_WORLD);
   set_initial_condition(flow, {"turbulent", 1.0, 3});
   flow.state().dpdx_drive = 0.0;
@@ -73,6 +74,23 @@ TEST(Channel, InviscidEnergyConservedToTimeError) {
     std::printf("[ energy ] relative KE change over t = 0.2: dt=0.02 %.3e, dt=0.01 %.3e "
                 "(order %.2f)\n",
                 d1, d2, order);
+  EXPECT_LT(d1, 1e-3);
+  EXPECT_GT(order, 2.5);
+}
+
+TEST(Channel, SpectralInviscidEnergyConservedToTimeError) {
+  // The spectral scheme conserves energy in space too (XzScheme tests): the
+  // drift is RK3's alone. Compact6's divergence form does not: its drift
+  // stays as dt falls.
+  const double d1 = energy_drift(0.02, 10, XzScheme::Spectral),
+               d2 = energy_drift(0.01, 20, XzScheme::Spectral);
+  const double c1 = energy_drift(0.02, 10, XzScheme::Compact6),
+               c2 = energy_drift(0.01, 20, XzScheme::Compact6);
+  const double order = test::observed_order(d1, d2);
+  if (Comm().is_root())
+    std::printf("[ energy ] relative KE change over t = 0.2, dt = 0.02 / 0.01: spectral %.3e / "
+                "%.3e (order %.2f), compact6 %.3e / %.3e (order %.2f)\n",
+                d1, d2, order, c1, c2, test::observed_order(c1, c2));
   EXPECT_LT(d1, 1e-3);
   EXPECT_GT(order, 2.5);
 }

@@ -40,7 +40,8 @@ struct ModeInChannel {
 
 // The mode's amplitude in salto's channel, projected onto the eigenfunction
 // every step over t U_c / h in [20, 100], fitted for its growth and travel.
-ModeInChannel grow_mode(int nx, int ny, double first_cell_dy, double dt_over_h_uc) {
+ModeInChannel grow_mode(int nx, int ny, double first_cell_dy, double dt_over_h_uc,
+                        XzScheme scheme = XzScheme::Fd2) {
   const Comm c;
   const double re_tau = std::sqrt(2.0e4), u_c = 0.5 * re_tau; // Re = u_c re_tau = 10^4
   GridSpec s = test::channel_spec(nx, ny, 2, 2.0 * std::numbers::pi, 0.5, 0.0); // 2-D mode
@@ -49,6 +50,7 @@ ModeInChannel grow_mode(int nx, int ny, double first_cell_dy, double dt_over_h_u
   FlowParams p;
   p.re_tau = re_tau;
   p.sgs = false;
+  p.scheme = scheme;
   ChannelFlow flow(g, p, MPI_COMM_WORLD);
   set_initial_condition(flow, {"laminar", 0.0, 1});
   const OrrSommerfeldMode mode(1.0e4, 1.0, 100);
@@ -114,12 +116,21 @@ TEST(OrrSommerfeldMode, LeastStableModeOfPoiseuilleIsOrszags) {
 // -1.46 % -> -0.7 %, extrapolated to dt -> 0) and +0.7 % from time, which is
 // first order in dt (dt 0.05 / 0.025 / 0.0125: -0.01 / -0.74 / -1.10 %): a splitting
 // error of the step to be found (RK3 alone is third order, docs/verification.md).
-TEST(ChannelOrrSommerfeld, Fd2StepGrowsAndTravelsWithTheModeWithinOnePercent) {
-  const ModeInChannel m = grow_mode(32, 256, 0.01, 0.025);
+// Every scheme on the same y grid and step (32 x 256 x 2 cells, first cell
+// 0.01 h, dt 0.025 h/U_c, fitted over t U_c/h = 20-100).
+class ChannelOrrSommerfeld : public ::testing::TestWithParam<XzScheme> {};
+
+TEST_P(ChannelOrrSommerfeld, StepGrowsAndTravelsWithTheModeWithinOnePercent) {
+  const ModeInChannel m = grow_mode(32, 256, 0.01, 0.025, GetParam());
   if (Comm().is_root())
-    std::printf("Orr-Sommerfeld in the channel: growth %.6e (%+.2f %%), c_r %.6f (%+.2f %%)\n",
-                m.growth_rate, 100 * (m.growth_rate / kOrszag.imag() - 1), m.phase_speed,
+    std::printf("Orr-Sommerfeld in the channel, %s: growth %.6e (%+.2f %%), c_r %.6f (%+.2f %%)\n",
+                xz_scheme_name(GetParam()), m.growth_rate,
+                100 * (m.growth_rate / kOrszag.imag() - 1), m.phase_speed,
                 100 * (m.phase_speed / kOrszag.real() - 1));
   EXPECT_NEAR(m.growth_rate / kOrszag.imag(), 1.0, 0.01);
   EXPECT_NEAR(m.phase_speed / kOrszag.real(), 1.0, 0.01);
 }
+
+INSTANTIATE_TEST_SUITE_P(Schemes, ChannelOrrSommerfeld,
+                         ::testing::Values(XzScheme::Fd2, XzScheme::Spectral, XzScheme::Compact6),
+                         [](const auto& info) { return std::string(xz_scheme_name(info.param)); });

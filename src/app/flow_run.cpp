@@ -47,6 +47,7 @@ toml::value summary_table(const PreparedRun& run, const ChannelFlow& flow,
   flow_t["re_tau"] = fs_.re_tau;
   flow_t["re_tau_wall"] = fs_.re_tau_wall; // the walls' shear alone (below re_tau over a rough bed)
   flow_t["re_tau_nominal"] = flow.params().re_tau;
+  flow_t["scheme"] = xz_scheme_name(flow.params().scheme);
   flow_t["u_tau"] = fs_.u_tau;
   flow_t["u_bulk_plus"] = fs_.u_bulk_plus;
   flow_t["u_centre_plus"] = fs_.u_centre_plus;
@@ -64,7 +65,7 @@ toml::value summary_table(const PreparedRun& run, const ChannelFlow& flow,
   flow_t["pressure_iterations_last"] = flow.pressure_solver().last_iterations();
   // What the pressure solve left (round-off for fft, the tolerance for petsc):
   // max |D u| over the cells, u_tau / h.
-  flow_t["max_divergence"] = max_abs_divergence(g, flow.state(), flow.comm());
+  flow_t["max_divergence"] = flow.max_divergence();
   toml::table timing;
   timing["wall_s"] = wall_s;
   timing["flow_step_s"] = flow_step_s;

@@ -56,6 +56,9 @@ const std::vector<KeySpec>& case_schema() {
       real("flow.time.fixed_dt", 0.0, 0, inf, "fixed time step (0: adaptive from the CFL)"),
       boolean("flow.time.implicit_y_diffusion", true,
               "Crank-Nicolson for the wall-normal viscous term"),
+      text("flow.scheme", "fd2", {"fd2", "spectral", "compact6"},
+           "x and z differences: second order, Fourier pseudo-spectral with the 2/3 rule, or "
+           "sixth-order staggered compact (Lele 1992); y stays second order (docs/numerics.md)"),
       text("flow.pressure.solver", "fft", {"fft", "petsc"}, "pressure Poisson solver"),
       text("flow.pressure.petsc_options", "-ksp_type cg -ksp_rtol 1e-12", {},
            "PETSc options for the petsc solver (-ksp_*, -pc_*)"),

@@ -51,6 +51,20 @@ FlowParams flow_params_from_case(const CaseFile& c) {
   p.roughness.alpha = c.real("flow.roughness.alpha");
   p.pressure_solver = c.text("flow.pressure.solver");
   p.petsc_options = c.text("flow.pressure.petsc_options");
+  p.scheme = xz_scheme_from_text(c.text("flow.scheme"));
+  if (p.scheme != XzScheme::Fd2) {
+    const std::string where =
+        c.where("flow.scheme") + ": key 'flow.scheme' is '" + xz_scheme_name(p.scheme) + "': ";
+    if (p.pressure_solver != "fft")
+      throw InputError(where + "its pressure solve is the FFT solver with the scheme's "
+                               "wavenumbers; set flow.pressure.solver = \"fft\" (the PETSc "
+                               "operator is the second-order one)");
+    if (p.sgs && p.eddy_viscosity.model != SgsModel::Smagorinsky)
+      throw InputError(where +
+                       "of the SGS models only \"smagorinsky\" (and \"none\") "
+                       "take their strain rates from it; flow.sgs.model = \"" +
+                       sgs + "\" is fd2 only");
+  }
   return p;
 }
 
@@ -78,9 +92,18 @@ GridSpec grid_spec_from_case(const CaseFile& c) {
 
 ChannelFlow::ChannelFlow(const ChannelGrid& g, const FlowParams& p, MPI_Comm comm)
     : g_(g), p_(p), comm_(comm), state_(g), n_cur_(g), n_prev_(g), div_(g.nx, g.ny, g.nz_local),
-      phi_(g.nx, g.ny, g.nz_local),
-      pressure_(make_pressure_solver(p.pressure_solver, g, comm, p.petsc_options)),
-      wall_diffusion_(g, p.bottom, p.top) {
+      phi_(g.nx, g.ny, g.nz_local), wall_diffusion_(g, p.bottom, p.top) {
+  if (p.scheme == XzScheme::Fd2) {
+    pressure_ = make_pressure_solver(p.pressure_solver, g, comm, p.petsc_options);
+  } else {
+    if (p.pressure_solver != "fft" || (p.sgs && p.eddy_viscosity.model != SgsModel::Smagorinsky))
+      throw InputError(std::string("flow.scheme = ") + xz_scheme_name(p.scheme) +
+                       " needs the fft pressure solver and no SGS model or Smagorinsky");
+    auto fft = std::make_unique<FftPoissonSolver>(g, comm, p.scheme);
+    xz_.emplace(g, p.scheme, *fft, comm);
+    pressure_ = std::move(fft);
+    if (p.sgs) xz_strain_.emplace(g);
+  }
   if (p.sgs) sgs_.emplace(g, p.eddy_viscosity);
   if (p.roughness.active()) roughness_.emplace(g, p.roughness);
   state_.dpdx_drive = 1.0;
@@ -112,13 +135,16 @@ double ChannelFlow::stable_dt() const {
   const double conv = cfl_number(1.0);
   double dt = p_.dt_max;
   if (conv > 0.0) dt = std::min(dt, p_.cfl / conv);
-  // Explicit diffusion: RK3 reaches about -2.5 on the real axis.
-  double diff_rate = p_.nu() * (1.0 / (g_.dx * g_.dx) + 1.0 / (g_.dz * g_.dz));
+  // Explicit diffusion: RK3 reaches about -2.5 on the real axis. The x-z part
+  // scales with the scheme's largest k'^2 (fd2: 4/h^2).
+  const double xz_rate = 1.0 / (g_.dx * g_.dx) + 1.0 / (g_.dz * g_.dz);
+  const double xz_factor = xz_ ? xz_->max_second() / (4.0 * xz_rate) : 1.0;
+  double diff_rate = p_.nu() * xz_rate * xz_factor;
   if (!p_.implicit_y_diffusion) {
     double dy_min = *std::min_element(g_.dy_f.begin(), g_.dy_f.end());
     diff_rate += p_.nu() / (dy_min * dy_min);
   }
-  if (sgs_) diff_rate += Comm(comm_).max(sgs_->max_nu_t_over_dx2());
+  if (sgs_) diff_rate += std::max(xz_factor, 1.0) * Comm(comm_).max(sgs_->max_nu_t_over_dx2());
   dt = std::min(dt, 0.6 / diff_rate);
   // The explicit roughness drag: a real negative rate, well inside RK3's reach.
   if (roughness_) {
@@ -157,6 +183,10 @@ double ChannelFlow::wall_shear() const {
   return 0.0;
 }
 
+double ChannelFlow::max_divergence() const {
+  return xz_ ? xz_->max_divergence(state_) : max_abs_divergence(g_, state_, comm_);
+}
+
 void ChannelFlow::project() {
   // A projection after the step (the two-way source terms): its pressure acts
   // over the last step, so it is solved for with that dt and added to the
@@ -175,6 +205,18 @@ void ChannelFlow::project() {
 }
 
 void ChannelFlow::pressure_projection(double dt_k, int slot) {
+  if (xz_) {
+    ScopedTimer t(timers_.slot("pressure_solve"));
+    std::swap(state_.p, phi_); // phi_: the pressure before, as below
+    xz_->project(dt_k, state_);
+  } else {
+    fd2_projection(dt_k, slot);
+  }
+  if (p_.driving == Driving::FlowRate) hold_flow_rate();
+  apply_boundary_conditions();
+}
+
+void ChannelFlow::fd2_projection(double dt_k, int slot) {
   {
     ScopedTimer t(timers_.slot("pressure_rhs"));
     divergence(g_, state_, 1.0 / dt_k, div_);
@@ -190,8 +232,6 @@ void ChannelFlow::pressure_projection(double dt_k, int slot) {
     subtract_gradient(g_, phi_, dt_k, state_);
     std::swap(state_.p, phi_);
   }
-  if (p_.driving == Driving::FlowRate) hold_flow_rate();
-  apply_boundary_conditions();
 }
 
 void ChannelFlow::hold_flow_rate() {
@@ -207,15 +247,24 @@ void ChannelFlow::substep(int k, double dt) {
   const double gamma = rk_gamma[k], zeta = rk_zeta[k];
   const double fraction = gamma + zeta; // alpha_k + beta_k
   const double nu = p_.nu();
+  if (xz_) {
+    ScopedTimer t(timers_.slot("xz_transforms"));
+    xz_->transform_velocity(state_);
+    if (sgs_) xz_->strain_derivatives(*xz_strain_);
+  }
+  const XzStrain* strain = xz_strain_ ? &*xz_strain_ : nullptr;
   if (sgs_) {
     ScopedTimer t(timers_.slot("sgs_viscosity"));
-    sgs_->update(state_, nu, std::sqrt(std::max(wall_shear(), 1e-30)), comm_);
+    sgs_->update(state_, nu, std::sqrt(std::max(wall_shear(), 1e-30)), comm_, strain);
   }
   {
     // Convection, molecular diffusion and the SGS stress divergence in one pass.
     ScopedTimer t(timers_.slot("momentum_terms"));
-    convection_and_diffusion(g_, state_, nu, !p_.implicit_y_diffusion, n_cur_,
-                             sgs_ ? &*sgs_ : nullptr);
+    const EddyViscosity* sgs = sgs_ ? &*sgs_ : nullptr;
+    if (xz_)
+      xz_->convection_and_diffusion(state_, nu, !p_.implicit_y_diffusion, sgs, strain, n_cur_);
+    else
+      convection_and_diffusion(g_, state_, nu, !p_.implicit_y_diffusion, n_cur_, sgs);
   }
   if (roughness_) {
     ScopedTimer t(timers_.slot("roughness"));

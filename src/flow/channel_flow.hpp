@@ -17,6 +17,8 @@
 #include "flow/pressure_solver.hpp"
 #include "flow/roughness_forcing.hpp"
 #include "flow/wall_normal_diffusion.hpp"
+#include "flow/xz_scheme.hpp"
+#include "flow/xz_terms.hpp"
 
 namespace salto {
 
@@ -30,8 +32,9 @@ struct FlowParams {
   Driving driving = Driving::PressureGradient;
   double u_bulk_target = 0.0;
   bool sgs = true;
-  SgsParams eddy_viscosity;  // when sgs
-  RoughnessParams roughness; // the bed's parametric roughness layer (off by default)
+  SgsParams eddy_viscosity;        // when sgs
+  RoughnessParams roughness;       // the bed's parametric roughness layer (off by default)
+  XzScheme scheme = XzScheme::Fd2; // the x and z differences (flow.scheme)
   std::string pressure_solver = "fft";
   std::string petsc_options;
   [[nodiscard]] double nu() const { return 1.0 / re_tau; }
@@ -57,6 +60,8 @@ public:
   [[nodiscard]] double cfl_number(double dt) const;
   [[nodiscard]] double bulk_velocity() const;
   [[nodiscard]] double wall_shear() const; // nu dU/dy, averaged over the no-slip walls
+  // max |D u| over the grid, D the divergence of the flow's scheme.
+  [[nodiscard]] double max_divergence() const;
   [[nodiscard]] double last_dt() const { return last_dt_; }
   [[nodiscard]] double last_cfl() const { return last_cfl_; }
 
@@ -77,6 +82,8 @@ private:
   void substep(int k, double dt);
   // slot: the RK substep 0-2, or 3 for the projection after the step.
   void pressure_projection(double dt_k, int slot);
+  // The second-order projection: D, the Poisson solve, G (any pressure solver).
+  void fd2_projection(double dt_k, int slot);
   void hold_flow_rate();
 
   const ChannelGrid& g_;
@@ -86,6 +93,9 @@ private:
   MomentumRhs n_cur_, n_prev_;
   Field3 div_, phi_;
   std::unique_ptr<PressureSolver> pressure_;
+  // The high-order x-z scheme (absent for fd2, which keeps its stencils).
+  mutable std::optional<XzTerms> xz_; // its transforms use work buffers
+  std::optional<XzStrain> xz_strain_;
   std::optional<EddyViscosity> sgs_;
   std::optional<RoughnessForcing> roughness_;
   WallNormalDiffusion wall_diffusion_;

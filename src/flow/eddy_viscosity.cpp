@@ -20,21 +20,22 @@ EddyViscosity::EddyViscosity(const ChannelGrid& g, SgsParams params)
   }
 }
 
-void EddyViscosity::update(const FlowState& s, double nu, double u_tau, MPI_Comm comm) {
-  edge_strain_rates(s);
+void EddyViscosity::update(const FlowState& s, double nu, double u_tau, MPI_Comm comm,
+                           const XzStrain* xz) {
+  edge_strain_rates(s, xz);
   double max_rate = 0.0;
   for (int k = 0; k < g_.nz_local; ++k)
     for (int j = 0; j < g_.ny; ++j) {
       double* nt = nu_t_.data() + s.u.index(0, j, k);
       switch (params_.model) {
       case SgsModel::Smagorinsky:
-        smagorinsky_row(s, j, k, damped_length2(j, nu, u_tau), nt);
+        smagorinsky_row(s, j, k, damped_length2(j, nu, u_tau), nt, xz);
         break;
       case SgsModel::Wale:
         wale_row(s, j, k, nt);
         break;
       case SgsModel::Dynamic:
-        smagorinsky_row(s, j, k, 1.0, nt);
+        smagorinsky_row(s, j, k, 1.0, nt, xz);
         break; // |S|; C Delta^2 below
       }
       max_rate = std::max(max_rate, *std::max_element(nt, nt + g_.nx) * diffusion_rate(j));
@@ -49,7 +50,7 @@ void EddyViscosity::update(const FlowState& s, double nu, double u_tau, MPI_Comm
   edge_stresses(s);
 }
 
-void EddyViscosity::edge_strain_rates(const FlowState& s) {
+void EddyViscosity::edge_strain_rates(const FlowState& s, const XzStrain* xz) {
   const int nx = g_.nx, ny = g_.ny, nzl = g_.nz_local;
   const double hx = 0.5 / g_.dx, hz = 0.5 / g_.dz;
   const std::ptrdiff_t sy = s.u.stride_y(), sz = s.u.stride_z();
@@ -65,6 +66,21 @@ void EddyViscosity::edge_strain_rates(const FlowState& s) {
       double* e12 = s12_.data() + o;
       double* e13 = s13_.data() + o;
       double* e23 = s23_.data() + o;
+      if (xz) {
+        const double* dvdx = xz->dvdx.data() + o;
+        const double* dudz = xz->dudz.data() + o;
+        const double* dwdx = xz->dwdx.data() + o;
+        const double* dvdz = xz->dvdz.data() + o;
+        if (k < nzl)
+          for (int i = 0; i <= nx; ++i)
+            e12[i] = (u[i] - u[i - sy]) * idyf + 0.5 * dvdx[i];
+        if (j < ny)
+          for (int i = 0; i <= nx; ++i)
+            e13[i] = 0.5 * (dudz[i] + dwdx[i]);
+        for (int i = 0; i <= nx; ++i)
+          e23[i] = 0.5 * dvdz[i] + (w[i] - w[i - sy]) * idyf;
+        continue;
+      }
       if (k < nzl)
         for (int i = 0; i <= nx; ++i)
           e12[i] = (u[i] - u[i - sy]) * idyf + (v[i] - v[i - 1]) * hx;
@@ -85,7 +101,7 @@ double EddyViscosity::damped_length2(int j, double nu, double u_tau) const {
 }
 
 void EddyViscosity::smagorinsky_row(const FlowState& s, int j, int k, double length2,
-                                    double* nu_t_row) {
+                                    double* nu_t_row, const XzStrain* xz) {
   const double idx = 1.0 / g_.dx, idz = 1.0 / g_.dz, idyc = 1.0 / g_.dyc(j);
   const std::ptrdiff_t sy = s.u.stride_y(), sz = s.u.stride_z();
   const auto o = s.u.index(0, j, k);
@@ -96,9 +112,9 @@ void EddyViscosity::smagorinsky_row(const FlowState& s, int j, int k, double len
   const double* e13 = s13_.data() + o;
   const double* e23 = s23_.data() + o;
   for (int i = 0; i < g_.nx; ++i) {
-    const double s11 = (u[i + 1] - u[i]) * idx;
+    const double s11 = xz ? xz->dudx.data()[o + i] : (u[i + 1] - u[i]) * idx;
     const double s22 = (v[i + sy] - v[i]) * idyc;
-    const double s33 = (w[i + sz] - w[i]) * idz;
+    const double s33 = xz ? xz->dwdz.data()[o + i] : (w[i + sz] - w[i]) * idz;
     const double a12 = 0.25 * (e12[i] + e12[i + 1] + e12[i + sy] + e12[i + 1 + sy]);
     const double a13 = 0.25 * (e13[i] + e13[i + 1] + e13[i + sz] + e13[i + 1 + sz]);
     const double a23 = 0.25 * (e23[i] + e23[i + sy] + e23[i + sz] + e23[i + sy + sz]);

@@ -23,6 +23,7 @@
 #include "core/grid.hpp"
 #include "flow/flow_state.hpp"
 #include "flow/momentum_terms.hpp"
+#include "flow/xz_terms.hpp"
 
 namespace salto {
 
@@ -39,23 +40,32 @@ class EddyViscosity {
 public:
   EddyViscosity(const ChannelGrid& g, SgsParams params);
   // Computes nu_t from the current velocity; `u_tau` sets y+ for the damping.
-  void update(const FlowState& s, double nu, double u_tau, MPI_Comm comm);
+  // With `xz`, the x and z derivatives of the strain rates are the high-order
+  // scheme's (Smagorinsky only); without, the staggered second-order differences.
+  void update(const FlowState& s, double nu, double u_tau, MPI_Comm comm,
+              const XzStrain* xz = nullptr);
   // rhs += div(2 nu_t S) on the row (j, k) (uses the last update()); called from
   // the convection loop so the row is still in cache.
   void add_stress_divergence_row(const FlowState& s, int j, int k, MomentumRhs& rhs) const;
   [[nodiscard]] const Field3& nu_t() const { return nu_t_; }
+  // The edge stresses 2 nu_t S_ij of the last update (12: x face, y face; 13:
+  // x face, z face; 23: y face, z face).
+  [[nodiscard]] const Field3& stress12() const { return s12_; }
+  [[nodiscard]] const Field3& stress13() const { return s13_; }
+  [[nodiscard]] const Field3& stress23() const { return s23_; }
   [[nodiscard]] double max_nu_t_over_dx2() const { return max_rate_; }
   // C(y) per cell row of the last update (dynamic model only).
   [[nodiscard]] const std::vector<double>& dynamic_coefficient() const { return coefficient_; }
 
 private:
   // The off-diagonal S_ij on the cell edges, from the staggered velocity.
-  void edge_strain_rates(const FlowState& s);
+  void edge_strain_rates(const FlowState& s, const XzStrain* xz);
   // (C_s Delta f)^2 of cell row j, f the van Driest damping at its y+.
   [[nodiscard]] double damped_length2(int j, double nu, double u_tau) const;
   // nu_t = length2 |S| on the cells of row (j, k); with the dynamic model also
   // the centred S_ij its test filter reads.
-  void smagorinsky_row(const FlowState& s, int j, int k, double length2, double* nu_t_row);
+  void smagorinsky_row(const FlowState& s, int j, int k, double length2, double* nu_t_row,
+                       const XzStrain* xz);
   // nu_t on the cells of row (j, k) by WALE, from the staggered velocity.
   void wale_row(const FlowState& s, int j, int k, double* nu_t_row) const;
   // Dynamic model: nu_t_ holds |S| and dyn_.s the centred S_ij on entry;

@@ -1,50 +1,33 @@
 #pragma once
-// Direct Poisson solver: real FFT in x, complex FFT in z (after an MPI
-// transpose from z-slabs to x-wavenumber slabs), one tridiagonal solve in y per
-// wavenumber pair with the modified wavenumbers of the second difference.
-#include <fftw3.h>
-
+// Direct Poisson solver: the x-z Fourier transform (flow/xz_transform.hpp),
+// one tridiagonal solve in y per wavenumber pair, with the x-z eigenvalues of
+// the scheme's second derivative (the modified wavenumbers k'^2 of fd2 or
+// compact6, the exact kappa^2 of spectral), so D G phi = rhs holds in the
+// scheme's own divergence and gradient.
 #include <complex>
-#include <memory>
 #include <vector>
 
 #include "flow/pressure_solver.hpp"
+#include "flow/xz_scheme.hpp"
+#include "flow/xz_transform.hpp"
 
 namespace salto {
 
-struct FftwPlanDeleter {
-  void operator()(fftw_plan_s* plan) const { fftw_destroy_plan(plan); }
-};
-using FftwPlan = std::unique_ptr<fftw_plan_s, FftwPlanDeleter>;
-
 class FftPoissonSolver final : public PressureSolver {
 public:
-  FftPoissonSolver(const ChannelGrid& grid, MPI_Comm comm);
+  FftPoissonSolver(const ChannelGrid& grid, MPI_Comm comm, XzScheme scheme = XzScheme::Fd2);
   void solve(const Field3& rhs, Field3& phi) override;
+  // The same solve on a spectrum in place (rhs in, phi out).
+  void solve_spectrum(Spectrum& modes) const;
   [[nodiscard]] std::string name() const override { return "fft"; }
+  XzTransform& transform() { return transform_; }
 
 private:
-  void transpose_to_z_lines();
-  void transpose_to_slabs();
-  void solve_tridiagonal_lines();
-  // The [kz][j][kx_local] layout of the z transforms: the slab buffer itself on one rank.
-  std::complex<double>* z_line_data() {
-    return grid_.nranks > 1 ? z_lines_.data() : slab_modes_.data();
-  }
-
   const ChannelGrid& grid_;
-  MPI_Comm comm_;
-  int nkx_;                // x wavenumbers of the real FFT: nx/2 + 1
-  int kx0_ = 0, nkxl_ = 0; // this rank's x-wavenumber range in the z-line layout
-  std::vector<int> kx_starts_, kx_sizes_;
-  std::vector<double> real_lines_;               // [k][j][i]
-  std::vector<std::complex<double>> slab_modes_; // [k][j][kx]
-  std::vector<std::complex<double>> z_lines_;    // [kz][j][kx_local], several ranks only
-  std::vector<std::complex<double>> send_, recv_;
-  std::vector<int> send_counts_, send_displs_, recv_counts_, recv_displs_;
-  // LU factors of the y operator for every (kz, kx_local): [kz][j][kx_local].
+  XzTransform transform_;
+  Spectrum modes_;
+  // LU factors of the y operator for every (m, a): [m][j][a].
   std::vector<double> lower_, inv_pivot_, upper_prime_;
-  FftwPlan forward_x_, backward_x_, forward_z_, backward_z_;
 };
 
 } // namespace salto

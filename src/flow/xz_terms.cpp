@@ -1,0 +1,272 @@
+#include "flow/xz_terms.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "core/halo.hpp"
+#include "core/mpi_comm.hpp"
+#include "flow/eddy_viscosity.hpp"
+
+namespace salto {
+
+namespace {
+std::vector<int> index_range(int start, int n) {
+  std::vector<int> v(n);
+  std::iota(v.begin(), v.end(), start);
+  return v;
+}
+} // namespace
+
+XzStrain::XzStrain(const ChannelGrid& g)
+    : dudx(g.nx, g.ny, g.nz_local), dwdz(g.nx, g.ny, g.nz_local), dvdx(g.nx, g.ny, g.nz_local),
+      dudz(g.nx, g.ny, g.nz_local), dwdx(g.nx, g.ny, g.nz_local), dvdz(g.nx, g.ny, g.nz_local) {}
+
+XzTerms::XzTerms(const ChannelGrid& g, XzScheme scheme, FftPoissonSolver& pressure, MPI_Comm comm)
+    : g_(g), scheme_(scheme), pressure_(pressure), fft_(pressure.transform()), comm_(comm),
+      ox_(scheme, g.nx, g.dx, index_range(fft_.kx_start(), fft_.nkx_local())),
+      oz_(scheme, g.nz, g.dz, index_range(0, g.nz)), uc_(g.nx, g.ny, g.nz_local),
+      uzf_(g.nx, g.ny, g.nz_local), vxf_(g.nx, g.ny, g.nz_local), vzf_(g.nx, g.ny, g.nz_local),
+      wxf_(g.nx, g.ny, g.nz_local), wc_(g.nx, g.ny, g.nz_local), xx_(g.nx, g.ny, g.nz_local),
+      xz_(g.nx, g.ny, g.nz_local), zz_(g.nx, g.ny, g.nz_local), xy_(g.nx, g.ny, g.nz_local),
+      yz_(g.nx, g.ny, g.nz_local) {}
+
+void XzTerms::apply(const Spectrum& in, const Ops& fx, const Ops& fz, Spectrum& out) const {
+  const int ny = g_.ny, na = fft_.nkx_local();
+  out.resize(in.size());
+  for (int m = 0; m < g_.nz; ++m) {
+    const std::complex<double> cz = fz.empty() ? 1.0 : fz[m];
+    for (int j = 0; j < ny; ++j) {
+      const std::size_t o = (static_cast<std::size_t>(m) * ny + j) * na;
+      if (fx.empty())
+        for (int a = 0; a < na; ++a)
+          out[o + a] = in[o + a] * cz;
+      else
+        for (int a = 0; a < na; ++a)
+          out[o + a] = in[o + a] * (fx[a] * cz);
+    }
+  }
+}
+
+void XzTerms::to_physical(const Spectrum& in, const Ops& fx, const Ops& fz, Field3& out) {
+  apply(in, fx, fz, work_);
+  fft_.inverse(work_, out);
+}
+
+void XzTerms::truncate(Spectrum& s) const {
+  if (scheme_ != XzScheme::Spectral) return;
+  const int ny = g_.ny, na = fft_.nkx_local();
+  for (int m = 0; m < g_.nz; ++m)
+    for (int j = 0; j < ny; ++j) {
+      const std::size_t o = (static_cast<std::size_t>(m) * ny + j) * na;
+      for (int a = 0; a < na; ++a)
+        if (!oz_.kept[m] || !ox_.kept[a]) s[o + a] = 0.0;
+    }
+}
+
+void XzTerms::transform_velocity(const FlowState& s, bool dealias) {
+  fft_.forward(s.u, u_hat_);
+  fft_.forward(s.v, v_hat_);
+  fft_.forward(s.w, w_hat_);
+  if (!dealias) return;
+  truncate(u_hat_);
+  truncate(v_hat_);
+  truncate(w_hat_);
+}
+
+void XzTerms::strain_derivatives(XzStrain& out) {
+  to_physical(u_hat_, ox_.d_to_centre, {}, out.dudx);
+  to_physical(w_hat_, {}, oz_.d_to_centre, out.dwdz);
+  to_physical(v_hat_, ox_.d_to_face, {}, out.dvdx);
+  to_physical(u_hat_, {}, oz_.d_to_face, out.dudz);
+  to_physical(w_hat_, ox_.d_to_face, {}, out.dwdx);
+  to_physical(v_hat_, {}, oz_.d_to_face, out.dvdz);
+  for (Field3* f : {&out.dudx, &out.dwdz, &out.dvdx, &out.dudz, &out.dwdx, &out.dvdz})
+    exchange_halo(*f, comm_);
+}
+
+void XzTerms::flux_products(const FlowState& s, const EddyViscosity* sgs, const XzStrain* strain) {
+  const int nx = g_.nx, ny = g_.ny;
+  const bool stress = sgs && strain;
+  for (int k = 0; k < g_.nz_local; ++k)
+    for (int j = 0; j < ny; ++j) {
+      const auto o = s.u.index(0, j, k);
+      const auto oy = s.u.index(0, j - 1, k);
+      const double a_lo = j > 0 ? 0.5 * g_.dyc(j - 1) / g_.dyf(j) : 0.0;
+      const double a_hi = j > 0 ? 0.5 * g_.dyc(j) / g_.dyf(j) : 0.0;
+      for (int i = 0; i < nx; ++i) {
+        double t11 = 0.0, t33 = 0.0, t13 = 0.0, t12 = 0.0, t23 = 0.0;
+        if (stress) {
+          const double two_nu_t = 2.0 * sgs->nu_t().data()[o + i];
+          t11 = two_nu_t * strain->dudx.data()[o + i];
+          t33 = two_nu_t * strain->dwdz.data()[o + i];
+          t13 = sgs->stress13().data()[o + i];
+          t12 = sgs->stress12().data()[o + i];
+          t23 = sgs->stress23().data()[o + i];
+        }
+        const double uc = uc_.data()[o + i], wc = wc_.data()[o + i];
+        xx_.data()[o + i] = uc * uc - t11;
+        zz_.data()[o + i] = wc * wc - t33;
+        xz_.data()[o + i] = uzf_.data()[o + i] * wxf_.data()[o + i] - t13;
+        if (j == 0) { // the bottom wall's face: v = 0 and no stress
+          xy_.data()[o + i] = 0.0;
+          yz_.data()[o + i] = 0.0;
+          continue;
+        }
+        const double u_y = a_lo * s.u.data()[oy + i] + a_hi * s.u.data()[o + i];
+        const double w_y = a_lo * s.w.data()[oy + i] + a_hi * s.w.data()[o + i];
+        xy_.data()[o + i] = u_y * vxf_.data()[o + i] - t12;
+        yz_.data()[o + i] = w_y * vzf_.data()[o + i] - t23;
+      }
+    }
+}
+
+void XzTerms::add_wall_normal_terms(const FlowState& s, double nu, bool include_y_diffusion,
+                                    const EddyViscosity* sgs, MomentumRhs& out) const {
+  const int nx = g_.nx, ny = g_.ny;
+  const double ydiff = include_y_diffusion ? nu : 0.0;
+  const Field3 *e12 = sgs ? &sgs->stress12() : nullptr, *e23 = sgs ? &sgs->stress23() : nullptr;
+  for (int k = 0; k < g_.nz_local; ++k)
+    for (int j = 0; j < ny; ++j) {
+      const double idyc = 1.0 / g_.dyc(j);
+      const double yn = ydiff / (g_.dyf(j + 1) * g_.dyc(j)), ys = ydiff / (g_.dyf(j) * g_.dyc(j));
+      // Fluxes through the y faces j (bottom) and j + 1 (top) of the u and w cells;
+      // zero on the walls, where v and nu_t vanish.
+      for (int i = 0; i < nx; ++i) {
+        auto flux = [&](int jf, const Field3& q, const Field3& carrier, const Field3* t) {
+          if (jf <= 0 || jf >= ny) return 0.0;
+          const double avg = 0.5 * (q(i, jf, k) + q(i, jf - 1, k));
+          return avg * carrier(i, jf, k) - (t ? (*t)(i, jf, k) : 0.0);
+        };
+        const double fu = flux(j + 1, s.u, vxf_, e12) - flux(j, s.u, vxf_, e12);
+        const double fw = flux(j + 1, s.w, vzf_, e23) - flux(j, s.w, vzf_, e23);
+        const double u0 = s.u(i, j, k), w0 = s.w(i, j, k);
+        out.u(i, j, k) += -fu * idyc + yn * (s.u(i, j + 1, k) - u0) - ys * (u0 - s.u(i, j - 1, k));
+        out.w(i, j, k) += -fw * idyc + yn * (s.w(i, j + 1, k) - w0) - ys * (w0 - s.w(i, j - 1, k));
+      }
+      if (j == 0) {
+        for (int i = 0; i < nx; ++i)
+          out.v(i, 0, k) = 0.0; // v on the bottom wall is not an unknown
+        continue;
+      }
+      const double idyf = 1.0 / g_.dyf(j);
+      const double vnorth = ydiff / (g_.dyc(j) * g_.dyf(j)),
+                   vsouth = ydiff / (g_.dyc(j - 1) * g_.dyf(j));
+      const double c_hi = 2.0 / g_.dyc(j), c_lo = 2.0 / g_.dyc(j - 1);
+      for (int i = 0; i < nx; ++i) {
+        const double v0 = s.v(i, j, k), vn = s.v(i, j + 1, k), vs = s.v(i, j - 1, k);
+        const double vcn = 0.5 * (vn + v0), vcs = 0.5 * (v0 + vs);
+        double t22 = 0.0;
+        if (sgs)
+          t22 =
+              sgs->nu_t()(i, j, k) * (vn - v0) * c_hi - sgs->nu_t()(i, j - 1, k) * (v0 - vs) * c_lo;
+        out.v(i, j, k) +=
+            -(vcn * vcn - vcs * vcs - t22) * idyf + vnorth * (vn - v0) - vsouth * (v0 - vs);
+      }
+    }
+}
+
+void XzTerms::convection_and_diffusion(const FlowState& s, double nu, bool include_y_diffusion,
+                                       const EddyViscosity* sgs, const XzStrain* strain,
+                                       MomentumRhs& out) {
+  to_physical(u_hat_, ox_.to_centre, {}, uc_);
+  to_physical(u_hat_, {}, oz_.to_face, uzf_);
+  to_physical(v_hat_, ox_.to_face, {}, vxf_);
+  to_physical(v_hat_, {}, oz_.to_face, vzf_);
+  to_physical(w_hat_, ox_.to_face, {}, wxf_);
+  to_physical(w_hat_, {}, oz_.to_centre, wc_);
+  flux_products(s, sgs, strain);
+  // Each component's x-z terms summed in Fourier space, one inverse transform each.
+  Spectrum xx, xz, zz, xy, yz;
+  fft_.forward(xx_, xx);
+  fft_.forward(xz_, xz);
+  fft_.forward(zz_, zz);
+  fft_.forward(xy_, xy);
+  fft_.forward(yz_, yz);
+  const int ny = g_.ny, na = fft_.nkx_local();
+  acc_.resize(u_hat_.size());
+  auto combine = [&](auto term, Field3& target) {
+    for (int m = 0; m < g_.nz; ++m)
+      for (int j = 0; j < ny; ++j) {
+        const std::size_t o = (static_cast<std::size_t>(m) * ny + j) * na;
+        for (int a = 0; a < na; ++a)
+          acc_[o + a] = term(m, a, o + a);
+      }
+    fft_.inverse(acc_, target);
+  };
+  auto lap = [&](int m, int a) { return nu * (ox_.second[a] + oz_.second[m]); };
+  combine(
+      [&](int m, int a, std::size_t q) {
+        return lap(m, a) * u_hat_[q] - ox_.d_to_face[a] * xx[q] - oz_.d_to_centre[m] * xz[q];
+      },
+      out.u);
+  combine(
+      [&](int m, int a, std::size_t q) {
+        return lap(m, a) * v_hat_[q] - ox_.d_to_centre[a] * xy[q] - oz_.d_to_centre[m] * yz[q];
+      },
+      out.v);
+  combine(
+      [&](int m, int a, std::size_t q) {
+        return lap(m, a) * w_hat_[q] - ox_.d_to_centre[a] * xz[q] - oz_.d_to_face[m] * zz[q];
+      },
+      out.w);
+  add_wall_normal_terms(s, nu, include_y_diffusion, sgs && strain ? sgs : nullptr, out);
+}
+
+void XzTerms::divergence_spectrum(double scale, Spectrum& out) const {
+  const int ny = g_.ny, na = fft_.nkx_local();
+  out.resize(u_hat_.size());
+  for (int m = 0; m < g_.nz; ++m)
+    for (int j = 0; j < ny; ++j) {
+      const std::size_t o = (static_cast<std::size_t>(m) * ny + j) * na;
+      const double idy = scale / g_.dyc(j);
+      for (int a = 0; a < na; ++a) {
+        // v on the top wall (face ny) is zero.
+        const std::complex<double> v_top = j + 1 < ny ? v_hat_[o + na + a] : 0.0;
+        out[o + a] =
+            scale * (ox_.d_to_centre[a] * u_hat_[o + a] + oz_.d_to_centre[m] * w_hat_[o + a]) +
+            idy * (v_top - v_hat_[o + a]);
+      }
+    }
+}
+
+void XzTerms::project(double dt, FlowState& s) {
+  transform_velocity(s);
+  Spectrum phi;
+  divergence_spectrum(1.0 / dt, phi);
+  pressure_.solve_spectrum(phi);
+  const int ny = g_.ny, na = fft_.nkx_local();
+  for (int m = 0; m < g_.nz; ++m)
+    for (int j = 0; j < ny; ++j) {
+      const std::size_t o = (static_cast<std::size_t>(m) * ny + j) * na;
+      const double cy = j > 0 ? dt / g_.dyf(j) : 0.0;
+      for (int a = 0; a < na; ++a) {
+        u_hat_[o + a] -= dt * ox_.d_to_face[a] * phi[o + a];
+        w_hat_[o + a] -= dt * oz_.d_to_face[m] * phi[o + a];
+        if (j > 0) v_hat_[o + a] -= cy * (phi[o + a] - phi[o - na + a]);
+      }
+    }
+  truncate(u_hat_);
+  truncate(v_hat_);
+  truncate(w_hat_);
+  truncate(phi);
+  fft_.inverse(u_hat_, s.u);
+  fft_.inverse(v_hat_, s.v);
+  fft_.inverse(w_hat_, s.w);
+  fft_.inverse(phi, s.p);
+}
+
+double XzTerms::max_divergence(const FlowState& s) {
+  transform_velocity(s, false);
+  Spectrum div;
+  divergence_spectrum(1.0, div);
+  fft_.inverse(div, uc_);
+  double m = 0.0;
+  for (int k = 0; k < g_.nz_local; ++k)
+    for (int j = 0; j < g_.ny; ++j)
+      for (int i = 0; i < g_.nx; ++i)
+        m = std::max(m, std::abs(uc_(i, j, k)));
+  return Comm(comm_).max(m);
+}
+
+} // namespace salto
