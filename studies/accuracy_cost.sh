@@ -17,6 +17,8 @@
 #                  grid (flow.init.type = "state") at the DNS's flow rate: four
 #                  grids up to the thesis grid at CFL 1, and on the
 #                  FLOW_BASE_GRID the CFL target, SGS model and constant;
+#                  the x-z scheme (spectral, compact6) on three grids and fd2
+#                  on 180 x 110 x 150;
 #                  FLOW_SETTLE h/u_tau to settle, then FLOW_AVERAGE of statistics
 #   pressure       fft against petsc: CG + its x-z multigrid at three
 #                  tolerances, CG + GAMG and CG + hypre BoomerAMG at 1e-6:
@@ -133,6 +135,14 @@ run_flow() {
   for cs in 0.065 0.13; do
     flow_rung "cs_$cs" "$FLOW_BASE_GRID" --set flow.sgs.cs="$cs"
   done
+  # The x-z scheme (flow.scheme) on grids from 60 to 120 points in x, and fd2 on
+  # a grid finer in x and z (180 x 110 x 150).
+  for scheme in spectral compact6; do
+    for grid in "60 56 50" "90 82 76" "120 110 100"; do
+      flow_rung "scheme_$scheme-${grid%% *}" "$grid" --set "flow.scheme=\"$scheme\""
+    done
+  done
+  flow_rung "scheme_fd2-180" "180 110 150"
 }
 
 # Pressure solvers: the same fixed steps from the same state; petsc's velocity

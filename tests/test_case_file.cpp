@@ -4,6 +4,7 @@
 
 #include "core/case_file.hpp"
 #include "core/errors.hpp"
+#include "flow/channel_flow.hpp"
 
 using salto::CaseFile;
 using salto::InputError;
@@ -146,4 +147,24 @@ TEST(CaseFile, QuotedDottedKeyIsAnInputError) {
   EXPECT_THROW((void)CaseFile::from_string("\"flow.re_tau\" = 180.0\n"), InputError);
   EXPECT_THROW((void)CaseFile::from_string("[flow]\n\"grid.nx\" = 8\n"), InputError);
   EXPECT_THROW((void)CaseFile::from_string("\"\" = 1\n"), InputError);
+}
+
+TEST(CaseFile, HighOrderSchemesRefuseWhatIsSecondOrderOnly) {
+  auto message = [](const std::string& text) {
+    try {
+      (void)salto::flow_params_from_case(CaseFile::from_string(text, "scheme.toml"));
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(message("[flow]\nscheme = \"spectral\"\n"), "");
+  EXPECT_EQ(message("[flow]\nscheme = \"compact6\"\n[flow.sgs]\nmodel = \"none\"\n"), "");
+  const std::string petsc =
+      message("[flow]\nscheme = \"spectral\"\n[flow.pressure]\nsolver = \"petsc\"\n");
+  EXPECT_NE(petsc.find("flow.scheme"), std::string::npos) << petsc;
+  EXPECT_NE(petsc.find("flow.pressure.solver"), std::string::npos) << petsc;
+  const std::string wale = message("[flow]\nscheme = \"compact6\"\n[flow.sgs]\nmodel = \"wale\"\n");
+  EXPECT_NE(wale.find("wale"), std::string::npos) << wale;
+  EXPECT_NE(message("[flow]\nscheme = \"fd4\"\n"), "");
 }

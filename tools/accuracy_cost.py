@@ -26,7 +26,7 @@ from compare_mkm import score  # noqa: E402
 PARTICLE_REFERENCE = {"dt": "0.005", "basset_window": "512", "collisions": "true",
                       "forces": "all"}
 FORCE_NAMES = ["weight", "drag", "lift", "basset", "magnus", "added_mass", "fluid_acceleration"]
-FLOW_ORDER = ["grid", "cfl", "sgs", "cs"]
+FLOW_ORDER = ["grid", "cfl", "sgs", "cs", "scheme"]
 # What the knobs varied on the base grid hold there (cases/channel590.toml).
 FLOW_BASE_LABELS = {"cfl": "1.0", "sgs": "smagorinsky", "cs": "0.1"}
 
@@ -57,12 +57,13 @@ def flow_rows(base):
         e_ub = abs(q["U_bulk+"]["relative_error"])
         e_u = abs(q["peak u_rms+"]["relative_error"])
         e_l2 = r["U_plus_relative_L2"]
+        e_w = q["max w_rms+"]["relative_error"]
         rows.append({
             "part": "flow", "knob": knob, "setting": setting,
             "error": max(e_ub, e_u, e_l2),
             "detail": f"U_bulk+ {100 * q['U_bulk+']['relative_error']:+.1f} %, "
                       f"u_rms+ peak {100 * q['peak u_rms+']['relative_error']:+.1f} %, "
-                      f"L2(U+) {100 * e_l2:.1f} %",
+                      f"L2(U+) {100 * e_l2:.1f} %, w_rms+ peak {100 * e_w:+.1f} %",
             "cost": summary["timing"]["flow_step_s"] / simulated,
             "cost_unit": f"wall s per h/u_tau on {summary['timing']['mpi_ranks']} ranks",
             "ns_per_cell_step": summary["timing"]["flow_ns_per_cell_step"],

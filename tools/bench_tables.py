@@ -6,6 +6,7 @@ table heads and call these. Run with Debian's /usr/bin/python3.
 
     bench_tables.py flow SUMMARY SOLVER RANKS       # bench/run_flow_bench.sh
     bench_tables.py sgs SUMMARY MODEL               # bench/run_flow_bench.sh
+    bench_tables.py scheme SUMMARY SCHEME RANKS     # bench/run_scheme_bench.sh
     bench_tables.py particles SUMMARY LABEL         # bench/run_particle_bench.sh
     bench_tables.py scaling FOLDER RANKS...         # bench/run_scaling.sh
     bench_tables.py pressure FOLDER MACHINE         # bench/run_pressure_bench.sh
@@ -45,6 +46,20 @@ def sgs_row(summary, model):
     per = d["flow"]["cells"] * t["timed_steps"]
     sgs = t["phases_s"].get("sgs_viscosity", 0.0) / per * 1e9
     print(f"| {model} | {t['flow_ns_per_cell_step']:.1f} | {sgs:.1f} |")
+
+
+def scheme_row(summary, scheme, ranks):
+    """Cost per step and per simulated h/u_tau of one flow.scheme."""
+    d = load(summary)
+    t, f = d["timing"], d["flow"]
+    per = f["cells"] * t["timed_steps"]
+    _, phases = phases_per(t, per)
+    ph = ", ".join(f"{k} {v:.0f}" for k, v in phases[:4])
+    steps = f["steps"]
+    dt = (f["time"] - f["start_time"]) / steps if steps else float("nan")
+    per_time = t["flow_step_s"] / t["timed_steps"] / dt if t["timed_steps"] else float("nan")
+    print(f"| {scheme} | {ranks} | {t['flow_ns_per_cell_step']:.0f} | {dt:.2e} | "
+          f"{per_time:.0f} | {f['max_divergence']:.1e} | {ph} |")
 
 
 def particle_row(summary, label):
@@ -149,7 +164,7 @@ def grains_table(work):
               f"{r['jumps']} |")
 
 
-COMMANDS = {"flow": flow_row, "sgs": sgs_row, "particles": particle_row, "pressure": pressure_table,
+COMMANDS = {"flow": flow_row, "sgs": sgs_row, "scheme": scheme_row, "particles": particle_row, "pressure": pressure_table,
             "cfl": cfl_row, "grains": grains_table}
 
 if __name__ == "__main__":

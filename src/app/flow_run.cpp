@@ -185,9 +185,11 @@ private:
     if (grains_) grains_->step(flow_);
     if (talks())
       std::fprintf(stderr,
-                   "salto: case '%s', %d x %d x %d cells on %d rank(s), %s pressure, out %s\n",
+                   "salto: case '%s', %d x %d x %d cells on %d rank(s), %s x-z, %s pressure, "
+                   "out %s\n",
                    run_.scene.name().c_str(), grid_.nx, grid_.ny, grid_.nz, world_.size(),
-                   flow_.pressure_solver().name().c_str(), run_.output.string().c_str());
+                   xz_scheme_name(flow_.params().scheme), flow_.pressure_solver().name().c_str(),
+                   run_.output.string().c_str());
   }
 
   void loop() {

@@ -207,8 +207,10 @@ void ChannelFlow::project() {
 void ChannelFlow::pressure_projection(double dt_k, int slot) {
   if (xz_) {
     ScopedTimer t(timers_.slot("pressure_solve"));
-    std::swap(state_.p, phi_); // phi_: the pressure before, as below
-    xz_->project(dt_k, state_);
+    // Only the last substep's pressure is the step's; after the step phi_
+    // keeps it, as the fd2 path's swap does.
+    if (slot == 3) std::swap(state_.p, phi_);
+    xz_->project(dt_k, state_, slot >= 2);
   } else {
     fd2_projection(dt_k, slot);
   }
@@ -240,6 +242,7 @@ void ChannelFlow::hold_flow_rate() {
     for (int j = 0; j < g_.ny; ++j)
       for (int i = 0; i < g_.nx; ++i)
         state_.u(i, j, k) += shift;
+  if (xz_) xz_->shift_mean_u(shift);
   flow_rate_shift_ += shift;
 }
 
@@ -249,7 +252,9 @@ void ChannelFlow::substep(int k, double dt) {
   const double nu = p_.nu();
   if (xz_) {
     ScopedTimer t(timers_.slot("xz_transforms"));
-    xz_->transform_velocity(state_);
+    // Substeps 1 and 2 start from the last projection's spectra; each step
+    // starts from the state alone, so a restart repeats it exactly.
+    if (k == 0) xz_->transform_velocity(state_);
     if (sgs_) xz_->strain_derivatives(*xz_strain_);
   }
   const XzStrain* strain = xz_strain_ ? &*xz_strain_ : nullptr;

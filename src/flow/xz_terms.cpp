@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <vector>
 
 #include "core/halo.hpp"
 #include "core/mpi_comm.hpp"
@@ -31,9 +32,9 @@ XzTerms::XzTerms(const ChannelGrid& g, XzScheme scheme, FftPoissonSolver& pressu
       xz_(g.nx, g.ny, g.nz_local), zz_(g.nx, g.ny, g.nz_local), xy_(g.nx, g.ny, g.nz_local),
       yz_(g.nx, g.ny, g.nz_local) {}
 
-void XzTerms::apply(const Spectrum& in, const Ops& fx, const Ops& fz, Spectrum& out) const {
+void XzTerms::apply(const Spectrum& in, const Ops& fx, const Ops& fz,
+                    std::complex<double>* out) const {
   const int ny = g_.ny, na = fft_.nkx_local();
-  out.resize(in.size());
   for (int m = 0; m < g_.nz; ++m) {
     const std::complex<double> cz = fz.empty() ? 1.0 : fz[m];
     for (int j = 0; j < ny; ++j) {
@@ -49,8 +50,8 @@ void XzTerms::apply(const Spectrum& in, const Ops& fx, const Ops& fz, Spectrum& 
 }
 
 void XzTerms::to_physical(const Spectrum& in, const Ops& fx, const Ops& fz, Field3& out) {
-  apply(in, fx, fz, work_);
-  fft_.inverse(work_, out);
+  apply(in, fx, fz, fft_.buffer());
+  fft_.inverse_in_place(out);
 }
 
 void XzTerms::truncate(Spectrum& s) const {
@@ -125,45 +126,48 @@ void XzTerms::add_wall_normal_terms(const FlowState& s, double nu, bool include_
                                     const EddyViscosity* sgs, MomentumRhs& out) const {
   const int nx = g_.nx, ny = g_.ny;
   const double ydiff = include_y_diffusion ? nu : 0.0;
-  const Field3 *e12 = sgs ? &sgs->stress12() : nullptr, *e23 = sgs ? &sgs->stress23() : nullptr;
-  for (int k = 0; k < g_.nz_local; ++k)
+  const std::ptrdiff_t sy = s.u.stride_y();
+  std::vector<double> flux_u(static_cast<std::size_t>(nx)), flux_w(flux_u.size());
+  for (int k = 0; k < g_.nz_local; ++k) {
+    // Fluxes through the bottom y face of the u and w cells of row j, carried
+    // up the rows; zero on the walls, where v and nu_t vanish.
+    std::fill(flux_u.begin(), flux_u.end(), 0.0);
+    std::fill(flux_w.begin(), flux_w.end(), 0.0);
     for (int j = 0; j < ny; ++j) {
+      const auto o = s.u.index(0, j, k);
+      const double *u = s.u.data() + o, *v = s.v.data() + o, *w = s.w.data() + o;
+      const double *vx = vxf_.data() + o + sy, *vz = vzf_.data() + o + sy; // face j + 1
+      const double* t12 = sgs ? sgs->stress12().data() + o + sy : nullptr;
+      const double* t23 = sgs ? sgs->stress23().data() + o + sy : nullptr;
+      double *ru = out.u.data() + o, *rv = out.v.data() + o, *rw = out.w.data() + o;
       const double idyc = 1.0 / g_.dyc(j);
       const double yn = ydiff / (g_.dyf(j + 1) * g_.dyc(j)), ys = ydiff / (g_.dyf(j) * g_.dyc(j));
-      // Fluxes through the y faces j (bottom) and j + 1 (top) of the u and w cells;
-      // zero on the walls, where v and nu_t vanish.
+      const bool top = (j == ny - 1);
       for (int i = 0; i < nx; ++i) {
-        auto flux = [&](int jf, const Field3& q, const Field3& carrier, const Field3* t) {
-          if (jf <= 0 || jf >= ny) return 0.0;
-          const double avg = 0.5 * (q(i, jf, k) + q(i, jf - 1, k));
-          return avg * carrier(i, jf, k) - (t ? (*t)(i, jf, k) : 0.0);
-        };
-        const double fu = flux(j + 1, s.u, vxf_, e12) - flux(j, s.u, vxf_, e12);
-        const double fw = flux(j + 1, s.w, vzf_, e23) - flux(j, s.w, vzf_, e23);
-        const double u0 = s.u(i, j, k), w0 = s.w(i, j, k);
-        out.u(i, j, k) += -fu * idyc + yn * (s.u(i, j + 1, k) - u0) - ys * (u0 - s.u(i, j - 1, k));
-        out.w(i, j, k) += -fw * idyc + yn * (s.w(i, j + 1, k) - w0) - ys * (w0 - s.w(i, j - 1, k));
+        const double fu = top ? 0.0 : 0.5 * (u[i + sy] + u[i]) * vx[i] - (t12 ? t12[i] : 0.0);
+        const double fw = top ? 0.0 : 0.5 * (w[i + sy] + w[i]) * vz[i] - (t23 ? t23[i] : 0.0);
+        ru[i] += -(fu - flux_u[i]) * idyc + yn * (u[i + sy] - u[i]) - ys * (u[i] - u[i - sy]);
+        rw[i] += -(fw - flux_w[i]) * idyc + yn * (w[i + sy] - w[i]) - ys * (w[i] - w[i - sy]);
+        flux_u[i] = fu;
+        flux_w[i] = fw;
       }
       if (j == 0) {
-        for (int i = 0; i < nx; ++i)
-          out.v(i, 0, k) = 0.0; // v on the bottom wall is not an unknown
+        std::fill(rv, rv + nx, 0.0); // v on the bottom wall is not an unknown
         continue;
       }
       const double idyf = 1.0 / g_.dyf(j);
       const double vnorth = ydiff / (g_.dyc(j) * g_.dyf(j)),
                    vsouth = ydiff / (g_.dyc(j - 1) * g_.dyf(j));
       const double c_hi = 2.0 / g_.dyc(j), c_lo = 2.0 / g_.dyc(j - 1);
+      const double* n = sgs ? sgs->nu_t().data() + o : nullptr;
       for (int i = 0; i < nx; ++i) {
-        const double v0 = s.v(i, j, k), vn = s.v(i, j + 1, k), vs = s.v(i, j - 1, k);
+        const double v0 = v[i], vn = v[i + sy], vs = v[i - sy];
         const double vcn = 0.5 * (vn + v0), vcs = 0.5 * (v0 + vs);
-        double t22 = 0.0;
-        if (sgs)
-          t22 =
-              sgs->nu_t()(i, j, k) * (vn - v0) * c_hi - sgs->nu_t()(i, j - 1, k) * (v0 - vs) * c_lo;
-        out.v(i, j, k) +=
-            -(vcn * vcn - vcs * vcs - t22) * idyf + vnorth * (vn - v0) - vsouth * (v0 - vs);
+        const double t22 = n ? n[i] * (vn - v0) * c_hi - n[i - sy] * (v0 - vs) * c_lo : 0.0;
+        rv[i] += -(vcn * vcn - vcs * vcs - t22) * idyf + vnorth * (vn - v0) - vsouth * (v0 - vs);
       }
     }
+  }
 }
 
 void XzTerms::convection_and_diffusion(const FlowState& s, double nu, bool include_y_diffusion,
@@ -177,22 +181,22 @@ void XzTerms::convection_and_diffusion(const FlowState& s, double nu, bool inclu
   to_physical(w_hat_, {}, oz_.to_centre, wc_);
   flux_products(s, sgs, strain);
   // Each component's x-z terms summed in Fourier space, one inverse transform each.
-  Spectrum xx, xz, zz, xy, yz;
+  Spectrum &xx = xx_hat_, &xz = xz_hat_, &zz = zz_hat_, &xy = xy_hat_, &yz = yz_hat_;
   fft_.forward(xx_, xx);
   fft_.forward(xz_, xz);
   fft_.forward(zz_, zz);
   fft_.forward(xy_, xy);
   fft_.forward(yz_, yz);
   const int ny = g_.ny, na = fft_.nkx_local();
-  acc_.resize(u_hat_.size());
   auto combine = [&](auto term, Field3& target) {
+    std::complex<double>* acc = fft_.buffer();
     for (int m = 0; m < g_.nz; ++m)
       for (int j = 0; j < ny; ++j) {
         const std::size_t o = (static_cast<std::size_t>(m) * ny + j) * na;
         for (int a = 0; a < na; ++a)
-          acc_[o + a] = term(m, a, o + a);
+          acc[o + a] = term(m, a, o + a);
       }
-    fft_.inverse(acc_, target);
+    fft_.inverse_in_place(target);
   };
   auto lap = [&](int m, int a) { return nu * (ox_.second[a] + oz_.second[m]); };
   combine(
@@ -230,9 +234,16 @@ void XzTerms::divergence_spectrum(double scale, Spectrum& out) const {
     }
 }
 
-void XzTerms::project(double dt, FlowState& s) {
+void XzTerms::shift_mean_u(double shift) {
+  if (fft_.kx_start() != 0 || fft_.nkx_local() == 0) return;
+  const int na = fft_.nkx_local();
+  for (int j = 0; j < g_.ny; ++j)
+    u_hat_[static_cast<std::size_t>(j) * na] += shift * g_.nx * g_.nz; // m = 0, kx = 0
+}
+
+void XzTerms::project(double dt, FlowState& s, bool write_pressure) {
   transform_velocity(s);
-  Spectrum phi;
+  Spectrum& phi = phi_hat_;
   divergence_spectrum(1.0 / dt, phi);
   pressure_.solve_spectrum(phi);
   const int ny = g_.ny, na = fft_.nkx_local();
@@ -253,7 +264,7 @@ void XzTerms::project(double dt, FlowState& s) {
   fft_.inverse(u_hat_, s.u);
   fft_.inverse(v_hat_, s.v);
   fft_.inverse(w_hat_, s.w);
-  fft_.inverse(phi, s.p);
+  if (write_pressure) fft_.inverse(phi, s.p);
 }
 
 double XzTerms::max_divergence(const FlowState& s) {

@@ -42,9 +42,13 @@ public:
   // sgs and strain from this step's update when the SGS model is on.
   void convection_and_diffusion(const FlowState& s, double nu, bool include_y_diffusion,
                                 const EddyViscosity* sgs, const XzStrain* strain, MomentumRhs& out);
-  // u -= dt G phi with D G phi = D u / dt in the scheme; s.p = phi; the 2/3
-  // rule applied to u, v, w and phi (spectral).
-  void project(double dt, FlowState& s);
+  // u -= dt G phi with D G phi = D u / dt in the scheme; s.p = phi if
+  // write_pressure; the 2/3 rule applied to u, v, w and phi (spectral). The
+  // spectra of the projected velocity stay for the next transform_velocity's
+  // callers (with shift_mean_u when the flow rate is held).
+  void project(double dt, FlowState& s, bool write_pressure = true);
+  // u += shift in the spectra kept by project.
+  void shift_mean_u(double shift);
   // max |D u| over the grid, D the scheme's divergence.
   double max_divergence(const FlowState& s);
 
@@ -55,7 +59,7 @@ public:
 private:
   using Ops = std::vector<std::complex<double>>;
   // out = in * fx[a] * fz[m] (an empty factor is 1).
-  void apply(const Spectrum& in, const Ops& fx, const Ops& fz, Spectrum& out) const;
+  void apply(const Spectrum& in, const Ops& fx, const Ops& fz, std::complex<double>* out) const;
   void to_physical(const Spectrum& in, const Ops& fx, const Ops& fz, Field3& out);
   void divergence_spectrum(double scale, Spectrum& out) const;
   void truncate(Spectrum& s) const;
@@ -69,7 +73,8 @@ private:
   XzTransform& fft_;
   MPI_Comm comm_;
   AxisOperators ox_, oz_;
-  Spectrum u_hat_, v_hat_, w_hat_, work_, acc_;
+  Spectrum u_hat_, v_hat_, w_hat_, phi_hat_;
+  Spectrum xx_hat_, xz_hat_, zz_hat_, xy_hat_, yz_hat_; // the flux products' spectra
   // Interpolated velocities, then the flux products formed from them.
   Field3 uc_, uzf_, vxf_, vzf_, wxf_, wc_;
   Field3 xx_, xz_, zz_, xy_, yz_;

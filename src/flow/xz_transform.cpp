@@ -102,6 +102,17 @@ void XzTransform::transpose_to_slabs() {
 }
 
 void XzTransform::forward(const Field3& field, Spectrum& out) {
+  forward_in_place(field);
+  const std::complex<double>* z = z_line_data();
+  out.assign(z, z + spectrum_size());
+}
+
+void XzTransform::inverse(const Spectrum& in, Field3& field) {
+  std::copy(in.begin(), in.begin() + static_cast<std::ptrdiff_t>(spectrum_size()), z_line_data());
+  inverse_in_place(field);
+}
+
+void XzTransform::forward_in_place(const Field3& field) {
   const int nx = grid_.nx, ny = grid_.ny, nzl = grid_.nz_local;
   for (int k = 0; k < nzl; ++k)
     for (int j = 0; j < ny; ++j) {
@@ -111,13 +122,10 @@ void XzTransform::forward(const Field3& field, Spectrum& out) {
   fftw_execute(forward_x_.get());
   if (grid_.nranks > 1) transpose_to_z_lines();
   if (nkxl_ > 0) fftw_execute(forward_z_.get());
-  const std::complex<double>* z = z_line_data();
-  out.assign(z, z + spectrum_size());
 }
 
-void XzTransform::inverse(const Spectrum& in, Field3& field) {
+void XzTransform::inverse_in_place(Field3& field) {
   const int nx = grid_.nx, ny = grid_.ny, nzl = grid_.nz_local;
-  std::copy(in.begin(), in.begin() + static_cast<std::ptrdiff_t>(spectrum_size()), z_line_data());
   if (nkxl_ > 0) fftw_execute(backward_z_.get());
   if (grid_.nranks > 1) transpose_to_slabs();
   fftw_execute(backward_x_.get());

@@ -30,6 +30,11 @@ public:
   void forward(const Field3& field, Spectrum& out);
   // The inverse, normalised: rows 0..ny-1 of `field`'s interior; ghosts untouched.
   void inverse(const Spectrum& in, Field3& field);
+  // The same without a copy of the spectrum: forward_in_place leaves it in
+  // buffer(); inverse_in_place transforms what was written there.
+  void forward_in_place(const Field3& field);
+  void inverse_in_place(Field3& field);
+  std::complex<double>* buffer() { return z_line_data(); }
 
   [[nodiscard]] std::size_t spectrum_size() const {
     return static_cast<std::size_t>(nkxl_) * grid_.ny * grid_.nz;

@@ -1,5 +1,6 @@
 # The same steps of a turbulent case on 1 and on 2 ranks agree to 1e-10,
-# for both pressure solvers.
+# for both pressure solvers and for the high-order x-z schemes, these with
+# two-way coupled grains in the flow too.
 source "$(dirname "$0")/common.sh"
 for solver in fft petsc; do
   for np in 1 2; do
@@ -13,4 +14,15 @@ done
 echo "fft vs petsc (PETSc tolerance 1e-12)"
 "$COMPARE" "$WORK/fft1/checkpoint.h5" "$WORK/petsc1/checkpoint.h5" 1e-8 ||
   fail "fft and petsc runs differ beyond the solver tolerance"
+for scheme in spectral compact6; do
+  for np in 1 2; do
+    $MPIRUN -np $np "$SALTO" run "$CASE" -o "$WORK/$scheme$np" "${SMALL[@]}" \
+      --set run.steps=20 --set "flow.scheme=\"$scheme\"" --set particles.count=200 \
+      --set particles.two_way=true
+  done
+  echo "scheme $scheme with two-way grains: 1 rank vs 2 ranks"
+  "$COMPARE" "$WORK/${scheme}1/checkpoint.h5" "$WORK/${scheme}2/checkpoint.h5" 1e-10 ||
+    fail "$scheme differs between 1 and 2 ranks"
+  grep -q '"scheme": "'$scheme'"' "$WORK/${scheme}1/summary.json" || fail "summary lacks the scheme"
+done
 echo "1 passed, 0 failed"
