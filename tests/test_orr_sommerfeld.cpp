@@ -133,4 +133,6 @@ TEST_P(ChannelOrrSommerfeld, StepGrowsAndTravelsWithTheModeWithinOnePercent) {
 
 INSTANTIATE_TEST_SUITE_P(Schemes, ChannelOrrSommerfeld,
                          ::testing::Values(XzScheme::Fd2, XzScheme::Spectral, XzScheme::Compact6),
-                         [](const auto& info) { return std::string(xz_scheme_name(info.param)); });
+                         [](const auto& scheme_info) {
+                           return std::string(xz_scheme_name(scheme_info.param));
+                         });

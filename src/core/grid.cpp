@@ -58,15 +58,19 @@ ChannelGrid::ChannelGrid(const GridSpec& spec, int rank_in, int nranks_in)
   for (int j = 0; j <= ny; ++j)
     dy_f[j] = y_centre_[j + 1] - y_centre_[j];
 
-  slab_sizes.resize(nranks);
-  slab_starts.resize(nranks);
-  for (int r = 0, start = 0; r < nranks; ++r) {
-    slab_sizes[r] = nz / nranks + (r < nz % nranks ? 1 : 0);
-    slab_starts[r] = start;
-    start += slab_sizes[r];
-  }
+  split_evenly(nz, nranks, slab_sizes, slab_starts);
   k0 = slab_starts[rank];
   nz_local = slab_sizes[rank];
+}
+
+void split_evenly(int n, int parts, std::vector<int>& sizes, std::vector<int>& starts) {
+  sizes.resize(parts);
+  starts.resize(parts);
+  for (int r = 0, start = 0; r < parts; ++r) {
+    sizes[r] = n / parts + (r < n % parts ? 1 : 0);
+    starts[r] = start;
+    start += sizes[r];
+  }
 }
 
 } // namespace salto

@@ -35,7 +35,7 @@ public:
   [[nodiscard]] double dyc(int j) const { return dy_c_[j + 1]; }
   [[nodiscard]] double dyf(int j) const { return dy_f[j]; }
 
-  // z-slab owned by this rank: global k in [k0, k0 + nz_local).
+  // z-slab owned by this rank: global k in [k0, k0 + nz_local) (split_evenly).
   int rank, nranks, k0, nz_local;
   std::vector<int> slab_sizes, slab_starts;
 
@@ -46,5 +46,8 @@ public:
   [[nodiscard]] double cell_volume(int j) const { return dx * dyc(j) * dz; }
   [[nodiscard]] long long cells() const { return static_cast<long long>(nx) * ny * nz; }
 };
+
+// n items over `parts` ranks, the first n % parts one larger: sizes and starts.
+void split_evenly(int n, int parts, std::vector<int>& sizes, std::vector<int>& starts);
 
 } // namespace salto

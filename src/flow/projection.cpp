@@ -47,11 +47,15 @@ void subtract_gradient(const ChannelGrid& g, const Field3& phi, double dt, FlowS
 double max_abs_divergence(const ChannelGrid& g, const FlowState& s, MPI_Comm comm) {
   Field3 d(g.nx, g.ny, g.nz_local);
   divergence(g, s, 1.0, d);
+  return max_abs_interior(g, d, comm);
+}
+
+double max_abs_interior(const ChannelGrid& g, const Field3& f, MPI_Comm comm) {
   double m = 0.0;
   for (int k = 0; k < g.nz_local; ++k)
     for (int j = 0; j < g.ny; ++j)
       for (int i = 0; i < g.nx; ++i)
-        m = std::max(m, std::abs(d(i, j, k)));
+        m = std::max(m, std::abs(f(i, j, k)));
   return Comm(comm).max(m);
 }
 

@@ -13,5 +13,7 @@ void divergence(const ChannelGrid& g, const FlowState& s, double scale, Field3& 
 void subtract_gradient(const ChannelGrid& g, const Field3& phi, double dt, FlowState& s);
 // max |D u| over the whole grid.
 double max_abs_divergence(const ChannelGrid& g, const FlowState& s, MPI_Comm comm);
+// max |f| over the interior cells of every rank.
+double max_abs_interior(const ChannelGrid& g, const Field3& f, MPI_Comm comm);
 
 } // namespace salto

@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "core/halo.hpp"
-#include "core/mpi_comm.hpp"
 #include "flow/eddy_viscosity.hpp"
+#include "flow/projection.hpp"
 
 namespace salto {
 
@@ -272,12 +272,7 @@ double XzTerms::max_divergence(const FlowState& s) {
   Spectrum div;
   divergence_spectrum(1.0, div);
   fft_.inverse(div, uc_);
-  double m = 0.0;
-  for (int k = 0; k < g_.nz_local; ++k)
-    for (int j = 0; j < g_.ny; ++j)
-      for (int i = 0; i < g_.nx; ++i)
-        m = std::max(m, std::abs(uc_(i, j, k)));
-  return Comm(comm_).max(m);
+  return max_abs_interior(g_, uc_, comm_);
 }
 
 } // namespace salto

@@ -8,13 +8,7 @@ XzTransform::XzTransform(const ChannelGrid& grid, MPI_Comm comm)
     : grid_(grid), comm_(comm), nkx_(grid.nx / 2 + 1) {
   const int nx = grid.nx, ny = grid.ny, nz = grid.nz, nzl = grid.nz_local;
   const int nranks = grid.nranks;
-  kx_starts_.resize(nranks);
-  kx_sizes_.resize(nranks);
-  for (int r = 0, start = 0; r < nranks; ++r) {
-    kx_sizes_[r] = nkx_ / nranks + (r < nkx_ % nranks ? 1 : 0);
-    kx_starts_[r] = start;
-    start += kx_sizes_[r];
-  }
+  split_evenly(nkx_, nranks, kx_sizes_, kx_starts_);
   kx0_ = kx_starts_[grid.rank];
   nkxl_ = kx_sizes_[grid.rank];
 
