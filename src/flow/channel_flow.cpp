@@ -25,6 +25,18 @@ double dean_bulk_velocity(double re_tau) {
   return re_bulk / (2.0 * re_tau);
 }
 
+std::string scheme_conflict(const FlowParams& p) {
+  if (p.scheme == XzScheme::Fd2) return "";
+  if (p.pressure_solver != "fft")
+    return "its pressure solve is the FFT solver with the scheme's wavenumbers; set "
+           "flow.pressure.solver = \"fft\" (the PETSc operator is the second-order one)";
+  if (p.sgs && p.eddy_viscosity.model != SgsModel::Smagorinsky)
+    return std::string("of the SGS models only \"smagorinsky\" (and \"none\") take their "
+                       "strain rates from it; flow.sgs.model = \"") +
+           (p.eddy_viscosity.model == SgsModel::Wale ? "wale" : "dynamic") + "\" is fd2 only";
+  return "";
+}
+
 FlowParams flow_params_from_case(const CaseFile& c) {
   FlowParams p;
   p.re_tau = c.real("flow.re_tau");
@@ -52,19 +64,9 @@ FlowParams flow_params_from_case(const CaseFile& c) {
   p.pressure_solver = c.text("flow.pressure.solver");
   p.petsc_options = c.text("flow.pressure.petsc_options");
   p.scheme = xz_scheme_from_text(c.text("flow.scheme"));
-  if (p.scheme != XzScheme::Fd2) {
-    const std::string where =
-        c.where("flow.scheme") + ": key 'flow.scheme' is '" + xz_scheme_name(p.scheme) + "': ";
-    if (p.pressure_solver != "fft")
-      throw InputError(where + "its pressure solve is the FFT solver with the scheme's "
-                               "wavenumbers; set flow.pressure.solver = \"fft\" (the PETSc "
-                               "operator is the second-order one)");
-    if (p.sgs && p.eddy_viscosity.model != SgsModel::Smagorinsky)
-      throw InputError(where +
-                       "of the SGS models only \"smagorinsky\" (and \"none\") "
-                       "take their strain rates from it; flow.sgs.model = \"" +
-                       sgs + "\" is fd2 only");
-  }
+  if (const std::string why = scheme_conflict(p); !why.empty())
+    throw InputError(c.where("flow.scheme") + ": key 'flow.scheme' is '" +
+                     xz_scheme_name(p.scheme) + "': " + why);
   return p;
 }
 
@@ -96,9 +98,8 @@ ChannelFlow::ChannelFlow(const ChannelGrid& g, const FlowParams& p, MPI_Comm com
   if (p.scheme == XzScheme::Fd2) {
     pressure_ = make_pressure_solver(p.pressure_solver, g, comm, p.petsc_options);
   } else {
-    if (p.pressure_solver != "fft" || (p.sgs && p.eddy_viscosity.model != SgsModel::Smagorinsky))
-      throw InputError(std::string("flow.scheme = ") + xz_scheme_name(p.scheme) +
-                       " needs the fft pressure solver and no SGS model or Smagorinsky");
+    if (const std::string why = scheme_conflict(p); !why.empty())
+      throw InputError(std::string("flow.scheme = ") + xz_scheme_name(p.scheme) + ": " + why);
     auto fft = std::make_unique<FftPoissonSolver>(g, comm, p.scheme);
     xz_.emplace(g, p.scheme, *fft, comm);
     pressure_ = std::move(fft);
