@@ -99,7 +99,14 @@ BENCHMARK(BM_FreeFlight)->DenseRange(0, 4)->Unit(benchmark::kMicrosecond);
 // y = 0.033 h); Arg: grains, collisions on (1) or off (0). A whole particle
 // step (flight, bed, collisions) per iteration.
 void BM_GrainsInLes(benchmark::State& state) {
-  const salto::ChannelGrid g(thesis_grid(), 0, 1);
+  // Arg 3 (optional, 1): the quickstart grid 32 x 48 x 32, whose fields fit in cache.
+  salto::GridSpec spec = thesis_grid();
+  const bool small = state.range(2) != 0;
+  if (small) {
+    spec.nx = 32, spec.ny = 48, spec.nz = 32;
+    spec.stretching = salto::stretching_for_first_cell(spec.ny, 1.0 / 590.0);
+  }
+  const salto::ChannelGrid g(spec, 0, 1);
   salto::FlowParams fp;
   fp.re_tau = 590.0;
   salto::ChannelFlow flow(g, fp, MPI_COMM_WORLD);
@@ -128,15 +135,18 @@ void BM_GrainsInLes(benchmark::State& state) {
     sys.step();
   for (auto _ : state)
     sys.step();
-  state.SetLabel(scene.collisions ? "all forces, collisions" : "all forces, no collisions");
+  state.SetLabel(
+      std::string(scene.collisions ? "all forces, collisions" : "all forces, no collisions") +
+      (small ? ", 32 x 48 x 32" : ", thesis grid"));
   state.counters["ns_per_grain_step"] = benchmark::Counter(
       static_cast<double>(scene.count),
       benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_GrainsInLes)
-    ->Args({6500, 1})
-    ->Args({6500, 0})
-    ->Args({1000, 0})
+    ->Args({6500, 1, 0})
+    ->Args({6500, 0, 0})
+    ->Args({1000, 0, 0})
+    ->Args({3000, 0, 1})
     ->Unit(benchmark::kMillisecond)
     ->MinTime(2.0);
 } // namespace

@@ -10,6 +10,15 @@
 
 namespace salto {
 
+// A read-only scalar field on the Field3 index space with any strides (a Field3,
+// or one value of a NodeRecords); `origin` is node (0, 0, 0).
+struct FieldView {
+  const double* origin;
+  std::ptrdiff_t sx, sy, sz;
+  int ghosts_z;
+  double operator()(int i, int j, int k) const { return origin[i * sx + j * sy + k * sz]; }
+};
+
 class Field3 {
 public:
   Field3() = default;
@@ -37,6 +46,7 @@ public:
   double* plane(int k) { return data_.data() + index(-1, -1, k); }
   [[nodiscard]] const double* plane(int k) const { return data_.data() + index(-1, -1, k); }
   [[nodiscard]] std::size_t size() const { return data_.size(); }
+  [[nodiscard]] FieldView view() const { return {data_.data() + index(0, 0, 0), 1, sx_, sy_, gz_}; }
   void fill(double value) { std::fill(data_.begin(), data_.end(), value); }
 
 private:

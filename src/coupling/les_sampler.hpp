@@ -29,6 +29,7 @@ public:
   void set_time_origin(double t0) { t0_ = t0; }
   [[nodiscard]] FluidSample sample(const Vec3& x, double t,
                                    const SampleNeeds& needs) const override;
+  void prefetch(const Vec3& x, const SampleNeeds& needs) const override;
   [[nodiscard]] const char* name() const override { return "les"; }
   [[nodiscard]] double d_over_h() const { return scale_; }
   [[nodiscard]] Vec3 to_channel(const Vec3& x) const {
@@ -39,9 +40,18 @@ public:
   }
 
 private:
-  [[nodiscard]] Vec3 velocity(const FlowSnapshot& s, const Vec3& r) const;
-  // Velocity at r at both time levels, each component's stencil found once.
-  void velocity_levels(const Vec3& r, Vec3& at_a, Vec3& at_b) const;
+  // x and z of a point on the faces and centres (w's z and the centres' z with
+  // the velocity's two ghost planes; zd: the centres' z for the derived
+  // fields, with their one).
+  struct Columns {
+    StaggeredInterpolator::Stop xf, xc, zf, zc, zd;
+  };
+  [[nodiscard]] Columns columns(const Vec3& r) const;
+  // Velocity at r (on the columns c) at both time levels, each component's
+  // stencil found once for both.
+  void velocity_levels(const Columns& c, const Vec3& r, Vec3& at_a, Vec3& at_b) const;
+  // Starts loading the velocity rows (both levels) around channel height y.
+  void prefetch_velocity(const Columns& c, double y) const;
   const ChannelGrid& g_;
   StaggeredInterpolator interp_;
   double scale_, t0_, crest_;

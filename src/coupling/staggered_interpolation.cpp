@@ -10,50 +10,42 @@ bool StaggeredInterpolator::owns(double z) const {
   return zw >= g_.k0 * g_.dz && zw < (g_.k0 + g_.nz_local) * g_.dz;
 }
 
+StaggeredInterpolator::StaggeredInterpolator(const ChannelGrid& g)
+    : g_(g), inv_dx_(1.0 / g.dx), inv_dz_(1.0 / g.dz) {
+  double finest = 2.0;
+  for (int j = 0; j < g.ny; ++j) {
+    finest = std::min(finest, g.y_face[j + 1] - g.y_face[j]);
+    inv_face_gap_.push_back(1.0 / (g.y_face[j + 1] - g.y_face[j]));
+  }
+  for (int j = -1; j < g.ny; ++j)
+    inv_centre_gap_.push_back(1.0 / (g.yc(j + 1) - g.yc(j)));
+  // Bins at most the finest cell, a million at the most (then the correction
+  // in y_stop walks a few rows).
+  const int bins = std::min(1 << 20, static_cast<int>(std::ceil(2.0 / finest)) + 1);
+  bins_per_y_ = bins / 2.0;
+  face_row_of_bin_.resize(static_cast<std::size_t>(bins) + 1);
+  centre_row_of_bin_.resize(static_cast<std::size_t>(bins) + 1);
+  for (int b = 0; b <= bins; ++b) {
+    const double y = b / bins_per_y_;
+    const auto f = std::upper_bound(g.y_face.begin(), g.y_face.end(), y);
+    face_row_of_bin_[static_cast<std::size_t>(b)] =
+        std::clamp(static_cast<int>(f - g.y_face.begin()) - 1, 0, g.ny - 1);
+    const auto c = std::upper_bound(g.y_centre_.begin(), g.y_centre_.end(), y);
+    centre_row_of_bin_[static_cast<std::size_t>(b)] =
+        std::clamp(static_cast<int>(c - g.y_centre_.begin()) - 2, -1, g.ny - 1);
+  }
+}
+
 StaggeredInterpolator::Stencil StaggeredInterpolator::locate(Staggering where, const Vec3& r,
                                                              int ghosts_z) const {
-  const int extra_planes = ghosts_z - 1; // beyond the one every field has
-  Stencil s{};
-  const double x = r.x() - g_.lx * std::floor(r.x() / g_.lx);
-  // The periodic image of z nearest this rank's slab (a predicted position may
-  // sit just across the periodic seam).
-  const double z_mid = (g_.k0 + 0.5 * g_.nz_local) * g_.dz;
-  const double z = r.z() - g_.lz * std::floor((r.z() - z_mid) / g_.lz + 0.5);
-  // x: faces at i dx, centres at (i + 1/2) dx; the ghost i = -1 and i = nx are periodic copies.
-  const double xs = (where == Staggering::UFace) ? x / g_.dx : x / g_.dx - 0.5;
-  s.i = std::clamp(static_cast<int>(std::floor(xs)), -1, g_.nx - 1);
-  s.fx = xs - s.i;
-  // z: local index relative to the slab start k0.
-  const double zs = ((where == Staggering::WFace) ? z / g_.dz : z / g_.dz - 0.5) - g_.k0;
-  s.k = std::clamp(static_cast<int>(std::floor(zs)), -1 - extra_planes,
-                   g_.nz_local - 1 + extra_planes);
-  s.fz = zs - s.k;
-  // y: faces y_face[0..ny] for v, centres with their mirrored ghosts otherwise.
-  const double y = std::clamp(r.y(), 0.0, 2.0);
-  if (where == Staggering::VFace) {
-    const auto it = std::upper_bound(g_.y_face.begin(), g_.y_face.end(), y);
-    s.j = std::clamp(static_cast<int>(it - g_.y_face.begin()) - 1, 0, g_.ny - 1);
-    s.fy = (y - g_.y_face[s.j]) / (g_.y_face[s.j + 1] - g_.y_face[s.j]);
-  } else {
-    // y_centre_[j + 1] holds y_c(j) for j = -1..ny.
-    const auto it = std::upper_bound(g_.y_centre_.begin(), g_.y_centre_.end(), y);
-    s.j = std::clamp(static_cast<int>(it - g_.y_centre_.begin()) - 2, -1, g_.ny - 1);
-    s.fy = (y - g_.yc(s.j)) / (g_.yc(s.j + 1) - g_.yc(s.j));
-  }
-  return s;
+  const Stop x = x_stop(wrap_x(r.x()), where == Staggering::UFace);
+  const Stop y = y_stop(r.y(), where == Staggering::VFace);
+  const Stop z = z_stop(near_slab_z(r.z()), where == Staggering::WFace, ghosts_z);
+  return {x.n, y.n, z.n, x.f, y.f, z.f};
 }
 
 double StaggeredInterpolator::value(const Field3& f, Staggering where, const Vec3& r) const {
   return value_at(f, locate(where, r, f.ghosts_z()));
-}
-
-double StaggeredInterpolator::value_at(const Field3& f, const Stencil& s) {
-  const double* p = f.data() + f.index(s.i, s.j, s.k);
-  const std::ptrdiff_t sy = f.stride_y(), sz = f.stride_z();
-  auto lerp = [](double a, double b, double t) { return a + t * (b - a); };
-  const double c00 = lerp(p[0], p[1], s.fx), c10 = lerp(p[sy], p[sy + 1], s.fx);
-  const double c01 = lerp(p[sz], p[sz + 1], s.fx), c11 = lerp(p[sy + sz], p[sy + sz + 1], s.fx);
-  return lerp(lerp(c00, c10, s.fy), lerp(c01, c11, s.fy), s.fz);
 }
 
 namespace {
@@ -68,8 +60,9 @@ void lagrange4(const double* x, double t, double* w) {
 }
 } // namespace
 
-double StaggeredInterpolator::cubic_value(const Field3& f, Staggering where, const Vec3& r) const {
-  const int g = f.ghosts_z();
+double StaggeredInterpolator::cubic_value(const FieldView& f, Staggering where,
+                                          const Vec3& r) const {
+  const int g = f.ghosts_z;
   const Stencil s = locate(where, r, g);
   // x and z uniform: nodes at -1, 0, 1, 2 cells from the base node.
   double wx[4], wz[4], wy[4];

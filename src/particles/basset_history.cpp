@@ -1,5 +1,6 @@
 #include "particles/basset_history.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace salto {
@@ -64,15 +65,19 @@ Vec3 BassetHistory::integral(std::size_t p) const {
     const double* tail = s + kHeader;
     const double* ring = tail + 3 * kTerms;
     const long long in_window = std::min<long long>(steps, window_);
-    // Newest first: walk the ring backwards from the last slot written.
-    long long slot = steps > 0 ? (steps - 1) % window_ : 0;
+    // Newest first: lag m sits m slots back from the last slot written, in
+    // two straight runs (down to slot 0, then down from the ring's end).
+    const long long newest = steps > 0 ? (steps - 1) % window_ : 0;
+    const long long before_wrap = std::min(in_window, newest + 1);
     double bx = 0.0, by = 0.0, bz = 0.0;
-    for (long long m = 0; m < in_window; ++m) {
-      const double wgt = window_weight_[m];
-      const double* g = ring + 3 * slot;
+    auto add = [&](long long m, const double* g) {
+      const double wgt = window_weight_[static_cast<std::size_t>(m)];
       bx += wgt * g[0], by += wgt * g[1], bz += wgt * g[2];
-      slot = slot == 0 ? window_ - 1 : slot - 1;
-    }
+    };
+    for (long long m = 0; m < before_wrap; ++m)
+      add(m, ring + 3 * (newest - m));
+    for (long long m = before_wrap; m < in_window; ++m)
+      add(m, ring + 3 * (newest - m + window_));
     b = Vec3(bx, by, bz);
     for (int i = 0; i < kTerms; ++i)
       for (int c = 0; c < 3; ++c)

@@ -39,6 +39,10 @@ public:
                                            const SampleNeeds& needs) const = 0;
   [[nodiscard]] FluidSample sample(const Vec3& x, double t) const { return sample(x, t, {}); }
   [[nodiscard]] virtual const char* name() const = 0;
+  // A hint that x will be sampled soon: a sampler that reads the flow from
+  // memory starts loading what it will need, so one grain's reads overlap
+  // the previous grain's arithmetic.
+  virtual void prefetch(const Vec3& /*x*/, const SampleNeeds& /*needs*/) const {}
   // True for a mean flow that is the same at every time and every x, z (one
   // sample describes it).
   [[nodiscard]] virtual bool steady_and_uniform() const { return false; }

@@ -202,8 +202,10 @@ void ParticleSystem::step() {
     // Free flight is the advance loop less the bed collisions timed inside it.
     const double bed_before = timers_.slot("bed_collision");
     const auto t0 = std::chrono::steady_clock::now();
-    for (std::size_t p = 0; p < n; ++p)
+    for (std::size_t p = 0; p < n; ++p) {
+      if (p + 1 < n) flow_.prefetch(store_.position(p + 1), needs_);
       advance_particle(p);
+    }
     timers_.slot("free_flight") += seconds_since(t0) - (timers_.slot("bed_collision") - bed_before);
   }
   stop_on_nonfinite_grains();
