@@ -123,12 +123,13 @@ void BM_GrainsInLes(benchmark::State& state) {
   const salto::ParticleRunSetup setup = salto::particle_setup_in_channel(scene, g, 590.0);
   const double d_over_h = setup.params.re_star() / 590.0;
   const salto::SampleNeeds all;
-  salto::FlowSnapshot a(g), b(g);
-  a.capture(flow.state(), g, all, MPI_COMM_WORLD);
+  salto::FlowLevels levels(g, all);
+  levels.hold(flow.state(), MPI_COMM_WORLD);
+  const double t0 = flow.state().time;
   flow.step();
-  b.capture(flow.state(), g, all, MPI_COMM_WORLD);
-  salto::SnapshotSampler sampler(g, d_over_h, a.time, false, 0.033);
-  sampler.set_levels(&a, &b);
+  levels.push(flow.state(), MPI_COMM_WORLD);
+  salto::SnapshotSampler sampler(g, d_over_h, t0, false, 0.033);
+  sampler.set_levels(&levels);
   salto::ParticleSystem sys(setup, sampler, MPI_COMM_WORLD);
   sys.seed_particles();
   for (int n = 0; n < 20; ++n) // past the launch
@@ -149,6 +150,24 @@ BENCHMARK(BM_GrainsInLes)
     ->Args({3000, 0, 1})
     ->Unit(benchmark::kMillisecond)
     ->MinTime(2.0);
+// What the grains cost the flow side per flow step: the new level into the
+// grains' layout (velocity and every derived field) on the thesis grid.
+void BM_FlowLevelsPush(benchmark::State& state) {
+  const salto::ChannelGrid g(thesis_grid(), 0, 1);
+  salto::FlowParams fp;
+  fp.re_tau = 590.0;
+  salto::ChannelFlow flow(g, fp, MPI_COMM_WORLD);
+  salto::InitialCondition ic;
+  ic.type = "turbulent";
+  salto::set_initial_condition(flow, ic);
+  salto::FlowLevels levels(g, salto::SampleNeeds{});
+  for (auto _ : state)
+    levels.push(flow.state(), MPI_COMM_WORLD);
+  state.counters["ns_per_cell"] = benchmark::Counter(static_cast<double>(g.cells()),
+                                                     benchmark::Counter::kIsIterationInvariantRate |
+                                                         benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_FlowLevelsPush)->Unit(benchmark::kMillisecond);
 } // namespace
 
 int main(int argc, char** argv) {

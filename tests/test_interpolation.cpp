@@ -146,11 +146,11 @@ TEST(Interpolation, GrainsSeeTheRoughLayerCrestsAsTheirBed) {
     for (int j = -1; j <= g.ny; ++j)
       for (int i = -1; i <= g.nx; ++i)
         st.u(i, j, k) = g.yc(j);
-  FlowSnapshot snap(g);
-  snap.capture(st, g, SampleNeeds{false, false, false}, MPI_COMM_WORLD);
+  FlowLevels levels(g, SampleNeeds{false, false, false});
+  levels.hold(st, MPI_COMM_WORLD);
   const double d_over_h = 0.05, crest = 0.1;
   SnapshotSampler sampler(g, d_over_h, 0.0, false, crest);
-  sampler.set_levels(&snap, &snap);
+  sampler.set_levels(&levels);
   double worst = 0.0;
   for (double yp : {0.5, 1.0, 2.0, 7.5}) {
     const double z = (g.k0 + 0.5 * g.nz_local) * g.dz / d_over_h; // inside this rank's slab
@@ -158,4 +158,51 @@ TEST(Interpolation, GrainsSeeTheRoughLayerCrestsAsTheirBed) {
     worst = std::max(worst, std::abs(f.u.x() - (crest + yp * d_over_h)));
   }
   EXPECT_LT(c.max(worst), 1e-12);
+}
+
+TEST(Interpolation, LevelsAlternateSlotsAndHoldOnlyTheRowsAskedFor) {
+  // Two levels of u = y + t (exact for trilinear in space, linear in time):
+  // a grain between them reads y + t and du/dt = 1; the rows written up to
+  // a height give the same values below it as every row, and a read above
+  // them is refused, not answered from stale rows.
+  const Comm c;
+  GridSpec s;
+  s.nx = 8, s.ny = 32, s.nz = 8, s.stretching = 1.5;
+  const ChannelGrid g(s, c.rank(), c.size());
+  FlowState st(g);
+  auto fill = [&](double t) {
+    st.time = t;
+    for (int k = -1; k <= g.nz_local; ++k)
+      for (int j = -1; j <= g.ny; ++j)
+        for (int i = -1; i <= g.nx; ++i)
+          st.u(i, j, k) = g.yc(j) + t;
+  };
+  const SampleNeeds needs{false, false, true};
+  FlowLevels all(g, needs), low(g, needs);
+  const double d_over_h = 0.05, top = 0.3;
+  for (const double t : {0.0, 0.1, 0.2}) { // the third push reuses the first slot
+    fill(t);
+    if (t == 0.0) {
+      all.hold(st, MPI_COMM_WORLD);
+      low.hold(st, MPI_COMM_WORLD);
+    } else {
+      all.push(st, MPI_COMM_WORLD);
+      low.push(st, MPI_COMM_WORLD, top);
+    }
+  }
+  SnapshotSampler from_all(g, d_over_h, 0.0), from_low(g, d_over_h, 0.0);
+  from_all.set_levels(&all);
+  from_low.set_levels(&low);
+  const double z = (g.k0 + 0.5 * g.nz_local) * g.dz / d_over_h;
+  double worst = 0.0;
+  for (double yp : {0.5, 2.0, 5.0}) { // y <= 0.25 h
+    const double t = 0.15 / d_over_h; // channel time 0.15
+    const FluidSample a = from_all.sample(Vec3(3.0, yp, z), t, needs);
+    const FluidSample b = from_low.sample(Vec3(3.0, yp, z), t, needs);
+    worst = std::max({worst, std::abs(a.u.x() - (yp * d_over_h + 0.15)),
+                      std::abs(b.u.x() - a.u.x()), std::abs(a.dudt.x() - d_over_h)});
+  }
+  EXPECT_LT(c.max(worst), 1e-12);
+  EXPECT_THROW((void)from_low.sample(Vec3(3.0, 1.0 / d_over_h, z), 0.0, needs), std::logic_error);
+  EXPECT_NO_THROW((void)from_all.sample(Vec3(3.0, 1.0 / d_over_h, z), 0.0, needs));
 }

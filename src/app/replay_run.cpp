@@ -42,7 +42,7 @@ public:
       foam_.emplace(file_, grid, run.scene.real("flow.replay.openfoam_u_tau"),
                     run.scene.real("flow.replay.openfoam_h"));
     times_ = foam_ ? foam_->times() : snapshot_times(file_, grid, comm, fp_.roughness.height);
-    cached_ = FlowSnapshot::max_bytes(grid) * static_cast<double>(times_.size()) <
+    cached_ = FlowSnapshot::bytes(grid) * static_cast<double>(times_.size()) <
               0.25 * available_memory_bytes();
   }
 
@@ -52,8 +52,7 @@ public:
   [[nodiscard]] const std::string& file() const { return file_; }
 
   // Reads what the replay starts from (every snapshot when cached); returns the first.
-  const FlowSnapshot* start(const SampleNeeds& needs) {
-    needs_ = needs;
+  const FlowSnapshot* start() {
     if (!cached_) {
       load(0, later_);
       return &later_;
@@ -83,7 +82,7 @@ private:
       foam_->read(n, fp_.bottom, fp_.top, comm_, state_);
     else
       read_snapshot(file_, static_cast<int>(n), grid_, fp_.bottom, fp_.top, comm_, state_);
-    into.capture(state_, grid_, needs_, comm_);
+    into.capture(state_, comm_);
   }
 
   std::string file_;
@@ -93,7 +92,6 @@ private:
   std::optional<OpenFoamChannel> foam_;
   std::vector<double> times_;
   bool cached_ = false;
-  SampleNeeds needs_;
   FlowState state_; // what a snapshot is read into
   std::vector<FlowSnapshot> cache_;
   FlowSnapshot earlier_, later_;
@@ -129,7 +127,7 @@ void print_replay_header(const PreparedRun& run, const std::vector<GrainGroup>& 
 // Every group through the stored intervals in turn, looping over the period,
 // until each reaches its end time; returns the signal that stopped it early, or 0.
 int replay_groups(const PreparedRun& run, const RunOptions& options,
-                  std::vector<GrainGroup>& groups, StoredFlow& stored) {
+                  std::vector<GrainGroup>& groups, StoredFlow& stored, FlowLevels& levels) {
   const Comm world;
   const std::vector<double>& times = stored.times();
   double end_time = 0.0; // the longest group's, d/u*
@@ -152,9 +150,9 @@ int replay_groups(const PreparedRun& run, const RunOptions& options,
       stored.rewind();
     }
     const auto [a, b] = stored.levels(next);
+    levels.set(*a, *b, world.get());
     for (std::size_t i = 0; i < groups.size(); ++i) {
       if (!active[i]) continue;
-      groups[i].set_levels(a, b);
       active[i] = groups[i].advance_to(times[next], groups[i].setup().end_time, run.settings.steps);
     }
     ++next;
@@ -202,13 +200,15 @@ int run_replay_case(const PreparedRun& run, const RunOptions& options) {
   std::vector<GrainGroup> groups =
       make_grain_groups(group_specs(run), grid, fp.re_tau, world.get());
   check_period(groups, stored);
-  const FlowSnapshot* first = stored.start(combined_needs(groups));
+  const SampleNeeds needs = combined_needs(groups);
+  FlowLevels levels(grid, needs);
+  levels.hold(*stored.start(), world.get());
   for (auto& g : groups)
-    g.release(first, first, stored.times().front(), fp.roughness.height);
+    g.release(&levels, stored.times().front(), fp.roughness.height);
   open_output_folder(run.output, {run.settings.replay_file}); // the stored LES may sit in it
   open_group_outputs(run, groups);
   if (world.is_root() && !options.quiet) print_replay_header(run, groups, stored);
-  const int stopped = replay_groups(run, options, groups, stored);
+  const int stopped = replay_groups(run, options, groups, stored, levels);
   finish_replay(run, options, groups, seconds_since(t_start), stopped);
   return stopped ? stopped_exit_code(stopped) : 0;
 }

@@ -7,7 +7,7 @@
 #include "core/errors.hpp"
 #include "core/machine_memory.hpp"
 #include "core/mpi_comm.hpp"
-#include "coupling/flow_snapshot.hpp"
+#include "coupling/flow_levels.hpp"
 #include "flow/channel_flow.hpp"
 #include "flow/poisson_petsc.hpp"
 #include "particles/particle_setup.hpp"
@@ -113,9 +113,10 @@ double estimated_bytes_per_rank(const PreparedRun& r) {
       kBytesPerGrain * static_cast<double>(r.grain_count()) / world.size() + kBytesPerProcess;
   if (r.settings.flow_mode == FlowMode::Les)
     bytes += kBytesPerLesCell * grid_spec_from_case(r.scene).cells() / world.size();
-  if (r.settings.flow_mode == FlowMode::Replay)
-    bytes += 3.0 * FlowSnapshot::max_bytes(
-                       ChannelGrid(grid_spec_from_case(r.scene), world.rank(), world.size()));
+  if (r.settings.flow_mode == FlowMode::Replay) {
+    const ChannelGrid grid(grid_spec_from_case(r.scene), world.rank(), world.size());
+    bytes += 3.0 * FlowSnapshot::bytes(grid) + FlowLevels::bytes(grid);
+  }
   return bytes;
 }
 

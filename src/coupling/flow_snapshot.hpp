@@ -1,16 +1,11 @@
 #pragma once
-// One time level of the LES as the particles see it: the staggered velocity
-// plus the fields derived from it at cell centres (vorticity, convective
-// acceleration (u.grad)u), with their ghosts filled. Channel units. Stored as
-// records per node (u, v, w together; the six derived values together): a
-// grain reads all of them at the same few nodes, so one cache line serves
-// several fields (BM_GrainsInLes: see docs/performance.md).
+// One stored time level of the LES velocity (a replay's snapshot), staggered,
+// with its ghosts filled. Channel units. What the grains read is FlowLevels.
 #include <mpi.h>
 
+#include "core/field.hpp"
 #include "core/grid.hpp"
-#include "core/node_records.hpp"
 #include "flow/flow_state.hpp"
-#include "particles/flow_sampler.hpp"
 
 namespace salto {
 
@@ -20,24 +15,15 @@ struct FlowSnapshot {
   // position leaves the slab by less than a cell is still interpolated exactly
   // as on one rank.
   static constexpr int kVelocityGhosts = 2;
-  // Node (i, j, k): u on its x face, v on its y face, w on its z face (the
-  // staggered fields' own indices).
-  NodeRecords<3> velocity;
-  // Centre of cell (i, j, k): vorticity (wx, wy, wz) then (u . grad) u
-  // (cx, cy, cz); allocated only when needed.
-  NodeRecords<6> derived;
+  Field3 u, v, w;
   double time = 0.0; // h/u_tau
 
-  // Bytes of one snapshot on this rank with every derived field present (an
-  // upper bound: the derived fields are allocated only when needed).
-  [[nodiscard]] static double max_bytes(const ChannelGrid& g) {
-    constexpr int kFields = 9;
-    return kFields * 8.0 * (g.nx + 2.0) * (g.ny + 2.0) * (g.nz_local + 2.0 * kVelocityGhosts);
+  // Bytes of one snapshot on this rank.
+  [[nodiscard]] static double bytes(const ChannelGrid& g) {
+    return 3 * 8.0 * (g.nx + 2.0) * (g.ny + 2.0) * (g.nz_local + 2.0 * kVelocityGhosts);
   }
-
-  // Copies the velocity (ghosts included) and computes what `needs` asks for.
-  void capture(const FlowState& s, const ChannelGrid& g, const SampleNeeds& needs, MPI_Comm comm);
-  void compute_derived(const ChannelGrid& g, const SampleNeeds& needs, MPI_Comm comm);
+  // Copies the velocity, ghosts included.
+  void capture(const FlowState& s, MPI_Comm comm);
 };
 
 } // namespace salto

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <utility>
 
+#include "core/mpi_comm.hpp"
 #include "core/phase_timers.hpp"
 #include "core/run_clock.hpp"
 #include "particles/particle_setup.hpp"
@@ -43,11 +44,10 @@ GrainGroup::GrainGroup(const GrainGroupSpec& spec, const ChannelGrid& grid, doub
       d_over_h_(setup_.params.re_star() / re_tau), needs_(sample_needs(setup_.params)),
       recorder_(spec.recording, setup_, comm, d_over_h_) {}
 
-void GrainGroup::release(const FlowSnapshot* earlier, const FlowSnapshot* later, double time,
-                         double crest_height) {
+void GrainGroup::release(const FlowLevels* levels, double time, double crest_height) {
   sampler_ =
       std::make_unique<SnapshotSampler>(grid_, d_over_h_, time, coupling_.cubic, crest_height);
-  sampler_->set_levels(earlier, later);
+  sampler_->set_levels(levels);
   system_ = std::make_unique<ParticleSystem>(setup_, *sampler_, comm_);
   system_->seed_particles();
   if (coupling_.two_way) {
@@ -55,10 +55,6 @@ void GrainGroup::release(const FlowSnapshot* earlier, const FlowSnapshot* later,
     system_->set_impulse_sink(
         [this](const Vec3& x, const Vec3& impulse) { source_->deposit(x, impulse); });
   }
-}
-
-void GrainGroup::set_levels(const FlowSnapshot* earlier, const FlowSnapshot* later) {
-  sampler_->set_levels(earlier, later);
 }
 
 bool GrainGroup::advance_to(double flow_time, double end_time, long long max_steps) {
@@ -102,32 +98,42 @@ std::vector<GrainGroup> make_grain_groups(const std::vector<GrainGroupSpec>& spe
 GrainsInFlow::GrainsInFlow(const std::vector<GrainGroupSpec>& groups, const ChannelGrid& grid,
                            double re_tau, MPI_Comm comm)
     : grid_(grid), comm_(comm), groups_(make_grain_groups(groups, grid, re_tau, comm)),
-      needs_(combined_needs(groups_)), earlier_(grid), later_(grid) {}
+      needs_(combined_needs(groups_)), levels_(grid, needs_) {}
 
 GrainsInFlow::GrainsInFlow(const CaseFile& scene, const ChannelGrid& grid, double re_tau,
                            MPI_Comm comm)
     : GrainsInFlow(std::vector<GrainGroupSpec>{grain_group_from_case("", scene)}, grid, re_tau,
                    comm) {}
 
+double GrainsInFlow::sampled_top() const {
+  // A grain's top, plus a margin far beyond what it travels in a flow step
+  // (0.1 d to 1 d at the thesis's steps), for the levels' two time slots.
+  constexpr double kMarginInDiameters = 8.0;
+  double top = 0.0;
+  for (const auto& g : groups_) {
+    if (!g.released()) continue;
+    const std::vector<double>& y = g.system()->store().y;
+    const double highest = y.empty() ? 0.0 : *std::max_element(y.begin(), y.end());
+    top = std::max(top,
+                   g.sampler().to_channel(Vec3(0.0, highest + 0.5 + kMarginInDiameters, 0.0)).y());
+  }
+  return Comm(comm_).max(top);
+}
+
 void GrainsInFlow::step(ChannelFlow& flow) {
   const FlowState& state = flow.state();
-  if (capturing_) {
-    std::swap(earlier_, later_);
-    later_.capture(state, grid_, needs_, comm_);
-  }
+  if (capturing_) levels_.push(state, comm_, sampled_top());
   for (auto& g : groups_) {
     if (g.released()) {
-      g.set_levels(&earlier_, &later_);
-      g.advance_to(later_.time);
+      g.advance_to(levels_.later_time());
       g.feed_back(flow);
     } else if (state.time >= g.release_time()) {
       if (!capturing_) {
-        later_.capture(state, grid_, needs_, comm_);
-        earlier_ = later_;
+        levels_.hold(state, comm_);
         capturing_ = true;
       }
       // Seeded at this level; they step from the next flow step on.
-      g.release(&later_, &later_, state.time, flow.params().roughness.height);
+      g.release(&levels_, state.time, flow.params().roughness.height);
     }
   }
 }

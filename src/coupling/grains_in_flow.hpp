@@ -57,15 +57,15 @@ public:
   [[nodiscard]] bool released() const { return system_ != nullptr; }
   [[nodiscard]] double release_time() const { return coupling_.release_time; }
   [[nodiscard]] const SampleNeeds& needs() const { return needs_; }
-  // Seeds the grains in the flow at `time` (h/u_tau), sampling the given levels.
-  void release(const FlowSnapshot* earlier, const FlowSnapshot* later, double time,
-               double crest_height);
-  void set_levels(const FlowSnapshot* earlier, const FlowSnapshot* later);
+  // Seeds the grains in the flow at `time` (h/u_tau); they sample `levels`
+  // (not owned) from then on.
+  void release(const FlowLevels* levels, double time, double crest_height);
   // Particle steps up to the channel time `flow_time` (never past end_time
   // in d/u*, when given); returns false once the group's end is reached.
   bool advance_to(double flow_time, double end_time = 1e300, long long max_steps = -1);
   void feed_back(ChannelFlow& flow); // two-way only
   [[nodiscard]] SnapshotSampler& sampler() { return *sampler_; }
+  [[nodiscard]] const SnapshotSampler& sampler() const { return *sampler_; }
 
   [[nodiscard]] const Vec3& momentum_to_fluid() const { return to_fluid_; }
   [[nodiscard]] double step_seconds() const { return step_s_; }
@@ -126,7 +126,10 @@ private:
   MPI_Comm comm_;
   std::vector<GrainGroup> groups_;
   SampleNeeds needs_;
-  FlowSnapshot earlier_, later_;
+  // The channel height (h) below which the grains of every group sample the
+  // next flow step.
+  [[nodiscard]] double sampled_top() const;
+  FlowLevels levels_;
   bool capturing_ = false; // a level is held (some group released)
 };
 

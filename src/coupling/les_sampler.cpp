@@ -1,74 +1,74 @@
 #include "coupling/les_sampler.hpp"
 
 #include <algorithm>
+#include <stdexcept>
+#include <string>
+
+#include <Eigen/Core>
 
 namespace salto {
+
+namespace {
+using Stop = StaggeredInterpolator::Stop;
+inline double lerp(double lo, double hi, double t) {
+  return lo + t * (hi - lo);
+}
+
+// Trilinear values of L adjacent doubles per node (a value's two levels, or
+// all twelve derived values) at the stencil (x, y, z) from p (node of the
+// stencil's lowest corner, first of the L values): one set of weights, L
+// lanes the compiler vectorises.
+template <int L>
+inline void trilinear(const double* p, std::ptrdiff_t sx, std::ptrdiff_t sy, std::ptrdiff_t sz,
+                      const Stop& x, const Stop& y, const Stop& z, double* out) {
+  using Lanes = Eigen::Array<double, L, 1>;
+  auto at = [&](std::ptrdiff_t o) { return Eigen::Map<const Lanes>(p + o); };
+  auto lerp_lanes = [](const Lanes& lo, const Lanes& hi, double t) -> Lanes {
+    return lo + t * (hi - lo);
+  };
+  const Lanes c00 = lerp_lanes(at(0), at(sx), x.f), c10 = lerp_lanes(at(sy), at(sy + sx), x.f);
+  const Lanes c01 = lerp_lanes(at(sz), at(sz + sx), x.f);
+  const Lanes c11 = lerp_lanes(at(sy + sz), at(sy + sz + sx), x.f);
+  Eigen::Map<Lanes> result(out);
+  result = lerp_lanes(lerp_lanes(c00, c10, y.f), lerp_lanes(c01, c11, y.f), z.f);
+}
+} // namespace
 
 SnapshotSampler::SnapshotSampler(const ChannelGrid& g, double d_over_h, double time_origin,
                                  bool cubic, double crest_height)
     : g_(g), interp_(g), scale_(d_over_h), t0_(time_origin), crest_(crest_height), cubic_(cubic) {}
 
-void SnapshotSampler::set_levels(const FlowSnapshot* earlier, const FlowSnapshot* later) {
-  a_ = earlier;
-  b_ = later;
-}
-
 SnapshotSampler::Columns SnapshotSampler::columns(const Vec3& r) const {
-  using Stop = StaggeredInterpolator::Stop;
   const double x = interp_.wrap_x(r.x()), z = interp_.near_slab_z(r.z());
-  constexpr int e = FlowSnapshot::kVelocityGhosts;
-  const Stop xf = interp_.x_stop(x, true), xc = interp_.x_stop(x, false);
-  return {xf, xc, interp_.z_stop(z, true, e), interp_.z_stop(z, false, e),
-          interp_.z_stop(z, false, 1)};
+  constexpr int e = FlowLevels::kVelocityGhosts;
+  return {interp_.x_stop(x, true), interp_.x_stop(x, false), interp_.z_stop(z, true, e),
+          interp_.z_stop(z, false, e), interp_.z_stop(z, false, 1)};
 }
 
-void SnapshotSampler::velocity_levels(const Columns& c, const Vec3& r, Vec3& at_a,
-                                      Vec3& at_b) const {
-  const NodeRecords<3>&va = a_->velocity, &vb = b_->velocity;
+void SnapshotSampler::velocity_levels(const Columns& c, const Vec3& r, Stop& y_centre,
+                                      double (&both)[3][2]) const {
+  const auto& vel = levels_->velocity();
   if (cubic_) {
-    for (int q = 0; q < 3; ++q) {
-      const auto where = static_cast<Staggering>(q); // UFace, VFace, WFace
-      at_a[q] = interp_.cubic_value(va.view(q), where, r);
-      at_b[q] = a_ == b_ ? at_a[q] : interp_.cubic_value(vb.view(q), where, r);
-    }
+    for (int q = 0; q < 3; ++q)
+      for (int slot = 0; slot < 2; ++slot)
+        both[q][slot] = interp_.cubic_value(vel.view(2 * q + slot), static_cast<Staggering>(q), r);
+    y_centre = interp_.y_stop(r.y(), false);
     return;
   }
-  const auto yc = interp_.y_stop(r.y(), false), yf = interp_.y_stop(r.y(), true);
-  using Stop = StaggeredInterpolator::Stop;
-  const Stop stops[3][3] = {{c.xf, yc, c.zc}, {c.xc, yf, c.zc}, {c.xc, yc, c.zf}};
-  const FieldView a0 = va.view(0);
-  const std::ptrdiff_t sx = a0.sx, sy = a0.sy, sz = a0.sz;
-  const double* base_b = vb.view(0).origin;
-  auto lerp = [](double lo, double hi, double t) { return lo + t * (hi - lo); };
+  y_centre = interp_.y_stop(r.y(), false);
+  const Stop yf = interp_.y_stop(r.y(), true);
+  if (std::max(y_centre.n, yf.n) > levels_->top_row())
+    throw std::logic_error("a grain at y = " + std::to_string(r.y()) +
+                           " h reads rows of the flow its levels were not given");
+  const FieldView v = vel.view(0);
+  // u on (x face, y centre, z centre), v on (x centre, y face, z centre), w on (x centre, y centre,
+  // z face).
+  const Stop* stops[3][3] = {
+      {&c.xf, &y_centre, &c.zc}, {&c.xc, &yf, &c.zc}, {&c.xc, &y_centre, &c.zf}};
   for (int q = 0; q < 3; ++q) {
-    const Stop &x = stops[q][0], &y = stops[q][1], &z = stops[q][2];
-    const std::ptrdiff_t o = x.n * sx + y.n * sy + z.n * sz + q;
-    // The same eight nodes of both levels (the trilinear form of value_at).
-    auto trilinear = [&](const double* p) {
-      p += o;
-      const double c00 = lerp(p[0], p[sx], x.f), c10 = lerp(p[sy], p[sy + sx], x.f);
-      const double c01 = lerp(p[sz], p[sz + sx], x.f);
-      const double c11 = lerp(p[sy + sz], p[sy + sz + sx], x.f);
-      return lerp(lerp(c00, c10, y.f), lerp(c01, c11, y.f), z.f);
-    };
-    at_a[q] = trilinear(a0.origin);
-    at_b[q] = a_ == b_ ? at_a[q] : trilinear(base_b);
-  }
-}
-
-void SnapshotSampler::prefetch_velocity(const Columns& c, double y) const {
-  const auto yc = interp_.y_stop(y, false), yf = interp_.y_stop(y, true);
-  const int i = std::min(c.xf.n, c.xc.n);
-  const int j0 = std::min(yc.n, yf.n), j1 = std::max(yc.n, yf.n) + 1;
-  const int k0 = std::min(c.zc.n, c.zf.n), k1 = std::max(c.zc.n, c.zf.n) + 1;
-  for (const FlowSnapshot* level : {a_, b_}) {
-    for (int k = k0; k <= k1; ++k)
-      for (int j = j0; j <= j1; ++j) {
-        const double* row = level->velocity.at(i, j, k);
-        __builtin_prefetch(row);
-        __builtin_prefetch(row + 8); // three records of 3 doubles span two lines
-      }
-    if (a_ == b_) break;
+    const Stop &x = *stops[q][0], &y = *stops[q][1], &z = *stops[q][2];
+    trilinear<2>(v.origin + x.n * v.sx + y.n * v.sy + z.n * v.sz + 2 * q, v.sx, v.sy, v.sz, x, y, z,
+                 both[q]);
   }
 }
 
@@ -76,59 +76,85 @@ void SnapshotSampler::prefetch(const Vec3& x, const SampleNeeds& needs) const {
   if (cubic_) return;
   const Vec3 r = to_channel(x);
   const Columns c = columns(r);
-  prefetch_velocity(c, r.y());
+  const auto& vel = levels_->velocity();
+  // Rows j .. j + 2 and planes k .. k + 2 from the centres' stops cover the
+  // faces' stencils too (a face stop is the centre's or one above); three
+  // records of six doubles from the lower x span two or three lines.
+  auto velocity_rows = [&](double y) {
+    const Stop yc = interp_.y_stop(y, false);
+    for (int k = c.zc.n; k <= c.zc.n + 2; ++k)
+      for (int j = yc.n; j <= std::min(yc.n + 2, g_.ny); ++j) {
+        const double* row = vel.at(c.xc.n, j, k);
+        __builtin_prefetch(row);
+        __builtin_prefetch(row + 8);
+        __builtin_prefetch(row + 16);
+      }
+  };
+  velocity_rows(r.y());
   if (needs.top_bottom) {
-    prefetch_velocity(c, r.y() + 0.5 * scale_);
-    prefetch_velocity(c, r.y() - 0.5 * scale_);
+    velocity_rows(r.y() + 0.5 * scale_);
+    velocity_rows(r.y() - 0.5 * scale_);
   }
   if (needs.vorticity || needs.dudt) {
-    const auto y = interp_.y_stop(r.y(), false);
-    for (const FlowSnapshot* level : {a_, b_})
-      for (int k = c.zd.n; k <= c.zd.n + 1; ++k)
-        for (int j = y.n; j <= y.n + 1; ++j) {
-          const double* row = level->derived.at(c.xc.n, j, k);
-          __builtin_prefetch(row);
-          __builtin_prefetch(row + 8); // two records of 6 doubles span two or three lines
-          __builtin_prefetch(row + 11);
-        }
+    const Stop yc = interp_.y_stop(r.y(), false);
+    for (int k = c.zd.n; k <= c.zd.n + 1; ++k)
+      for (int j = yc.n; j <= yc.n + 1; ++j) {
+        const double* row = levels_->derived().at(c.xc.n, j, k); // two records: 24 doubles
+        for (int line = 0; line < 24; line += 8)
+          __builtin_prefetch(row + line);
+      }
   }
 }
 
 FluidSample SnapshotSampler::sample(const Vec3& x, double t, const SampleNeeds& needs) const {
   const Vec3 r = to_channel(x);
   const double tc = t0_ + t * scale_;
-  const double span = b_->time - a_->time;
-  const double alpha = span > 0.0 ? std::clamp((tc - a_->time) / span, 0.0, 1.0) : 0.0;
-  auto mix = [&](const Vec3& va, const Vec3& vb) { return Vec3((1.0 - alpha) * va + alpha * vb); };
+  const double t_a = levels_->earlier_time(), span = levels_->later_time() - t_a;
+  const double alpha = span > 0.0 ? std::clamp((tc - t_a) / span, 0.0, 1.0) : 0.0;
+  const int ea = levels_->earlier_slot(), lb = levels_->later_slot();
+  auto mix = [&](const double(&both)[3][2]) {
+    return Vec3((1.0 - alpha) * both[0][ea] + alpha * both[0][lb],
+                (1.0 - alpha) * both[1][ea] + alpha * both[1][lb],
+                (1.0 - alpha) * both[2][ea] + alpha * both[2][lb]);
+  };
   // The grain's centre, top and bottom share their x and z stops.
   const Columns c = columns(r);
   FluidSample s;
-  Vec3 ua, ub;
-  velocity_levels(c, r, ua, ub);
-  s.u = mix(ua, ub);
+  double at_centre[3][2];
+  Stop y_centre{};
+  velocity_levels(c, r, y_centre, at_centre);
+  s.u = mix(at_centre);
   if (needs.top_bottom) {
     const Vec3 half(0.0, 0.5 * scale_, 0.0);
-    Vec3 ta, tb, ba, bb;
-    velocity_levels(c, r + half, ta, tb);
-    velocity_levels(c, r - half, ba, bb);
-    s.u_top = mix(ta, tb);
-    s.u_bottom = mix(ba, bb);
+    double at_top[3][2], at_bottom[3][2];
+    Stop unused{};
+    velocity_levels(c, r + half, unused, at_top);
+    velocity_levels(c, r - half, unused, at_bottom);
+    s.u_top = mix(at_top);
+    s.u_bottom = mix(at_bottom);
   }
   if (needs.vorticity || needs.dudt) {
-    // Rates: channel units to particle units (u*/d = (u_tau/h) (h/d)).
-    const auto y = interp_.y_stop(r.y(), false);
-    const StaggeredInterpolator::Stencil sc{c.xc.n, y.n, c.zd.n, c.xc.f, y.f, c.zd.f};
-    // Six values at the same eight nodes of one level: wx wy wz cx cy cz.
-    auto derived_at = [&](const FlowSnapshot& q, int first) {
-      const NodeRecords<6>& d = q.derived;
-      return Vec3(StaggeredInterpolator::value_at(d.view(first), sc),
-                  StaggeredInterpolator::value_at(d.view(first + 1), sc),
-                  StaggeredInterpolator::value_at(d.view(first + 2), sc));
+    // wx wy wz cx cy cz at both levels, from the same eight nodes.
+    const FieldView d = levels_->derived().view(0);
+    const Stop& y = y_centre;
+    double derived[FlowLevels::kDerivedValues];
+    trilinear<FlowLevels::kDerivedValues>(d.origin + c.xc.n * d.sx + y.n * d.sy + c.zd.n * d.sz,
+                                          d.sx, d.sy, d.sz, c.xc, y, c.zd, derived);
+    auto mixed = [&](int first) {
+      Vec3 m;
+      for (int q = 0; q < 3; ++q)
+        m[q] =
+            (1.0 - alpha) * derived[2 * (first + q) + ea] + alpha * derived[2 * (first + q) + lb];
+      return m;
     };
-    if (needs.vorticity) s.vorticity = scale_ * mix(derived_at(*a_, 0), derived_at(*b_, 0));
+    // Rates: channel units to particle units (u*/d = (u_tau/h) (h/d)).
+    if (needs.vorticity) s.vorticity = scale_ * mixed(0);
     if (needs.dudt) {
-      const Vec3 dudt = span > 0.0 ? Vec3((ub - ua) / span) : Vec3::Zero();
-      s.dudt = scale_ * (dudt + mix(derived_at(*a_, 3), derived_at(*b_, 3)));
+      Vec3 dudt = Vec3::Zero();
+      if (span > 0.0)
+        for (int q = 0; q < 3; ++q)
+          dudt[q] = (at_centre[q][lb] - at_centre[q][ea]) / span;
+      s.dudt = scale_ * (dudt + mixed(3));
     }
   }
   return s;

@@ -6,7 +6,7 @@
 // (replay). Maps particle units (d, u*, d/u*) to channel units (h, u_tau,
 // h/u_tau) with d/h = Re* / Re_tau; the bed crests are the bottom wall, or
 // the top of its roughness layer when the LES has one.
-#include "coupling/flow_snapshot.hpp"
+#include "coupling/flow_levels.hpp"
 #include "coupling/staggered_interpolation.hpp"
 #include "particles/flow_sampler.hpp"
 
@@ -23,8 +23,8 @@ public:
   // layer, flow.roughness.height; 0 for a smooth wall).
   SnapshotSampler(const ChannelGrid& g, double d_over_h, double time_origin, bool cubic = false,
                   double crest_height = 0.0);
-  // The two levels to interpolate between (not owned; `later` may equal `earlier`).
-  void set_levels(const FlowSnapshot* earlier, const FlowSnapshot* later);
+  // The two levels to interpolate between (not owned).
+  void set_levels(const FlowLevels* levels) { levels_ = levels; }
   // Channel time at particle time 0 (a replay that loops moves it back a period).
   void set_time_origin(double t0) { t0_ = t0; }
   [[nodiscard]] FluidSample sample(const Vec3& x, double t,
@@ -47,17 +47,15 @@ private:
     StaggeredInterpolator::Stop xf, xc, zf, zc, zd;
   };
   [[nodiscard]] Columns columns(const Vec3& r) const;
-  // Velocity at r (on the columns c) at both time levels, each component's
-  // stencil found once for both.
-  void velocity_levels(const Columns& c, const Vec3& r, Vec3& at_a, Vec3& at_b) const;
-  // Starts loading the velocity rows (both levels) around channel height y.
-  void prefetch_velocity(const Columns& c, double y) const;
+  // Velocity at r (on the columns c), both slots of each component; the
+  // centres' y stop of r for the derived fields.
+  void velocity_levels(const Columns& c, const Vec3& r, StaggeredInterpolator::Stop& y_centre,
+                       double (&both)[3][2]) const;
   const ChannelGrid& g_;
   StaggeredInterpolator interp_;
   double scale_, t0_, crest_;
   bool cubic_;
-  const FlowSnapshot* a_ = nullptr;
-  const FlowSnapshot* b_ = nullptr;
+  const FlowLevels* levels_ = nullptr;
 };
 
 } // namespace salto
