@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <Eigen/Core>
+
 namespace salto {
 
 namespace {
@@ -13,12 +15,23 @@ constexpr double kTilde[10] = {0.1, 0.3, 1, 3, 10, 40, 190, 1000, 6500, 50000};
 constexpr double kA[10] = {0.23477481312586, 0.28549576238194, 0.28479416718255, 0.26149775537574,
                            0.32056200511938, 0.35354490689146, 0.39635904496921, 0.42253908596514,
                            0.48317384225265, 0.63661146557001};
-constexpr std::size_t kHeader = 7; // steps, w_last, w0
+// steps, w_last (3), w0 (3), one spare: the vectors after it start on a lane boundary.
+constexpr std::size_t kHeader = 8;
+// The tail's terms and the ring's steps hold x, y, z and a zero lane: one
+// four-wide operation per term or step.
+constexpr std::size_t kLanes = 4;
+using Lanes = Eigen::Array4d;
+Eigen::Map<const Lanes> lanes(const double* p) {
+  return Eigen::Map<const Lanes>(p);
+}
+Eigen::Map<Lanes> lanes(double* p) {
+  return Eigen::Map<Lanes>(p);
+}
 } // namespace
 
 BassetHistory::BassetHistory(BassetMethod method, int window, double h, bool initial_slip)
     : method_(method), window_(window), h_(h), initial_slip_(initial_slip),
-      stride_(kHeader + 3 * kTerms + 3 * static_cast<std::size_t>(window)) {
+      stride_(kHeader + kLanes * kTerms + kLanes * static_cast<std::size_t>(window)) {
   const double sh = std::sqrt(h);
   window_weight_.resize(window);
   for (int m = 0; m < window; ++m)
@@ -63,25 +76,21 @@ Vec3 BassetHistory::integral(std::size_t p) const {
     }
   } else {
     const double* tail = s + kHeader;
-    const double* ring = tail + 3 * kTerms;
+    const double* ring = tail + kLanes * kTerms;
     const long long in_window = std::min<long long>(steps, window_);
     // Newest first: lag m sits m slots back from the last slot written, in
     // two straight runs (down to slot 0, then down from the ring's end).
     const long long newest = steps > 0 ? (steps - 1) % window_ : 0;
     const long long before_wrap = std::min(in_window, newest + 1);
-    double bx = 0.0, by = 0.0, bz = 0.0;
-    auto add = [&](long long m, const double* g) {
-      const double wgt = window_weight_[static_cast<std::size_t>(m)];
-      bx += wgt * g[0], by += wgt * g[1], bz += wgt * g[2];
-    };
+    Lanes sum = Lanes::Zero();
     for (long long m = 0; m < before_wrap; ++m)
-      add(m, ring + 3 * (newest - m));
+      sum += window_weight_[static_cast<std::size_t>(m)] * lanes(ring + kLanes * (newest - m));
     for (long long m = before_wrap; m < in_window; ++m)
-      add(m, ring + 3 * (newest - m + window_));
-    b = Vec3(bx, by, bz);
+      sum += window_weight_[static_cast<std::size_t>(m)] *
+             lanes(ring + kLanes * (newest - m + window_));
     for (int i = 0; i < kTerms; ++i)
-      for (int c = 0; c < 3; ++c)
-        b[c] += tail_coefficient_[i] * tail[3 * i + c];
+      sum += tail_coefficient_[static_cast<std::size_t>(i)] * lanes(tail + kLanes * i);
+    b = Vec3(sum[0], sum[1], sum[2]);
   }
   if (initial_slip_) {
     // w0 / sqrt(t - t0) averaged over [t_n, t_n + h].
@@ -105,16 +114,18 @@ void BassetHistory::push(std::size_t p, const Vec3& w_new) {
     full_[p].insert(full_[p].end(), g, g + 3);
   } else {
     double* tail = s + kHeader;
-    double* ring = tail + 3 * kTerms;
-    const long long slot = steps % window_;
-    // The oldest window entry moves into the exponential tail.
-    for (int i = 0; i < kTerms; ++i)
-      for (int c = 0; c < 3; ++c) {
-        tail[3 * i + c] *= tail_decay_[i];
-        if (steps >= window_) tail[3 * i + c] += tail_entry_[i] * ring[3 * slot + c];
-      }
+    double* ring = tail + kLanes * kTerms;
+    double* slot = ring + kLanes * static_cast<std::size_t>(steps % window_);
+    // The oldest window entry (in the slot about to be written) moves into
+    // the exponential tail.
+    const bool enters_tail = steps >= window_;
+    for (int i = 0; i < kTerms; ++i) {
+      auto term = lanes(tail + kLanes * i);
+      term *= tail_decay_[static_cast<std::size_t>(i)];
+      if (enters_tail) term += tail_entry_[static_cast<std::size_t>(i)] * lanes(slot);
+    }
     for (int c = 0; c < 3; ++c)
-      ring[3 * slot + c] = g[c];
+      slot[c] = g[c];
   }
   s[0] = static_cast<double>(steps + 1);
 }

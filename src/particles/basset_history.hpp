@@ -45,7 +45,8 @@ private:
   bool initial_slip_;
   std::vector<double> window_weight_; // exact kernel weight of lag m = 0..window-1
   std::vector<double> tail_decay_, tail_entry_, tail_coefficient_;
-  // Per particle: [steps, w_last(3), w0(3), tail F (3 x kTerms), ring g (3 x window)]
+  // Per particle: [steps, w_last(3), w0(3), spare, tail F (4 x kTerms), ring g (4 x window)]
+  // (x, y, z and a zero lane per term and step)
   std::size_t stride_;
   std::vector<double> data_;
   // Full method: the whole history per particle.

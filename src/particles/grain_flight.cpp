@@ -39,23 +39,25 @@ Vec3 relax_spin(const Vec3& s0, const Vec3& fluid_rotation, double rate, double 
 
 GrainFlight::GrainFlight(const ParticleParams& params, const FlowSampler& flow,
                          const SampleNeeds& needs)
-    : p_(params), flow_(flow), needs_(needs) {}
+    : p_(params), flow_(flow), needs_(needs), re_star_(params.re_star()),
+      inverse_inertia_(1.0 / params.inertia()),
+      weight_(params.forces.has(Force::Weight) ? submerged_weight(params) : Vec3::Zero()),
+      lift_(params.forces.has(Force::Lift)), magnus_(params.forces.has(Force::Magnus)),
+      drag_(params.forces.has(Force::Drag)),
+      fluid_inertia_(params.forces.has(Force::FluidAcceleration) ||
+                     params.forces.has(Force::AddedMass)) {}
 
 GrainFlight::Rates GrainFlight::rates(const FluidSample& f, const Vec3& u, const Vec3& spin,
                                       const Vec3& basset) const {
-  const ForceSet& on = p_.forces;
-  const double inertia = p_.inertia(), re_star = p_.re_star();
-  Vec3 force = basset;
-  if (on.has(Force::Weight)) force += submerged_weight(p_);
-  if (on.has(Force::Lift)) force += lift_force(p_, f, u);
-  if (on.has(Force::Magnus)) force += magnus_force(f, u, spin, p_.magnus_form);
-  if (on.has(Force::FluidAcceleration) || on.has(Force::AddedMass))
-    force += fluid_inertia_force(p_, f);
+  Vec3 force = basset + weight_;
+  if (lift_) force += lift_force(p_, f, u);
+  if (magnus_) force += magnus_force(f, u, spin, p_.magnus_form);
+  if (fluid_inertia_) force += fluid_inertia_force(p_, f);
   Rates r;
-  r.a = force / inertia;
-  r.k = on.has(Force::Drag) ? p_.drag_k((f.u - u).norm()) / inertia : 0.0;
+  r.a = force * inverse_inertia_;
+  if (drag_) r.k = p_.drag_k((f.u - u).norm(), re_star_) * inverse_inertia_;
   r.spin_rate =
-      p_.spin ? spin_relaxation_rate(relative_spin(f, spin).norm(), re_star, p_.s()) : 0.0;
+      p_.spin ? spin_relaxation_rate(relative_spin(f, spin).norm(), re_star_, p_.s()) : 0.0;
   return r;
 }
 

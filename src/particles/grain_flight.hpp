@@ -49,6 +49,10 @@ private:
   const ParticleParams& p_;
   const FlowSampler& flow_;
   SampleNeeds needs_;
+  // Constant over a run, read twice per step by every grain.
+  double re_star_, inverse_inertia_;
+  Vec3 weight_;
+  bool lift_, magnus_, drag_, fluid_inertia_;
 };
 
 } // namespace salto

@@ -72,9 +72,11 @@ struct ParticleParams {
   [[nodiscard]] double re_star() const { return rp * std::sqrt(tau_star); } // u* d / nu = d+
   // Mass coefficient on the left-hand side: s + C_m when added mass is on.
   // The drag's K = (3/4) C_D |u_r| at a slip speed (u*).
-  [[nodiscard]] double drag_k(double slip_speed) const {
-    return drag_cd_speed > 0.0 ? drag_factor_held(slip_speed, re_star(), drag_cd_speed)
-                               : drag_factor(slip_speed, re_star());
+  [[nodiscard]] double drag_k(double slip_speed) const { return drag_k(slip_speed, re_star()); }
+  // The same with re_star() given (a grain's step reads it twice).
+  [[nodiscard]] double drag_k(double slip_speed, double re_star_given) const {
+    return drag_cd_speed > 0.0 ? drag_factor_held(slip_speed, re_star_given, drag_cd_speed)
+                               : drag_factor(slip_speed, re_star_given);
   }
   [[nodiscard]] double inertia() const { return s() + (forces.has(Force::AddedMass) ? c_m : 0.0); }
 };
