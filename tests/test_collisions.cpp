@@ -128,6 +128,12 @@ TEST(CellList, FindsExactlyTheBruteForcePairs) {
     std::sort(slow.begin(), slow.end());
     EXPECT_EQ(fast, slow) << "trial " << trial;
     EXPECT_GT(slow.size(), 10u);
+    // Only the pairs with an active particle (a quarter of them active).
+    std::vector<char> active(pos.size());
+    for (auto& a : active)
+      a = std::uniform_int_distribution<int>(0, 3)(g) == 0;
+    std::erase_if(slow, [&](const auto& q) { return !active[q.first] && !active[q.second]; });
+    EXPECT_EQ(neighbour_pairs(pos, box, cutoff, &active), slow) << "trial " << trial;
   }
 }
 

@@ -6,7 +6,8 @@
 namespace salto {
 
 std::vector<std::pair<int, int>> neighbour_pairs(const std::vector<Vec3>& positions,
-                                                 const PeriodicBox& box, double cutoff) {
+                                                 const PeriodicBox& box, double cutoff,
+                                                 const std::vector<char>* active) {
   std::vector<std::pair<int, int>> pairs;
   const int n = static_cast<int>(positions.size());
   if (n < 2) return pairs;
@@ -17,7 +18,13 @@ std::vector<std::pair<int, int>> neighbour_pairs(const std::vector<Vec3>& positi
   const int ncx = std::max(1, static_cast<int>(box.lx / cutoff));
   const int ncz = std::max(1, static_cast<int>(box.lz / cutoff));
   const int ncy = std::max(1, static_cast<int>((y_max - y_min) / cutoff) + 1);
-  if (ncx < 3 || ncz < 3) return neighbour_pairs_brute_force(positions, box, cutoff);
+  if (ncx < 3 || ncz < 3) {
+    auto all = neighbour_pairs_brute_force(positions, box, cutoff);
+    if (active)
+      std::erase_if(all,
+                    [&](const auto& q) { return !(*active)[q.first] && !(*active)[q.second]; });
+    return all;
+  }
   const double cx = box.lx / ncx, cz = box.lz / ncz;
   auto cell_of = [&](const Vec3& p, int& ix, int& iy, int& iz) {
     const double xw = p.x() - box.lx * std::floor(p.x() / box.lx);
@@ -50,6 +57,30 @@ std::vector<std::pair<int, int>> neighbour_pairs(const std::vector<Vec3>& positi
     if (box.minimum_image(positions[j] - positions[i]).squaredNorm() < c2)
       pairs.emplace_back(std::min(i, j), std::max(i, j));
   };
+  if (active) {
+    // From each active particle, the 27 cells around it; a pair of two
+    // active ones is taken from the lower index only.
+    for (int i = 0; i < n; ++i) {
+      if (!(*active)[i]) continue;
+      int ix, iy, iz;
+      cell_of(positions[i], ix, iy, iz);
+      for (int dz = -1; dz <= 1; ++dz)
+        for (int dy = -1; dy <= 1; ++dy) {
+          const int jy = iy + dy;
+          if (jy < 0 || jy >= ncy) continue;
+          for (int dx = -1; dx <= 1; ++dx) {
+            const std::size_t d = flat((ix + dx + ncx) % ncx, jy, (iz + dz + ncz) % ncz);
+            for (int b2 = start[d]; b2 < start[d + 1]; ++b2) {
+              const int j = order[b2];
+              if (j == i || ((*active)[j] && j < i)) continue;
+              test(i, j);
+            }
+          }
+        }
+    }
+    std::sort(pairs.begin(), pairs.end());
+    return pairs;
+  }
   // Each pair of cells once: a cell with itself, and with the 13 neighbours
   // of the forward half-shell (periodic in x and z, at least 3 cells there, so
   // the 26 neighbours are distinct and a cell never meets another twice).

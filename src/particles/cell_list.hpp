@@ -18,9 +18,12 @@ struct PeriodicBox {
   }
 };
 
-// Pairs (i < j) whose minimum-image distance is below `cutoff`.
+// Pairs (i < j) whose minimum-image distance is below `cutoff`; with
+// `active`, only the pairs with at least one active particle (a later sweep
+// of overlap removal needs only the pairs whose state changed).
 std::vector<std::pair<int, int>> neighbour_pairs(const std::vector<Vec3>& positions,
-                                                 const PeriodicBox& box, double cutoff);
+                                                 const PeriodicBox& box, double cutoff,
+                                                 const std::vector<char>* active = nullptr);
 // The same by checking every pair, for tests.
 std::vector<std::pair<int, int>> neighbour_pairs_brute_force(const std::vector<Vec3>& positions,
                                                              const PeriodicBox& box, double cutoff);

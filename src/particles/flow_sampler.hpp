@@ -23,6 +23,9 @@ struct SampleNeeds {
   bool dudt = true;       // fluid acceleration, added mass
 };
 
+// The fluid velocity alone (a slip for the history force's reset, a mean).
+inline constexpr SampleNeeds kVelocityOnly{false, false, false};
+
 // What the forces and spin of a scene read from the flow.
 inline SampleNeeds sample_needs(const ParticleParams& p) {
   SampleNeeds n;

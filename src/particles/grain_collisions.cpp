@@ -15,8 +15,9 @@
 namespace salto {
 
 namespace {
-constexpr std::size_t kCandidateRecord = 13; // x0, mean velocity, u, spin, id
-}
+// x0, mean velocity, u, spin, changed, id (last: band_copies reads it there)
+constexpr std::size_t kCandidateRecord = 14;
+} // namespace
 
 std::vector<ParticleSystem::Candidate>
 ParticleSystem::copies_near_faces(const std::vector<Candidate>& own, double band) const {
@@ -28,20 +29,22 @@ ParticleSystem::copies_near_faces(const std::vector<Candidate>& own, double band
     records.insert(records.end(),
                    {q.x0.x(), q.x0.y(), q.x0.z(), q.xbar_velocity.x(), q.xbar_velocity.y(),
                     q.xbar_velocity.z(), q.u.x(), q.u.y(), q.u.z(), q.spin.x(), q.spin.y(),
-                    q.spin.z(), static_cast<double>(q.id)});
+                    q.spin.z(), q.changed ? 1.0 : 0.0, static_cast<double>(q.id)});
   const std::vector<double> in = exchange_.band_copies(records, kCandidateRecord, band);
   for (std::size_t q = 0; q + kCandidateRecord <= in.size(); q += kCandidateRecord) {
     const double* r = in.data() + q;
     copies.push_back({Vec3(r[0], r[1], r[2]), Vec3(r[3], r[4], r[5]), Vec3(r[6], r[7], r[8]),
-                      Vec3(r[9], r[10], r[11]), static_cast<std::uint64_t>(r[12])});
+                      Vec3(r[9], r[10], r[11]), static_cast<std::uint64_t>(r[13]), r[12] != 0.0});
   }
   return copies;
 }
 
-std::vector<ParticleSystem::Candidate> ParticleSystem::grains_with_copies(double band) const {
+std::vector<ParticleSystem::Candidate>
+ParticleSystem::grains_with_copies(double band, const std::vector<char>* changed) const {
   std::vector<Candidate> c(store_.size());
   for (std::size_t p = 0; p < c.size(); ++p)
-    c[p] = {store_.position(p), Vec3::Zero(), store_.velocity(p), store_.spin(p), store_.id[p]};
+    c[p] = {store_.position(p), Vec3::Zero(), store_.velocity(p),
+            store_.spin(p),     store_.id[p], changed == nullptr || (*changed)[p] != 0};
   const std::vector<Candidate> ghosts = copies_near_faces(c, band);
   c.insert(c.end(), ghosts.begin(), ghosts.end());
   return c;
@@ -142,7 +145,7 @@ void ParticleSystem::particle_collisions(const std::vector<Vec3>& start,
       store_.set_position(p, x_end);
       store_.jump_max_y[p] = std::max(store_.jump_max_y[p], x_end.y());
       if (approaching && P.forces.has(Force::Basset) && P.basset_reset == BassetReset::AtCollision)
-        basset_.reset(p, flow_.sample(x_end, time_ + h, needs_).u - u);
+        basset_.reset(p, flow_.sample(x_end, time_ + h, kVelocityOnly).u - u);
     }
   }
   resolve_overlaps();
@@ -154,14 +157,21 @@ void ParticleSystem::resolve_overlaps() {
   // pair moves half the overlap along the line of centres (all of it when the
   // bed stops its partner), and pairs still approaching get the collision
   // impulse. Each sweep works from the state at its start (Jacobi) with the
-  // pairs in id order, so every rank count gives the same sums.
+  // pairs in id order, so every rank count gives the same sums. After the
+  // first, a sweep looks only at pairs with a grain the last one changed: a
+  // pair of unchanged grains would do again what it did (nothing, or it
+  // would have changed one of them).
   const ParticleParams& P = setup_.params;
   const PeriodicBox box{setup_.lx, setup_.lz};
   const std::size_t n_own = store_.size();
+  std::vector<char> changed_own(n_own, 1);
   for (int sweep = 0; sweep < 16; ++sweep) {
-    const std::vector<Candidate> c = grains_with_copies(1.0);
+    const std::vector<Candidate> c = grains_with_copies(1.0, &changed_own);
     const std::vector<Vec3> pos = start_positions(c);
-    auto pairs = neighbour_pairs(pos, box, 1.0);
+    std::vector<char> changed(c.size());
+    for (std::size_t q = 0; q < c.size(); ++q)
+      changed[q] = c[q].changed;
+    auto pairs = neighbour_pairs(pos, box, 1.0, &changed);
     const long long found = Comm(comm_).sum(static_cast<long long>(pairs.size()));
     if (found == 0) break;
     std::sort(pairs.begin(), pairs.end(), [&](const auto& a, const auto& b) {
@@ -199,9 +209,11 @@ void ParticleSystem::resolve_overlaps() {
       }
     }
     for (std::size_t p = 0; p < n_own; ++p) {
+      changed_own[p] = 0;
       if (dx[p].isZero(0.0) && hits[p] == 0) continue;
       Vec3 x = store_.position(p) + dx[p];
       x.y() = std::max(x.y(), kContactLevel);
+      changed_own[p] = x != store_.position(p) || hits[p] != 0;
       store_.set_position(p, x);
       store_.set_velocity(p, store_.velocity(p) + du[p]);
       store_.set_spin(p, store_.spin(p) + dw[p]);

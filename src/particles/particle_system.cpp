@@ -38,7 +38,7 @@ void ParticleSystem::add_particle(std::uint64_t id, const Vec3& x, const Vec3& u
   store_.jump_t0[p] = time_;
   store_.jump_x0[p] = x.x();
   store_.jump_max_y[p] = x.y();
-  basset_.reset(p, flow_.sample(x, time_, needs_).u - u);
+  basset_.reset(p, flow_.sample(x, time_, kVelocityOnly).u - u);
 }
 
 void ParticleSystem::seed_particles(long long count, double max_height, double min_height) {
@@ -103,7 +103,7 @@ void ParticleSystem::bed_impact(std::size_t p, Vec3& x, Vec3& u, Vec3& spin, dou
   store_.jump_steps[p] = 0;
   if (u.y() < P.rest_speed) come_to_rest(p, x, u, spin);
   if (P.forces.has(Force::Basset) && P.basset_reset == BassetReset::AtCollision)
-    basset_.reset(p, flow_.sample(x, t_impact, needs_).u - u);
+    basset_.reset(p, flow_.sample(x, t_impact, kVelocityOnly).u - u);
 }
 
 void ParticleSystem::advance_particle(std::size_t p) {
@@ -123,7 +123,7 @@ void ParticleSystem::advance_particle(std::size_t p) {
     store_.jump_max_y[p] = x.y();
     store_.jump_steps[p] = 0;
     if (setup_.params.forces.has(Force::Basset))
-      basset_.reset(p, flow_.sample(x, time_, needs_).u - u);
+      basset_.reset(p, flow_.sample(x, time_, kVelocityOnly).u - u);
   }
   double t = time_, h_left = setup_.dt;
   Vec3 slip_end = Vec3::Zero();
@@ -318,15 +318,14 @@ std::vector<std::array<double, 19>> ParticleSystem::gather_forces(std::uint64_t 
 
 double ParticleSystem::mean_fluid_u(double height) const {
   constexpr int nx = 16, nz = 8;
-  const SampleNeeds velocity_only{false, false, false};
   if (flow_.steady_and_uniform())
-    return flow_.sample(Vec3(0.0, height, 0.0), time_, velocity_only).u.x();
+    return flow_.sample(Vec3(0.0, height, 0.0), time_, kVelocityOnly).u.x();
   double sum = 0.0;
   for (int k = 0; k < nz; ++k) {
     const double z = (k + 0.5) * setup_.lz / nz;
     if (!exchange_.owns(z)) continue;
     for (int i = 0; i < nx; ++i)
-      sum += flow_.sample(Vec3((i + 0.5) * setup_.lx / nx, height, z), time_, velocity_only).u.x();
+      sum += flow_.sample(Vec3((i + 0.5) * setup_.lx / nx, height, z), time_, kVelocityOnly).u.x();
   }
   return Comm(comm_).sum(sum) / (nx * nz);
 }

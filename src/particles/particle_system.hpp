@@ -126,11 +126,14 @@ private:
   struct Candidate {
     Vec3 x0, xbar_velocity, u, spin;
     std::uint64_t id;
+    bool changed = true; // by the last sweep of overlap removal
   };
   // Copies of the other ranks' candidates within `band` of this rank's slab faces.
   // This rank's grains at their current state (no path), then the copies of
   // the neighbours' within `band` of the slab faces (collective).
-  [[nodiscard]] std::vector<Candidate> grains_with_copies(double band) const;
+  // `changed` (per own grain, optional) marks what the last sweep changed.
+  [[nodiscard]] std::vector<Candidate>
+  grains_with_copies(double band, const std::vector<char>* changed = nullptr) const;
   [[nodiscard]] static std::vector<Vec3> start_positions(const std::vector<Candidate>& c);
   [[nodiscard]] std::vector<Candidate> copies_near_faces(const std::vector<Candidate>& own,
                                                          double band) const;
