@@ -5,7 +5,9 @@
 //   2. grains_in_flow.step(flow):
 //      a. release-if-due: once the flow passes particles.release_time the
 //         grains are seeded (and nothing else happens this step);
-//      b. the new velocity is captured as the later of two time levels;
+//      b. the new velocity is captured as the later of two time levels
+//         (FlowLevels: it overwrites the earlier one; only the rows up to
+//         8 d above the highest grain);
 //      c. advance-to(t): the grains take their own steps dt_p up to the new
 //         flow time, sampling the fields interpolated between the two levels
 //         (their time lags the flow's by less than dt_p);
