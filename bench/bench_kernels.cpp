@@ -93,6 +93,17 @@ void BM_FreeFlight(benchmark::State& state) {
 }
 BENCHMARK(BM_FreeFlight)->DenseRange(0, 4)->Unit(benchmark::kMicrosecond);
 
+// A Re_tau = 590 flow on g from the turbulent initial field.
+std::unique_ptr<salto::ChannelFlow> turbulent_590(const salto::ChannelGrid& g) {
+  salto::FlowParams fp;
+  fp.re_tau = 590.0;
+  auto flow = std::make_unique<salto::ChannelFlow>(g, fp, MPI_COMM_WORLD);
+  salto::InitialCondition ic;
+  ic.type = "turbulent";
+  salto::set_initial_condition(*flow, ic);
+  return flow;
+}
+
 // Grains in the LES as cases/thesis.toml runs them: the thesis grid with a
 // turbulent initial field (two captured levels, every derived field), every
 // force, 0.69 mm sand at tau*/tau*c = 2.67 over the rough layer (crests at
@@ -107,12 +118,8 @@ void BM_GrainsInLes(benchmark::State& state) {
     spec.stretching = salto::stretching_for_first_cell(spec.ny, 1.0 / 590.0);
   }
   const salto::ChannelGrid g(spec, 0, 1);
-  salto::FlowParams fp;
-  fp.re_tau = 590.0;
-  salto::ChannelFlow flow(g, fp, MPI_COMM_WORLD);
-  salto::InitialCondition ic;
-  ic.type = "turbulent";
-  salto::set_initial_condition(flow, ic);
+  const auto flow_owner = turbulent_590(g);
+  salto::ChannelFlow& flow = *flow_owner;
   salto::ParticleRunSetup scene;
   scene.params.forces = salto::ForceSet::from_names(
       {"weight", "drag", "lift", "basset", "magnus", "added_mass", "fluid_acceleration"});
@@ -154,15 +161,10 @@ BENCHMARK(BM_GrainsInLes)
 // grains' layout (velocity and every derived field) on the thesis grid.
 void BM_FlowLevelsPush(benchmark::State& state) {
   const salto::ChannelGrid g(thesis_grid(), 0, 1);
-  salto::FlowParams fp;
-  fp.re_tau = 590.0;
-  salto::ChannelFlow flow(g, fp, MPI_COMM_WORLD);
-  salto::InitialCondition ic;
-  ic.type = "turbulent";
-  salto::set_initial_condition(flow, ic);
+  const auto flow = turbulent_590(g);
   salto::FlowLevels levels(g, salto::SampleNeeds{});
   for (auto _ : state)
-    levels.push(flow.state(), MPI_COMM_WORLD);
+    levels.push(flow->state(), MPI_COMM_WORLD);
   state.counters["ns_per_cell"] = benchmark::Counter(static_cast<double>(g.cells()),
                                                      benchmark::Counter::kIsIterationInvariantRate |
                                                          benchmark::Counter::kInvert);

@@ -133,19 +133,30 @@ TEST(Interpolation, CubicIsFourthOrderAcrossSlabsAndSeams) {
   }
 }
 
+namespace {
+GridSpec small_stretched_grid() {
+  GridSpec s;
+  s.nx = 8, s.ny = 32, s.nz = 8, s.stretching = 1.5;
+  return s;
+}
+
+// u = y + offset on every node, ghosts included (v = w = 0).
+void fill_u_linear_in_y(const ChannelGrid& g, double offset, FlowState& st) {
+  for (int k = -1; k <= g.nz_local; ++k)
+    for (int j = -1; j <= g.ny; ++j)
+      for (int i = -1; i <= g.nx; ++i)
+        st.u(i, j, k) = g.yc(j) + offset;
+}
+} // namespace
+
 TEST(Interpolation, GrainsSeeTheRoughLayerCrestsAsTheirBed) {
   // u = y (channel units, exact for trilinear interpolation): a grain at
   // height y_p above the crests of a roughness layer h_r deep samples
   // u = h_r + y_p d/h, and the two-way source puts its momentum there.
   const Comm c;
-  GridSpec s;
-  s.nx = 8, s.ny = 32, s.nz = 8, s.stretching = 1.5;
-  const ChannelGrid g(s, c.rank(), c.size());
+  const ChannelGrid g(small_stretched_grid(), c.rank(), c.size());
   FlowState st(g);
-  for (int k = -1; k <= g.nz_local; ++k)
-    for (int j = -1; j <= g.ny; ++j)
-      for (int i = -1; i <= g.nx; ++i)
-        st.u(i, j, k) = g.yc(j);
+  fill_u_linear_in_y(g, 0.0, st);
   FlowLevels levels(g, SampleNeeds{false, false, false});
   levels.hold(st, MPI_COMM_WORLD);
   const double d_over_h = 0.05, crest = 0.1;
@@ -166,16 +177,11 @@ TEST(Interpolation, LevelsAlternateSlotsAndHoldOnlyTheRowsAskedFor) {
   // a height give the same values below it as every row, and a read above
   // them is refused, not answered from stale rows.
   const Comm c;
-  GridSpec s;
-  s.nx = 8, s.ny = 32, s.nz = 8, s.stretching = 1.5;
-  const ChannelGrid g(s, c.rank(), c.size());
+  const ChannelGrid g(small_stretched_grid(), c.rank(), c.size());
   FlowState st(g);
   auto fill = [&](double t) {
     st.time = t;
-    for (int k = -1; k <= g.nz_local; ++k)
-      for (int j = -1; j <= g.ny; ++j)
-        for (int i = -1; i <= g.nx; ++i)
-          st.u(i, j, k) = g.yc(j) + t;
+    fill_u_linear_in_y(g, t, st);
   };
   const SampleNeeds needs{false, false, true};
   FlowLevels all(g, needs), low(g, needs);

@@ -48,18 +48,18 @@ SnapshotSampler::Columns SnapshotSampler::columns(const Vec3& r) const {
 void SnapshotSampler::velocity_levels(const Columns& c, const Vec3& r, Stop& y_centre,
                                       double (&both)[3][2]) const {
   const auto& vel = levels_->velocity();
+  y_centre = interp_.y_stop(r.y(), false);
+  const Stop yf = interp_.y_stop(r.y(), true);
+  // (A cubic stencil reads one row further up: within the margin top_row keeps.)
+  if (std::max(y_centre.n, yf.n) > levels_->top_row())
+    throw std::logic_error("a grain at y = " + std::to_string(r.y()) +
+                           " h reads rows of the flow its levels were not given");
   if (cubic_) {
     for (int q = 0; q < 3; ++q)
       for (int slot = 0; slot < 2; ++slot)
         both[q][slot] = interp_.cubic_value(vel.view(2 * q + slot), static_cast<Staggering>(q), r);
-    y_centre = interp_.y_stop(r.y(), false);
     return;
   }
-  y_centre = interp_.y_stop(r.y(), false);
-  const Stop yf = interp_.y_stop(r.y(), true);
-  if (std::max(y_centre.n, yf.n) > levels_->top_row())
-    throw std::logic_error("a grain at y = " + std::to_string(r.y()) +
-                           " h reads rows of the flow its levels were not given");
   const FieldView v = vel.view(0);
   // u on (x face, y centre, z centre), v on (x centre, y face, z centre), w on (x centre, y centre,
   // z face).
