@@ -48,14 +48,21 @@ NeighbourBuffers exchange_with_neighbours(const std::vector<double>& to_down,
   return in;
 }
 
+void exchange_ghost_planes(double* plane0, std::ptrdiff_t plane, int nz_local, int g,
+                           MPI_Comm comm) {
+  // My bottom planes are the down neighbour's top ghosts, and the other way round.
+  const auto n = static_cast<int>(plane * g); // g whole planes, contiguous
+  exchange_with_neighbours(plane0, plane0 + plane * (nz_local - g), plane0 + plane * nz_local,
+                           plane0 - plane * g, n, comm);
+}
+
 void exchange_z_planes(Field3& f, MPI_Comm comm, HaloMode mode) {
   const int nzl = f.nz_local(), g = f.ghosts_z();
-  const auto n = static_cast<int>(f.stride_z() * g); // g whole planes, contiguous
   if (mode == HaloMode::Copy) {
-    // My bottom planes are the down neighbour's top ghosts, and the other way round.
-    exchange_with_neighbours(f.plane(0), f.plane(nzl - g), f.plane(nzl), f.plane(-g), n, comm);
+    exchange_ghost_planes(f.plane(0), f.stride_z(), nzl, g, comm);
     return;
   }
+  const auto n = static_cast<int>(f.stride_z() * g); // g whole planes, contiguous
   // Add: my low ghosts belong to the down neighbour's top planes, my high
   // ghosts to the up neighbour's bottom planes.
   std::vector<double> from_up(static_cast<std::size_t>(n)), from_down(static_cast<std::size_t>(n));

@@ -29,6 +29,10 @@ struct NeighbourBuffers {
 NeighbourBuffers exchange_with_neighbours(const std::vector<double>& to_down,
                                           const std::vector<double>& to_up, MPI_Comm comm);
 
+// The g ghost planes on each side of a slab of nz_local contiguous planes of
+// `plane` doubles each (plane0: the first interior plane) from the neighbours.
+void exchange_ghost_planes(double* plane0, std::ptrdiff_t plane, int nz_local, int g,
+                           MPI_Comm comm);
 // All f.ghosts_z() planes on each side.
 void exchange_z_planes(Field3& f, MPI_Comm comm, HaloMode mode = HaloMode::Copy);
 void fill_x_periodic(Field3& f);

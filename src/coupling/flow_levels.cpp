@@ -9,9 +9,7 @@ namespace salto {
 namespace {
 // The ghost planes of records from the neighbour ranks (periodic in z).
 template <int N> void exchange_record_planes(NodeRecords<N>& r, MPI_Comm comm) {
-  const int nzl = r.nz_local(), g = r.ghosts_z();
-  const auto n = static_cast<int>(r.stride_z() * g); // g whole planes, contiguous
-  exchange_with_neighbours(r.plane(0), r.plane(nzl - g), r.plane(nzl), r.plane(-g), n, comm);
+  exchange_ghost_planes(r.plane(0), r.stride_z(), r.nz_local(), r.ghosts_z(), comm);
 }
 } // namespace
 

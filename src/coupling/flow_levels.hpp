@@ -53,7 +53,6 @@ public:
   [[nodiscard]] int later_slot() const { return later_; }
   [[nodiscard]] const NodeRecords<kVelocityValues>& velocity() const { return velocity_; }
   [[nodiscard]] const NodeRecords<kDerivedValues>& derived() const { return derived_; }
-  [[nodiscard]] const SampleNeeds& needs() const { return needs_; }
   // The highest stencil row (a centre or face row j, read with j + 1) that
   // both levels hold.
   [[nodiscard]] int top_row() const {
