@@ -101,7 +101,8 @@ TEST(InterpolationOfState, SecondOrderOntoAFinerStretchedGrid) {
     ChannelFlow target(fine, no_sgs(), MPI_COMM_WORLD);
     interpolate_checkpoint(path, target);
     EXPECT_DOUBLE_EQ(target.state().time, 7.5);
-    EXPECT_DOUBLE_EQ(target.state().dpdx_drive, 1.25);
+    // A held pressure gradient is the case's (1), not the stored run's.
+    EXPECT_DOUBLE_EQ(target.state().dpdx_drive, 1.0);
     EXPECT_LT(max_abs_divergence(fine, target.state(), MPI_COMM_WORLD), 1e-9);
     error[level] = std::max(test::max_error(fine, target.state().u, At::UFace, u_exact),
                             test::max_error(fine, target.state().w, At::WFace, w_exact));
@@ -110,6 +111,26 @@ TEST(InterpolationOfState, SecondOrderOntoAFinerStretchedGrid) {
   const double order = test::observed_order(error[0], error[1]);
   EXPECT_GT(order, 1.8) << "errors " << error[0] << ", " << error[1];
   EXPECT_LT(error[1], 2e-2);
+}
+
+// A held flow rate starts from the stored run's drive (it adapts from there);
+// a held pressure gradient keeps the case's own: a state developed at a flow
+// rate (Re_tau 616 at MKM's 590 flow rate) must not drive a 590 run.
+TEST(InterpolationOfState, OnlyAHeldFlowRateTakesTheStoredDrive) {
+  const Comm c;
+  const ChannelGrid g(spec(16, 16, 8, 1.0), c.rank(), c.size());
+  const std::string path = checkpoint_path("drive");
+  write_smooth_checkpoint(g, path);
+  FlowParams flow_rate = no_sgs();
+  flow_rate.driving = Driving::FlowRate;
+  flow_rate.u_bulk_target = 0.5;
+  ChannelFlow held_rate(g, flow_rate, MPI_COMM_WORLD);
+  interpolate_checkpoint(path, held_rate);
+  EXPECT_DOUBLE_EQ(held_rate.state().dpdx_drive, 1.25);
+  ChannelFlow held_gradient(g, no_sgs(), MPI_COMM_WORLD);
+  interpolate_checkpoint(path, held_gradient);
+  EXPECT_DOUBLE_EQ(held_gradient.state().dpdx_drive, 1.0);
+  if (c.is_root()) std::filesystem::remove(path);
 }
 
 TEST(InterpolationOfState, AnotherBoxIsRefused) {

@@ -76,12 +76,14 @@ void interpolate_checkpoint(const std::string& path, ChannelFlow& flow) {
         s.v(i, j, k) = v.sample(g.x_centre(i), g.y_face[j], g.z_centre(k));
       }
   flow.project();
-  // The projection's pressure and drive shift belong to no step: the drive is
-  // the developed flow's.
+  // The projection's pressure and drive shift belong to no step. A held flow
+  // rate starts from the developed flow's drive; a held pressure gradient is the
+  // case's own (1: u_tau = 1), not that of the run the state came from, which
+  // may have held a flow rate at another Re_tau.
   s.p.fill(0.0);
   s.time = f.read_scalar("time");
   s.step = 0;
-  s.dpdx_drive = f.read_scalar("dpdx_drive");
+  s.dpdx_drive = flow.params().driving == Driving::FlowRate ? f.read_scalar("dpdx_drive") : 1.0;
   flow.apply_boundary_conditions();
 }
 
