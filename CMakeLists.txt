@@ -8,7 +8,9 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
-set(CMAKE_CXX_FLAGS_RELEASE "-O3 -march=native -DNDEBUG")
+# -fno-math-errno: salto never reads errno, and sqrt without it vectorises (the
+# SGS viscosity); results are the same bits (IEEE sqrt is exact-rounded).
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -march=native -fno-math-errno -DNDEBUG")
 # `make sanitize`: the whole suite under AddressSanitizer and UBSan.
 option(SALTO_SANITIZE "build with -fsanitize=address,undefined" OFF)
 if(SALTO_SANITIZE)

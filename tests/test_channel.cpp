@@ -1,5 +1,5 @@
 // Properties of the full turbulent step: energy conservation of the discrete
-// convection, and the Smagorinsky viscosity of a known shear.
+// convection, the Smagorinsky viscosity of a known shear, the fused substep.
 #include <gtest/gtest.h>
 
 #include <functional>
@@ -7,8 +7,11 @@
 #include <vector>
 
 #include "core/halo.hpp"
+#include "flow/eddy_viscosity.hpp"
 #include "flow/initial_condition.hpp"
+#include "flow/momentum_terms.hpp"
 #include "flow/projection.hpp"
+#include "flow/roughness_forcing.hpp"
 #include "flow_test_utils.hpp"
 
 using namespace salto;
@@ -357,4 +360,72 @@ TEST(Projection, ExtraProjectionShiftReachesTheFlowRateDrive) {
                 flow.state().dpdx_drive, grown, delta / flow.last_dt());
   EXPECT_NEAR(grown, delta / flow.last_dt(), 1e-9 * delta / flow.last_dt());
   EXPECT_NEAR(flow.bulk_velocity(), flow.params().u_bulk_target, 1e-12);
+}
+
+namespace {
+// Every interior node of a and b equal to the bit (v from row 1: the bottom
+// wall's v is no unknown).
+void expect_same_bits(const ChannelGrid& g, const MomentumRhs& a, const MomentumRhs& b,
+                      const char* what) {
+  long long differ = 0;
+  for (int k = 0; k < g.nz_local; ++k)
+    for (int j = 0; j < g.ny; ++j)
+      for (int i = 0; i < g.nx; ++i) {
+        differ += a.u(i, j, k) != b.u(i, j, k);
+        differ += a.w(i, j, k) != b.w(i, j, k);
+        if (j > 0) differ += a.v(i, j, k) != b.v(i, j, k);
+      }
+  EXPECT_EQ(Comm().sum(static_cast<double>(differ)), 0.0) << what;
+}
+} // namespace
+
+// The fd2 substep's fused pass (N and the update row by row, the new velocity
+// in another buffer, N in place) against the separate passes it replaces:
+// convection_and_diffusion with the SGS divergence, the roughness drag, the
+// in-place rk_explicit_update. Same arithmetic in the same order: same bits,
+// with the wall-normal diffusion implicit (Crank-Nicolson half explicit) and
+// fully explicit, on a turbulent stretched-grid field with all terms active.
+TEST(Channel, FusedSubstepGivesTheBitsOfTheSeparatePasses) {
+  const Comm c;
+  const ChannelGrid g(small_stretched_grid(), c.rank(), c.size());
+  const auto flow = developed_flow(g, Driving::PressureGradient);
+  const FlowState& s = flow->state();
+  const double nu = flow->params().nu();
+  EddyViscosity sgs(g, SgsParams{});
+  sgs.update(s, nu, 1.0, MPI_COMM_WORLD);
+  const RoughnessForcing roughness(g, RoughnessParams{0.15, 4.0});
+  MomentumRhs n_prev(g);
+  for (int k = 0; k < g.nz_local; ++k)
+    for (int j = 0; j < g.ny; ++j)
+      for (int i = 0; i < g.nx; ++i) {
+        n_prev.u(i, j, k) = std::sin(0.7 * i + 0.3 * j + 1.1 * (k + g.k0));
+        n_prev.v(i, j, k) = j > 0 ? std::cos(0.5 * i - 0.2 * j + 0.9 * (k + g.k0)) : 0.0;
+        n_prev.w(i, j, k) = std::sin(0.4 * i + 0.8 * j - 0.6 * (k + g.k0));
+      }
+  for (const bool implicit_y : {true, false}) {
+    const RkUpdate rk{0.003, 5.0 / 12.0, -17.0 / 60.0, implicit_y ? 0.5 * (8.0 / 60.0) * nu : 0.0,
+                      1.0 * (8.0 / 60.0)};
+    const ExplicitTerms terms{nu, !implicit_y, &sgs, &roughness};
+    MomentumRhs separate_n(g);
+    convection_and_diffusion(g, s, nu, terms.include_y_diffusion, separate_n, &sgs);
+    roughness.add(s, separate_n);
+    FlowState separate(s);
+    rk_explicit_update(g, rk, separate_n, n_prev, separate);
+    MomentumRhs fused_n(n_prev), fused_velocity(g);
+    fused_explicit_substep(g, s, terms, rk, fused_n, fused_velocity);
+    MomentumRhs separate_velocity(g);
+    separate_velocity.u = separate.u;
+    separate_velocity.v = separate.v;
+    separate_velocity.w = separate.w;
+    expect_same_bits(g, separate_n, fused_n, implicit_y ? "N, implicit y" : "N, explicit y");
+    expect_same_bits(g, separate_velocity, fused_velocity,
+                     implicit_y ? "velocity, implicit y" : "velocity, explicit y");
+    // The update did something: the new velocity is not the old.
+    double change = 0.0;
+    for (int k = 0; k < g.nz_local; ++k)
+      for (int j = 0; j < g.ny; ++j)
+        for (int i = 0; i < g.nx; ++i)
+          change = std::max(change, std::abs(fused_velocity.u(i, j, k) - s.u(i, j, k)));
+    EXPECT_GT(c.max(change), 1e-4);
+  }
 }

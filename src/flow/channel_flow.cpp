@@ -93,7 +93,7 @@ GridSpec grid_spec_from_case(const CaseFile& c) {
 }
 
 ChannelFlow::ChannelFlow(const ChannelGrid& g, const FlowParams& p, MPI_Comm comm)
-    : g_(g), p_(p), comm_(comm), state_(g), n_cur_(g), n_prev_(g), div_(g.nx, g.ny, g.nz_local),
+    : g_(g), p_(p), comm_(comm), state_(g), n_prev_(g), work_(g), div_(g.nx, g.ny, g.nz_local),
       phi_(g.nx, g.ny, g.nz_local), wall_diffusion_(g, p.bottom, p.top) {
   if (p.scheme == XzScheme::Fd2) {
     pressure_ = make_pressure_solver(p.pressure_solver, g, comm, p.petsc_options);
@@ -263,25 +263,33 @@ void ChannelFlow::substep(int k, double dt) {
     ScopedTimer t(timers_.slot("sgs_viscosity"));
     sgs_->update(state_, nu, std::sqrt(std::max(wall_shear(), 1e-30)), comm_, strain);
   }
-  {
-    // Convection, molecular diffusion and the SGS stress divergence in one pass.
-    ScopedTimer t(timers_.slot("momentum_terms"));
-    const EddyViscosity* sgs = sgs_ ? &*sgs_ : nullptr;
-    if (xz_)
-      xz_->convection_and_diffusion(state_, nu, !p_.implicit_y_diffusion, sgs, strain, n_cur_);
-    else
-      convection_and_diffusion(g_, state_, nu, !p_.implicit_y_diffusion, n_cur_, sgs);
-  }
-  if (roughness_) {
-    ScopedTimer t(timers_.slot("roughness"));
-    roughness_->add(state_, n_cur_);
-  }
-  {
+  // In flow-rate mode `drive` is the last step's gradient; hold_flow_rate adds the rest.
+  const RkUpdate c{dt, gamma, zeta, p_.implicit_y_diffusion ? 0.5 * fraction * nu : 0.0,
+                   state_.dpdx_drive * fraction};
+  const ExplicitTerms terms{nu, !p_.implicit_y_diffusion, sgs_ ? &*sgs_ : nullptr,
+                            roughness_ ? &*roughness_ : nullptr};
+  if (xz_) {
+    {
+      // Convection, molecular diffusion and the SGS stress divergence in one pass.
+      ScopedTimer t(timers_.slot("momentum_terms"));
+      xz_->convection_and_diffusion(state_, nu, terms.include_y_diffusion, terms.sgs, strain,
+                                    work_);
+    }
+    if (roughness_) {
+      ScopedTimer t(timers_.slot("roughness"));
+      roughness_->add(state_, work_);
+    }
     ScopedTimer t(timers_.slot("rk_update"));
-    // In flow-rate mode `drive` is the last step's gradient; hold_flow_rate adds the rest.
-    const RkUpdate c{dt, gamma, zeta, p_.implicit_y_diffusion ? 0.5 * fraction * nu : 0.0,
-                     state_.dpdx_drive * fraction};
-    rk_explicit_update(g_, c, n_cur_, n_prev_, state_);
+    rk_explicit_update(g_, c, work_, n_prev_, state_);
+    std::swap(work_, n_prev_);
+  } else {
+    // The explicit terms and the update in one pass; the new velocity (in
+    // work_) becomes the state's, its walls and ghosts set below.
+    ScopedTimer t(timers_.slot("momentum_terms"));
+    fused_explicit_substep(g_, state_, terms, c, n_prev_, work_);
+    std::swap(state_.u, work_.u);
+    std::swap(state_.v, work_.v);
+    std::swap(state_.w, work_.w);
   }
   if (p_.implicit_y_diffusion) {
     ScopedTimer t(timers_.slot("implicit_diffusion"));
@@ -289,7 +297,6 @@ void ChannelFlow::substep(int k, double dt) {
   }
   apply_boundary_conditions();
   pressure_projection(fraction * dt, k);
-  std::swap(n_cur_, n_prev_);
 }
 
 void ChannelFlow::step_with_dt(double dt) {

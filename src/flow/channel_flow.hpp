@@ -93,7 +93,9 @@ private:
   FlowParams p_;
   MPI_Comm comm_;
   FlowState state_;
-  MomentumRhs n_cur_, n_prev_;
+  MomentumRhs n_prev_; // N of the last substep
+  // x-z scheme: this substep's N; fd2: the new velocity of the fused pass.
+  MomentumRhs work_;
   Field3 div_, phi_;
   std::unique_ptr<PressureSolver> pressure_;
   // The high-order x-z scheme (absent for fd2, which keeps its stencils).

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 #include "core/halo.hpp"
 #include "core/mpi_comm.hpp"
@@ -111,21 +112,33 @@ void EddyViscosity::smagorinsky_row(const FlowState& s, int j, int k, double len
   const double* e12 = s12_.data() + o;
   const double* e13 = s13_.data() + o;
   const double* e23 = s23_.data() + o;
-  for (int i = 0; i < g_.nx; ++i) {
-    const double s11 = xz ? xz->dudx.data()[o + i] : (u[i + 1] - u[i]) * idx;
-    const double s22 = (v[i + sy] - v[i]) * idyc;
-    const double s33 = xz ? xz->dwdz.data()[o + i] : (w[i + sz] - w[i]) * idz;
-    const double a12 = 0.25 * (e12[i] + e12[i + 1] + e12[i + sy] + e12[i + 1 + sy]);
-    const double a13 = 0.25 * (e13[i] + e13[i + 1] + e13[i + sz] + e13[i + 1 + sz]);
-    const double a23 = 0.25 * (e23[i] + e23[i + sy] + e23[i + sz] + e23[i + sy + sz]);
-    const double s2 = s11 * s11 + s22 * s22 + s33 * s33 + 2.0 * (a12 * a12 + a13 * a13 + a23 * a23);
-    nu_t_row[i] = length2 * std::sqrt(2.0 * s2);
-    if (dyn_) { // the dynamic model's test filter needs the centred strain
-      const double parts[6] = {s11, s22, s33, a12, a13, a23};
-      for (int c = 0; c < 6; ++c)
-        dyn_->s[c](i, j, k) = parts[c];
+  // One loop per case, so that the common one (fd2, no test filter) has no
+  // branch inside and vectorises.
+  const auto row = [&](auto high_order, auto dynamic) {
+#pragma GCC ivdep
+    for (int i = 0; i < g_.nx; ++i) {
+      const double s11 = high_order ? xz->dudx.data()[o + i] : (u[i + 1] - u[i]) * idx;
+      const double s22 = (v[i + sy] - v[i]) * idyc;
+      const double s33 = high_order ? xz->dwdz.data()[o + i] : (w[i + sz] - w[i]) * idz;
+      const double a12 = 0.25 * (e12[i] + e12[i + 1] + e12[i + sy] + e12[i + 1 + sy]);
+      const double a13 = 0.25 * (e13[i] + e13[i + 1] + e13[i + sz] + e13[i + 1 + sz]);
+      const double a23 = 0.25 * (e23[i] + e23[i + sy] + e23[i + sz] + e23[i + sy + sz]);
+      const double s2 =
+          s11 * s11 + s22 * s22 + s33 * s33 + 2.0 * (a12 * a12 + a13 * a13 + a23 * a23);
+      nu_t_row[i] = length2 * std::sqrt(2.0 * s2);
+      if constexpr (dynamic) { // the dynamic model's test filter needs the centred strain
+        const double parts[6] = {s11, s22, s33, a12, a13, a23};
+        for (int c = 0; c < 6; ++c)
+          dyn_->s[c](i, j, k) = parts[c];
+      }
     }
-  }
+  };
+  using yes = std::true_type;
+  using no = std::false_type;
+  if (dyn_)
+    xz ? row(yes{}, yes{}) : row(no{}, yes{});
+  else
+    xz ? row(yes{}, no{}) : row(no{}, no{});
 }
 
 double EddyViscosity::diffusion_rate(int j) const {
@@ -321,6 +334,8 @@ void EddyViscosity::add_stress_divergence_row(const FlowState& s, int j, int k,
   double* rv = rhs.v.data() + o;
   double* rw = rhs.w.data() + o;
   // Normal stresses 2 nu_t S_ii at the cell centres either side of each face.
+  // The rows written (rhs) are not the rows read.
+#pragma GCC ivdep
   for (int i = 0; i < nx; ++i) {
     const double t11 = n[i] * (u[i + 1] - u[i]), t11w = n[i - 1] * (u[i] - u[i - 1]);
     const double t33 = n[i] * (w[i + sz] - w[i]), t33b = n[i - sz] * (w[i] - w[i - sz]);
@@ -330,6 +345,7 @@ void EddyViscosity::add_stress_divergence_row(const FlowState& s, int j, int k,
   if (j == 0) return;
   const double idyf = 1.0 / g_.dyf(j);
   const double c_hi = 2.0 / g_.dyc(j) * idyf, c_lo = 2.0 / g_.dyc(j - 1) * idyf;
+#pragma GCC ivdep
   for (int i = 0; i < nx; ++i) {
     const double t22 = n[i] * (v[i + sy] - v[i]) * c_hi;
     const double t22s = n[i - sy] * (v[i] - v[i - sy]) * c_lo;

@@ -1,89 +1,103 @@
 #include "flow/momentum_terms.hpp"
 
-#include "flow/eddy_viscosity.hpp"
-
+#include <algorithm>
 #include <vector>
+
+#include "flow/eddy_viscosity.hpp"
+#include "flow/roughness_forcing.hpp"
 
 namespace salto {
 
-void convection_and_diffusion(const ChannelGrid& g, const FlowState& s, double nu,
-                              bool include_y_diffusion, MomentumRhs& out,
-                              const EddyViscosity* sgs) {
-  const int nx = g.nx, ny = g.ny, nzl = g.nz_local;
+void explicit_terms_row(const ChannelGrid& g, const FlowState& s, double nu,
+                        bool include_y_diffusion, int j, int k, MomentumRhs& out) {
+  const int nx = g.nx;
   const std::ptrdiff_t sy = s.u.stride_y(), sz = s.u.stride_z();
   const double idx = 1.0 / g.dx, idz = 1.0 / g.dz;
   const double nu_dx2 = nu * idx * idx, nu_dz2 = nu * idz * idz;
   const double ydiff = include_y_diffusion ? nu : 0.0;
-  for (int k = 0; k < nzl; ++k) {
-    for (int j = 0; j < ny; ++j) {
-      const std::ptrdiff_t o = s.u.index(0, j, k);
-      const double* u = s.u.data() + o;
-      const double* v = s.v.data() + o;
-      const double* w = s.w.data() + o;
-      double* ru = out.u.data() + o;
-      double* rv = out.v.data() + o;
-      double* rw = out.w.data() + o;
-      const double idyc = 1.0 / g.dyc(j);
-      // u and w momentum at the cell-centre height y_c(j).
-      const double yn = ydiff / (g.dyf(j + 1) * g.dyc(j)), ys = ydiff / (g.dyf(j) * g.dyc(j));
-      for (int i = 0; i < nx; ++i) {
-        // u at (x face i, y_c j, z_c k)
-        const double ue = 0.5 * (u[i + 1] + u[i]), uw = 0.5 * (u[i] + u[i - 1]);
-        const double vn = 0.5 * (v[i + sy] + v[i - 1 + sy]), vs = 0.5 * (v[i] + v[i - 1]);
-        const double un = 0.5 * (u[i + sy] + u[i]), us = 0.5 * (u[i] + u[i - sy]);
-        const double wt = 0.5 * (w[i + sz] + w[i - 1 + sz]), wb = 0.5 * (w[i] + w[i - 1]);
-        const double ut = 0.5 * (u[i + sz] + u[i]), ub = 0.5 * (u[i] + u[i - sz]);
-        const double conv_u =
-            (ue * ue - uw * uw) * idx + (vn * un - vs * us) * idyc + (wt * ut - wb * ub) * idz;
-        const double diff_u = nu_dx2 * (u[i + 1] - 2.0 * u[i] + u[i - 1]) +
-                              nu_dz2 * (u[i + sz] - 2.0 * u[i] + u[i - sz]) +
-                              yn * (u[i + sy] - u[i]) - ys * (u[i] - u[i - sy]);
-        ru[i] = diff_u - conv_u;
-        // w at (x_c i, y_c j, z face k)
-        const double we = 0.5 * (w[i + 1] + w[i]), ww = 0.5 * (w[i] + w[i - 1]);
-        const double ue2 = 0.5 * (u[i + 1] + u[i + 1 - sz]), uw2 = 0.5 * (u[i] + u[i - sz]);
-        const double vn2 = 0.5 * (v[i + sy] + v[i + sy - sz]), vs2 = 0.5 * (v[i] + v[i - sz]);
-        const double wn = 0.5 * (w[i + sy] + w[i]), ws = 0.5 * (w[i] + w[i - sy]);
-        const double wt2 = 0.5 * (w[i + sz] + w[i]), wb2 = 0.5 * (w[i] + w[i - sz]);
-        const double conv_w = (ue2 * we - uw2 * ww) * idx + (vn2 * wn - vs2 * ws) * idyc +
-                              (wt2 * wt2 - wb2 * wb2) * idz;
-        const double diff_w = nu_dx2 * (w[i + 1] - 2.0 * w[i] + w[i - 1]) +
-                              nu_dz2 * (w[i + sz] - 2.0 * w[i] + w[i - sz]) +
-                              yn * (w[i + sy] - w[i]) - ys * (w[i] - w[i - sy]);
-        rw[i] = diff_w - conv_w;
-      }
-      if (j == 0) {
-        for (int i = 0; i < nx; ++i)
-          rv[i] = 0.0; // v on the bottom wall is not an unknown
-        if (sgs) sgs->add_stress_divergence_row(s, j, k, out);
-        continue;
-      }
-      // v momentum at the face y_f(j), between cells j-1 and j.
-      const double idyf = 1.0 / g.dyf(j);
-      const double a_lo = g.dyc(j - 1) * 0.5 * idyf, a_hi = g.dyc(j) * 0.5 * idyf;
-      const double vnorth = ydiff / (g.dyc(j) * g.dyf(j)),
-                   vsouth = ydiff / (g.dyc(j - 1) * g.dyf(j));
-      for (int i = 0; i < nx; ++i) {
-        const double fe = (a_lo * u[i + 1 - sy] + a_hi * u[i + 1]) * 0.5 * (v[i + 1] + v[i]);
-        const double fw = (a_lo * u[i - sy] + a_hi * u[i]) * 0.5 * (v[i] + v[i - 1]);
-        const double vcn = 0.5 * (v[i + sy] + v[i]), vcs = 0.5 * (v[i] + v[i - sy]);
-        const double ft = (a_lo * w[i + sz - sy] + a_hi * w[i + sz]) * 0.5 * (v[i + sz] + v[i]);
-        const double fb = (a_lo * w[i - sy] + a_hi * w[i]) * 0.5 * (v[i] + v[i - sz]);
-        const double conv_v = (fe - fw) * idx + (vcn * vcn - vcs * vcs) * idyf + (ft - fb) * idz;
-        const double diff_v = nu_dx2 * (v[i + 1] - 2.0 * v[i] + v[i - 1]) +
-                              nu_dz2 * (v[i + sz] - 2.0 * v[i] + v[i - sz]) +
-                              vnorth * (v[i + sy] - v[i]) - vsouth * (v[i] - v[i - sy]);
-        rv[i] = diff_v - conv_v;
-      }
-      // While the row is in cache.
-      if (sgs) sgs->add_stress_divergence_row(s, j, k, out);
-    }
+  const std::ptrdiff_t o = s.u.index(0, j, k);
+  const double* u = s.u.data() + o;
+  const double* v = s.v.data() + o;
+  const double* w = s.w.data() + o;
+  double* ru = out.u.data() + o;
+  double* rv = out.v.data() + o;
+  double* rw = out.w.data() + o;
+  const double idyc = 1.0 / g.dyc(j);
+  // u and w momentum at the cell-centre height y_c(j).
+  const double yn = ydiff / (g.dyf(j + 1) * g.dyc(j)), ys = ydiff / (g.dyf(j) * g.dyc(j));
+  // The rows written are not the rows read: no dependence to check.
+#pragma GCC ivdep
+  for (int i = 0; i < nx; ++i) {
+    // u at (x face i, y_c j, z_c k)
+    const double ue = 0.5 * (u[i + 1] + u[i]), uw = 0.5 * (u[i] + u[i - 1]);
+    const double vn = 0.5 * (v[i + sy] + v[i - 1 + sy]), vs = 0.5 * (v[i] + v[i - 1]);
+    const double un = 0.5 * (u[i + sy] + u[i]), us = 0.5 * (u[i] + u[i - sy]);
+    const double wt = 0.5 * (w[i + sz] + w[i - 1 + sz]), wb = 0.5 * (w[i] + w[i - 1]);
+    const double ut = 0.5 * (u[i + sz] + u[i]), ub = 0.5 * (u[i] + u[i - sz]);
+    const double conv_u =
+        (ue * ue - uw * uw) * idx + (vn * un - vs * us) * idyc + (wt * ut - wb * ub) * idz;
+    const double diff_u = nu_dx2 * (u[i + 1] - 2.0 * u[i] + u[i - 1]) +
+                          nu_dz2 * (u[i + sz] - 2.0 * u[i] + u[i - sz]) + yn * (u[i + sy] - u[i]) -
+                          ys * (u[i] - u[i - sy]);
+    ru[i] = diff_u - conv_u;
+    // w at (x_c i, y_c j, z face k)
+    const double we = 0.5 * (w[i + 1] + w[i]), ww = 0.5 * (w[i] + w[i - 1]);
+    const double ue2 = 0.5 * (u[i + 1] + u[i + 1 - sz]), uw2 = 0.5 * (u[i] + u[i - sz]);
+    const double vn2 = 0.5 * (v[i + sy] + v[i + sy - sz]), vs2 = 0.5 * (v[i] + v[i - sz]);
+    const double wn = 0.5 * (w[i + sy] + w[i]), ws = 0.5 * (w[i] + w[i - sy]);
+    const double wt2 = 0.5 * (w[i + sz] + w[i]), wb2 = 0.5 * (w[i] + w[i - sz]);
+    const double conv_w =
+        (ue2 * we - uw2 * ww) * idx + (vn2 * wn - vs2 * ws) * idyc + (wt2 * wt2 - wb2 * wb2) * idz;
+    const double diff_w = nu_dx2 * (w[i + 1] - 2.0 * w[i] + w[i - 1]) +
+                          nu_dz2 * (w[i + sz] - 2.0 * w[i] + w[i - sz]) + yn * (w[i + sy] - w[i]) -
+                          ys * (w[i] - w[i - sy]);
+    rw[i] = diff_w - conv_w;
+  }
+  if (j == 0) {
+    for (int i = 0; i < nx; ++i)
+      rv[i] = 0.0; // v on the bottom wall is not an unknown
+    return;
+  }
+  // v momentum at the face y_f(j), between cells j-1 and j.
+  const double idyf = 1.0 / g.dyf(j);
+  const double a_lo = g.dyc(j - 1) * 0.5 * idyf, a_hi = g.dyc(j) * 0.5 * idyf;
+  const double vnorth = ydiff / (g.dyc(j) * g.dyf(j)), vsouth = ydiff / (g.dyc(j - 1) * g.dyf(j));
+#pragma GCC ivdep
+  for (int i = 0; i < nx; ++i) {
+    const double fe = (a_lo * u[i + 1 - sy] + a_hi * u[i + 1]) * 0.5 * (v[i + 1] + v[i]);
+    const double fw = (a_lo * u[i - sy] + a_hi * u[i]) * 0.5 * (v[i] + v[i - 1]);
+    const double vcn = 0.5 * (v[i + sy] + v[i]), vcs = 0.5 * (v[i] + v[i - sy]);
+    const double ft = (a_lo * w[i + sz - sy] + a_hi * w[i + sz]) * 0.5 * (v[i + sz] + v[i]);
+    const double fb = (a_lo * w[i - sy] + a_hi * w[i]) * 0.5 * (v[i] + v[i - sz]);
+    const double conv_v = (fe - fw) * idx + (vcn * vcn - vcs * vcs) * idyf + (ft - fb) * idz;
+    const double diff_v = nu_dx2 * (v[i + 1] - 2.0 * v[i] + v[i - 1]) +
+                          nu_dz2 * (v[i + sz] - 2.0 * v[i] + v[i - sz]) +
+                          vnorth * (v[i + sy] - v[i]) - vsouth * (v[i] - v[i - sy]);
+    rv[i] = diff_v - conv_v;
   }
 }
 
-} // namespace salto
+void convection_and_diffusion(const ChannelGrid& g, const FlowState& s, double nu,
+                              bool include_y_diffusion, MomentumRhs& out,
+                              const EddyViscosity* sgs) {
+  for (int k = 0; k < g.nz_local; ++k)
+    for (int j = 0; j < g.ny; ++j) {
+      explicit_terms_row(g, s, nu, include_y_diffusion, j, k, out);
+      // While the row is in cache.
+      if (sgs) sgs->add_stress_divergence_row(s, j, k, out);
+    }
+}
 
-namespace salto {
+namespace {
+// gamma N + zeta N_prev + drive + a d2q/dy2 at one node, the wall-normal second
+// difference from the old values below, at and above it (yn, ys: a over the
+// spacings). One expression for the in-place and the fused update, so both give
+// the same bits.
+inline double rk_increment(const RkUpdate& c, double n, double n_prev, double drive, double yn,
+                           double ys, double above, double q, double below) {
+  return c.gamma * n + c.zeta * n_prev + drive + yn * (above - q) - ys * (q - below);
+}
+} // namespace
 
 void rk_explicit_update(const ChannelGrid& g, const RkUpdate& c, const MomentumRhs& n_now,
                         const MomentumRhs& n_old, FlowState& s) {
@@ -109,10 +123,8 @@ void rk_explicit_update(const ChannelGrid& g, const RkUpdate& c, const MomentumR
       const double yn = a / (g.dyf(j + 1) * g.dyc(j)), ys = a / (g.dyf(j) * g.dyc(j));
       for (int i = 0; i < nx; ++i) {
         const double uo = u[i], wo = w[i];
-        const double du =
-            c.gamma * nu_[i] + c.zeta * pu[i] + c.drive + yn * (au[i] - uo) - ys * (uo - u[i - sy]);
-        const double dw =
-            c.gamma * nw[i] + c.zeta * pw[i] + yn * (aw[i] - wo) - ys * (wo - w[i - sy]);
+        const double du = rk_increment(c, nu_[i], pu[i], c.drive, yn, ys, au[i], uo, u[i - sy]);
+        const double dw = rk_increment(c, nw[i], pw[i], 0.0, yn, ys, aw[i], wo, w[i - sy]);
         old_u[i] = uo;
         old_w[i] = wo;
         u[i] = uo + c.dt * du;
@@ -122,13 +134,53 @@ void rk_explicit_update(const ChannelGrid& g, const RkUpdate& c, const MomentumR
       const double vn = a / (g.dyc(j) * g.dyf(j)), vs = a / (g.dyc(j - 1) * g.dyf(j));
       for (int i = 0; i < nx; ++i) {
         const double vo = v[i];
-        const double dv =
-            c.gamma * nv[i] + c.zeta * pv[i] + vn * (av[i] - vo) - vs * (vo - v[i - sy]);
+        const double dv = rk_increment(c, nv[i], pv[i], 0.0, vn, vs, av[i], vo, v[i - sy]);
         old_v[i] = vo;
         v[i] = vo + c.dt * dv;
       }
     }
   }
+}
+
+void fused_explicit_substep(const ChannelGrid& g, const FlowState& s, const ExplicitTerms& terms,
+                            const RkUpdate& c, MomentumRhs& n, MomentumRhs& next) {
+  const int nx = g.nx, ny = g.ny;
+  const std::ptrdiff_t sy = s.u.stride_y();
+  const double a = c.explicit_y_diffusion;
+  // This row's N_prev, kept while its N overwrites it in place.
+  std::vector<double> prev_u(nx), prev_v(nx), prev_w(nx);
+  for (int k = 0; k < g.nz_local; ++k)
+    for (int j = 0; j < ny; ++j) {
+      const auto o = s.u.index(0, j, k);
+      std::copy_n(n.u.data() + o, nx, prev_u.begin());
+      std::copy_n(n.w.data() + o, nx, prev_w.begin());
+      std::copy_n(n.v.data() + o, nx, prev_v.begin());
+      explicit_terms_row(g, s, terms.nu, terms.include_y_diffusion, j, k, n);
+      if (terms.sgs) terms.sgs->add_stress_divergence_row(s, j, k, n);
+      if (terms.roughness) terms.roughness->add_row(s, j, k, n);
+      const double* u = s.u.data() + o;
+      const double* v = s.v.data() + o;
+      const double* w = s.w.data() + o;
+      const double *nu_ = n.u.data() + o, *nv = n.v.data() + o, *nw = n.w.data() + o;
+      double *un = next.u.data() + o, *vn_ = next.v.data() + o, *wn = next.w.data() + o;
+      const double yn = a / (g.dyf(j + 1) * g.dyc(j)), ys = a / (g.dyf(j) * g.dyc(j));
+#pragma GCC ivdep
+      for (int i = 0; i < nx; ++i) {
+        un[i] = u[i] + c.dt * rk_increment(c, nu_[i], prev_u[i], c.drive, yn, ys, u[i + sy], u[i],
+                                           u[i - sy]);
+        wn[i] = w[i] +
+                c.dt * rk_increment(c, nw[i], prev_w[i], 0.0, yn, ys, w[i + sy], w[i], w[i - sy]);
+      }
+      if (j == 0) {
+        std::copy_n(v, nx, vn_); // the bottom wall's v, not an unknown
+        continue;
+      }
+      const double vn = a / (g.dyc(j) * g.dyf(j)), vs = a / (g.dyc(j - 1) * g.dyf(j));
+#pragma GCC ivdep
+      for (int i = 0; i < nx; ++i)
+        vn_[i] = v[i] +
+                 c.dt * rk_increment(c, nv[i], prev_v[i], 0.0, vn, vs, v[i + sy], v[i], v[i - sy]);
+    }
 }
 
 } // namespace salto

@@ -15,6 +15,12 @@ struct MomentumRhs {
 };
 
 class EddyViscosity;
+class RoughnessForcing;
+
+// The explicit terms N of one row (j, k): u and w at the cell centres' height
+// y_c(j), v at the face y_f(j) (0 on the bottom wall, j = 0).
+void explicit_terms_row(const ChannelGrid& g, const FlowState& s, double nu,
+                        bool include_y_diffusion, int j, int k, MomentumRhs& out);
 
 // out = -div(u u) + nu (d2/dx2 + d2/dz2 [+ d2/dy2 if include_y_diffusion])
 //       [+ div(2 nu_t S) when an updated SGS model is given].
@@ -32,5 +38,23 @@ struct RkUpdate {
 };
 void rk_explicit_update(const ChannelGrid& g, const RkUpdate& c, const MomentumRhs& n_now,
                         const MomentumRhs& n_old, FlowState& s);
+
+// What N holds: molecular diffusion (nu, its wall-normal part when y is
+// explicit), the SGS stress divergence and the roughness drag when given.
+struct ExplicitTerms {
+  double nu;
+  bool include_y_diffusion;
+  const EddyViscosity* sgs = nullptr;
+  const RoughnessForcing* roughness = nullptr;
+};
+// The fd2 substep's explicit part in one pass over memory: per row N (as
+// convection_and_diffusion, then the SGS divergence and the roughness drag) and
+// the update of rk_explicit_update, the new velocity written to `next` since
+// the rows either side still read the old one. `n` holds N_prev on entry and N
+// on return (each node's N_prev is read only there). Gives the same bits as
+// convection_and_diffusion + RoughnessForcing::add + rk_explicit_update.
+// `next`'s ghosts and walls are the caller's (the boundary conditions).
+void fused_explicit_substep(const ChannelGrid& g, const FlowState& s, const ExplicitTerms& terms,
+                            const RkUpdate& c, MomentumRhs& n, MomentumRhs& next);
 
 } // namespace salto

@@ -25,17 +25,19 @@ RoughnessForcing::RoughnessForcing(const ChannelGrid& g, RoughnessParams params)
 }
 
 void RoughnessForcing::add(const FlowState& s, MomentumRhs& rhs) const {
-  const double a = params_.alpha;
   for (int k = 0; k < g_.nz_local; ++k)
-    for (int j = 0; j < g_.ny; ++j) {
-      const double fc = a * f_centre_[j], ff = a * f_face_[j];
-      if (fc == 0.0 && ff == 0.0) continue;
-      for (int i = 0; i < g_.nx; ++i) {
-        rhs.u(i, j, k) -= fc * std::abs(s.u(i, j, k)) * s.u(i, j, k);
-        rhs.w(i, j, k) -= fc * std::abs(s.w(i, j, k)) * s.w(i, j, k);
-        rhs.v(i, j, k) -= ff * std::abs(s.v(i, j, k)) * s.v(i, j, k);
-      }
-    }
+    for (int j = 0; j < g_.ny; ++j)
+      add_row(s, j, k, rhs);
+}
+
+void RoughnessForcing::add_row(const FlowState& s, int j, int k, MomentumRhs& rhs) const {
+  const double fc = params_.alpha * f_centre_[j], ff = params_.alpha * f_face_[j];
+  if (fc == 0.0 && ff == 0.0) return;
+  for (int i = 0; i < g_.nx; ++i) {
+    rhs.u(i, j, k) -= fc * std::abs(s.u(i, j, k)) * s.u(i, j, k);
+    rhs.w(i, j, k) -= fc * std::abs(s.w(i, j, k)) * s.w(i, j, k);
+    rhs.v(i, j, k) -= ff * std::abs(s.v(i, j, k)) * s.v(i, j, k);
+  }
 }
 
 double RoughnessForcing::max_rate(const FlowState& s) const {

@@ -27,6 +27,7 @@ public:
   RoughnessForcing(const ChannelGrid& g, RoughnessParams params);
   // rhs += f on the velocity nodes of the roughness layers.
   void add(const FlowState& s, MomentumRhs& rhs) const;
+  void add_row(const FlowState& s, int j, int k, MomentumRhs& rhs) const; // row (j, k) only
   // Largest drag rate alpha F |u_i| (1/time) on this rank, for the step limit.
   [[nodiscard]] double max_rate(const FlowState& s) const;
   // The mean drag the layers take from the flow per unit wall area, both
