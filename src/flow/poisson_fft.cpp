@@ -45,10 +45,14 @@ FftPoissonSolver::FftPoissonSolver(const ChannelGrid& grid, MPI_Comm comm, XzSch
 }
 
 void FftPoissonSolver::solve_spectrum(Spectrum& modes) const {
+  solve_modes(modes.data());
+}
+
+void FftPoissonSolver::solve_modes(std::complex<double>* modes) const {
   const int ny = grid_.ny, nz = grid_.nz, na = transform_.nkx_local();
   const std::size_t plane = static_cast<std::size_t>(ny) * na;
   for (int m = 0; m < nz; ++m) {
-    auto* base = modes.data() + m * plane;
+    auto* base = modes + m * plane;
     const double* ip = inv_pivot_.data() + m * plane;
     const double* up = upper_prime_.data() + m * plane;
     const bool has_mean = (m == 0 && transform_.kx_start() == 0 && na > 0);
@@ -75,9 +79,10 @@ void FftPoissonSolver::solve_spectrum(Spectrum& modes) const {
 }
 
 void FftPoissonSolver::solve(const Field3& rhs, Field3& phi) {
-  transform_.forward(rhs, modes_);
-  solve_spectrum(modes_);
-  transform_.inverse(modes_, phi);
+  // In the transform's own buffer: no copy of the spectrum either way.
+  transform_.forward_in_place(rhs);
+  solve_modes(transform_.buffer());
+  transform_.inverse_in_place(phi);
 }
 
 } // namespace salto

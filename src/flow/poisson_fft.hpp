@@ -19,13 +19,14 @@ public:
   void solve(const Field3& rhs, Field3& phi) override;
   // The same solve on a spectrum in place (rhs in, phi out).
   void solve_spectrum(Spectrum& modes) const;
+  // The same on spectrum_size() modes in the [m][j][a] layout.
+  void solve_modes(std::complex<double>* modes) const;
   [[nodiscard]] std::string name() const override { return "fft"; }
   XzTransform& transform() { return transform_; }
 
 private:
   const ChannelGrid& grid_;
   XzTransform transform_;
-  Spectrum modes_;
   // LU factors of the y operator for every (m, a): [m][j][a].
   std::vector<double> lower_, inv_pivot_, upper_prime_;
 };
