@@ -25,6 +25,13 @@ void explicit_terms_row(const ChannelGrid& g, const FlowState& s, double nu,
   const double idyc = 1.0 / g.dyc(j);
   // u and w momentum at the cell-centre height y_c(j).
   const double yn = ydiff / (g.dyf(j + 1) * g.dyc(j)), ys = ydiff / (g.dyf(j) * g.dyc(j));
+  // nu times the Laplacian at node i of q, the wall-normal part with the
+  // coefficients (nu or 0 over the spacings) towards the rows above and below.
+  const auto diffusion = [=](const double* q, int i, double north, double south) {
+    return nu_dx2 * (q[i + 1] - 2.0 * q[i] + q[i - 1]) +
+           nu_dz2 * (q[i + sz] - 2.0 * q[i] + q[i - sz]) + north * (q[i + sy] - q[i]) -
+           south * (q[i] - q[i - sy]);
+  };
   // The rows written are not the rows read: no dependence to check.
 #pragma GCC ivdep
   for (int i = 0; i < nx; ++i) {
@@ -36,10 +43,7 @@ void explicit_terms_row(const ChannelGrid& g, const FlowState& s, double nu,
     const double ut = 0.5 * (u[i + sz] + u[i]), ub = 0.5 * (u[i] + u[i - sz]);
     const double conv_u =
         (ue * ue - uw * uw) * idx + (vn * un - vs * us) * idyc + (wt * ut - wb * ub) * idz;
-    const double diff_u = nu_dx2 * (u[i + 1] - 2.0 * u[i] + u[i - 1]) +
-                          nu_dz2 * (u[i + sz] - 2.0 * u[i] + u[i - sz]) + yn * (u[i + sy] - u[i]) -
-                          ys * (u[i] - u[i - sy]);
-    ru[i] = diff_u - conv_u;
+    ru[i] = diffusion(u, i, yn, ys) - conv_u;
     // w at (x_c i, y_c j, z face k)
     const double we = 0.5 * (w[i + 1] + w[i]), ww = 0.5 * (w[i] + w[i - 1]);
     const double ue2 = 0.5 * (u[i + 1] + u[i + 1 - sz]), uw2 = 0.5 * (u[i] + u[i - sz]);
@@ -48,10 +52,7 @@ void explicit_terms_row(const ChannelGrid& g, const FlowState& s, double nu,
     const double wt2 = 0.5 * (w[i + sz] + w[i]), wb2 = 0.5 * (w[i] + w[i - sz]);
     const double conv_w =
         (ue2 * we - uw2 * ww) * idx + (vn2 * wn - vs2 * ws) * idyc + (wt2 * wt2 - wb2 * wb2) * idz;
-    const double diff_w = nu_dx2 * (w[i + 1] - 2.0 * w[i] + w[i - 1]) +
-                          nu_dz2 * (w[i + sz] - 2.0 * w[i] + w[i - sz]) + yn * (w[i + sy] - w[i]) -
-                          ys * (w[i] - w[i - sy]);
-    rw[i] = diff_w - conv_w;
+    rw[i] = diffusion(w, i, yn, ys) - conv_w;
   }
   if (j == 0) {
     for (int i = 0; i < nx; ++i)
@@ -70,10 +71,7 @@ void explicit_terms_row(const ChannelGrid& g, const FlowState& s, double nu,
     const double ft = (a_lo * w[i + sz - sy] + a_hi * w[i + sz]) * 0.5 * (v[i + sz] + v[i]);
     const double fb = (a_lo * w[i - sy] + a_hi * w[i]) * 0.5 * (v[i] + v[i - sz]);
     const double conv_v = (fe - fw) * idx + (vcn * vcn - vcs * vcs) * idyf + (ft - fb) * idz;
-    const double diff_v = nu_dx2 * (v[i + 1] - 2.0 * v[i] + v[i - 1]) +
-                          nu_dz2 * (v[i + sz] - 2.0 * v[i] + v[i - sz]) +
-                          vnorth * (v[i + sy] - v[i]) - vsouth * (v[i] - v[i - sy]);
-    rv[i] = diff_v - conv_v;
+    rv[i] = diffusion(v, i, vnorth, vsouth) - conv_v;
   }
 }
 
