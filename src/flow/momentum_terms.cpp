@@ -159,25 +159,25 @@ void fused_explicit_substep(const ChannelGrid& g, const FlowState& s, const Expl
       const double* u = s.u.data() + o;
       const double* v = s.v.data() + o;
       const double* w = s.w.data() + o;
-      const double *nu_ = n.u.data() + o, *nv = n.v.data() + o, *nw = n.w.data() + o;
-      double *un = next.u.data() + o, *vn_ = next.v.data() + o, *wn = next.w.data() + o;
+      const double *n_u = n.u.data() + o, *n_v = n.v.data() + o, *n_w = n.w.data() + o;
+      double *u_next = next.u.data() + o, *v_next = next.v.data() + o, *w_next = next.w.data() + o;
       const double yn = a / (g.dyf(j + 1) * g.dyc(j)), ys = a / (g.dyf(j) * g.dyc(j));
 #pragma GCC ivdep
       for (int i = 0; i < nx; ++i) {
-        un[i] = u[i] + c.dt * rk_increment(c, nu_[i], prev_u[i], c.drive, yn, ys, u[i + sy], u[i],
-                                           u[i - sy]);
-        wn[i] = w[i] +
-                c.dt * rk_increment(c, nw[i], prev_w[i], 0.0, yn, ys, w[i + sy], w[i], w[i - sy]);
+        u_next[i] = u[i] + c.dt * rk_increment(c, n_u[i], prev_u[i], c.drive, yn, ys, u[i + sy],
+                                               u[i], u[i - sy]);
+        w_next[i] = w[i] + c.dt * rk_increment(c, n_w[i], prev_w[i], 0.0, yn, ys, w[i + sy], w[i],
+                                               w[i - sy]);
       }
       if (j == 0) {
-        std::copy_n(v, nx, vn_); // the bottom wall's v, not an unknown
+        std::copy_n(v, nx, v_next); // the bottom wall's v, not an unknown
         continue;
       }
       const double vn = a / (g.dyc(j) * g.dyf(j)), vs = a / (g.dyc(j - 1) * g.dyf(j));
 #pragma GCC ivdep
       for (int i = 0; i < nx; ++i)
-        vn_[i] = v[i] +
-                 c.dt * rk_increment(c, nv[i], prev_v[i], 0.0, vn, vs, v[i + sy], v[i], v[i - sy]);
+        v_next[i] = v[i] + c.dt * rk_increment(c, n_v[i], prev_v[i], 0.0, vn, vs, v[i + sy], v[i],
+                                               v[i - sy]);
     }
 }
 
