@@ -22,6 +22,8 @@ class RoughnessForcing;
 void explicit_terms_row(const ChannelGrid& g, const FlowState& s, double nu,
                         bool include_y_diffusion, int j, int k, MomentumRhs& out);
 
+// The separate passes (the fd2 step itself runs fused_explicit_substep below;
+// these stay as its reference and for the x-z path's tests):
 // out = -div(u u) + nu (d2/dx2 + d2/dz2 [+ d2/dy2 if include_y_diffusion])
 //       [+ div(2 nu_t S) when an updated SGS model is given].
 void convection_and_diffusion(const ChannelGrid& g, const FlowState& s, double nu,
