@@ -166,7 +166,13 @@ void ParticleSystem::resolve_overlaps() {
   const std::size_t n_own = store_.size();
   std::vector<char> changed_own(n_own, 1);
   for (int sweep = 0; sweep < 16; ++sweep) {
-    const std::vector<Candidate> c = grains_with_copies(1.0, &changed_own);
+    // Grains migrate after the step: one that flew out of its owner's slab is
+    // met there by grains deeper inside their own slabs than one diameter.
+    double outside = 0.0;
+    for (std::size_t p = 0; p < n_own; ++p)
+      outside = std::max(outside, exchange_.outside_slab(store_.z[p]));
+    const double band = 1.0 + (nranks_ > 1 ? Comm(comm_).max(outside) : 0.0);
+    const std::vector<Candidate> c = grains_with_copies(band, &changed_own);
     const std::vector<Vec3> pos = start_positions(c);
     std::vector<char> changed(c.size());
     for (std::size_t q = 0; q < c.size(); ++q)

@@ -23,6 +23,19 @@ int GrainExchange::owner_of(double z) const {
   return std::clamp(static_cast<int>(it - bounds_.begin()) - 1, 0, nranks_ - 1);
 }
 
+double GrainExchange::outside_slab(double z) const {
+  if (nranks_ == 1) return 0.0;
+  const double slab = lz_ / nranks_;
+  const bool given = !bounds_.empty();
+  const double z_lo = given ? bounds_[rank_] : rank_ * slab;
+  const double z_hi = given ? bounds_[rank_ + 1] : z_lo + slab;
+  const double zw = z - lz_ * std::floor(z / lz_);
+  if (zw >= z_lo && zw < z_hi) return 0.0;
+  const double below = zw < z_lo ? z_lo - zw : z_lo + lz_ - zw;
+  const double above = zw >= z_hi ? zw - z_hi : zw + lz_ - z_hi;
+  return std::min(below, above);
+}
+
 std::vector<double> GrainExchange::band_copies(const std::vector<double>& own_records,
                                                std::size_t width, double band) const {
   std::vector<double> copies;

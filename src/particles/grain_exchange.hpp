@@ -22,6 +22,9 @@ public:
   [[nodiscard]] int owner_of(double z) const;
   [[nodiscard]] bool owns(double z) const { return owner_of(z) == rank_; }
   [[nodiscard]] int ranks() const { return nranks_; }
+  // How far (d, periodic) z lies outside this rank's slab: 0 inside. A grain
+  // has moved so far since the last migration.
+  [[nodiscard]] double outside_slab(double z) const;
 
   // Sends the grains that left this slab to their owners and takes in theirs.
   void migrate(ParticleStore& store, BassetHistory& basset) const;

@@ -1,7 +1,8 @@
 # Grains faster than the bed is long (cases/hard/fast_seams.toml: 15 d per
 # step over a 6 d x 8 d bed, elastic collisions, weight only): every grain
 # kept, finite, none in the bed or overlapping, the total energy conserved to
-# 1e-4 (measured 2e-5); 1 and 2 ranks (slabs 4 d wide) give the same jumps.
+# 1e-4 (measured 2e-5); 1 and 2 ranks (slabs 4 d wide) give the same jumps,
+# at three launch speeds.
 source "$(dirname "$0")/common.sh"
 for np in 1 2; do
   $MPIRUN -np $np "$SALTO" run "$HARD/fast_seams.toml" -o "$WORK/s$np" -q \
@@ -12,6 +13,17 @@ $CHECK "$WORK/s1/summary.json" "${CLEAN[@]}" 'particles.count == 12' \
   'particles.audit.max_collision_energy_gain <= 1e-12' \
   'particles.particle_collisions > 20' || fail "fast grains"
 cmp "$WORK/s1/jumps.csv" "$WORK/s2/jumps.csv" || fail "jumps differ between 1 and 2 ranks"
+# Other launches: grains that fly out of their owner's slab within a step are
+# met there by the other rank's grains when overlaps are pushed apart (before
+# the fix the ranks differed at launch_v 38, 39, 41 and 42).
+for v in 39.0 42.0; do
+  for np in 1 2; do
+    $MPIRUN -np $np "$SALTO" run "$HARD/fast_seams.toml" -o "$WORK/v$v-$np" -q \
+      --set particles.end_time=500.0 --set particles.launch_v=$v
+  done
+  cmp "$WORK/v$v-1/jumps.csv" "$WORK/v$v-2/jumps.csv" ||
+    fail "jumps differ between 1 and 2 ranks at launch_v = $v"
+done
 cmp "$WORK/s1/particles.h5" "$WORK/s2/particles.h5" >/dev/null || \
   /usr/bin/python3 - "$WORK/s1/particles.h5" "$WORK/s2/particles.h5" <<'PY' || fail "final states differ"
 import sys
