@@ -38,7 +38,7 @@ ParticleParams params(const std::vector<std::string>& forces) {
 GrainState fly(const GrainFlight& flight, GrainState s, double h, double t_end) {
   const int n = static_cast<int>(std::lround(t_end / h));
   for (int q = 0; q < n; ++q)
-    s = flight.advance(s, Vec3::Zero(), h, q * h).end;
+    s = flight.advance(s, BassetForce{}, h, q * h).end;
   return s;
 }
 } // namespace
@@ -49,7 +49,7 @@ TEST(GrainFlight, BallisticWithoutDragIsExact) {
   const GrainFlight flight(p, flow, sample_needs(p));
   const GrainState s0{Vec3(0.0, 10.0, 0.0), Vec3(3.0, 2.0, -1.0), Vec3::Zero()};
   const double h = 0.37, g = 1.0 / (p.tau_star * p.inertia());
-  const GrainState e = flight.advance(s0, Vec3::Zero(), h, 0.0).end;
+  const GrainState e = flight.advance(s0, BassetForce{}, h, 0.0).end;
   EXPECT_NEAR(e.x.x(), 3.0 * h, 1e-13);
   EXPECT_NEAR(e.x.y(), 10.0 + 2.0 * h - 0.5 * g * h * h, 1e-12);
   EXPECT_NEAR(e.x.z(), -h, 1e-13);
@@ -92,4 +92,38 @@ TEST(GrainFlight, StiffGrainRelaxesInOneStep) {
   EXPECT_NEAR(e.u.y(), -settling, 1e-6 * settling);
   EXPECT_NEAR(e.u.x(), e.x.y(), 1e-3); // follows the shear flow at its height
   EXPECT_NEAR(e.u.z(), 0.0, 1e-9);
+}
+
+TEST(GrainFlight, BedCrossingOnThePathNotTheChord) {
+  // A fine grain (response time a fifth of the step) leaves the bed upwards,
+  // tops out and settles back through the contact level inside one step. The
+  // chord from start to end crosses the level at once; the path crosses it
+  // after the top. Reference: the same flight in 2000 steps, its first
+  // crossing interpolated between the two steps around it.
+  ParticleParams p = params({"weight", "drag"});
+  p.rp = 1.4;
+  const ShearSampler flow(0.0);
+  const GrainFlight flight(p, flow, sample_needs(p));
+  const GrainState s0{Vec3(0.0, kContactLevel, 0.0), Vec3(1.0, 1.0, 0.0), Vec3::Zero()};
+  const double h = 0.5;
+  const GrainFlight::Result step = flight.advance(s0, BassetForce{}, h, 0.0);
+  ASSERT_LT(step.end.x.y(), kContactLevel);
+  GrainState at;
+  const double tau = GrainFlight::first_crossing(s0, step, h, kContactLevel, at);
+  GrainState s = s0;
+  double reference = -1.0;
+  const int n = 2000;
+  for (int q = 0; q < n && reference < 0.0; ++q) {
+    const GrainState next = flight.advance(s, BassetForce{}, h / n, q * h / n).end;
+    if (next.x.y() < kContactLevel)
+      reference = (q + (s.x.y() - kContactLevel) / (s.x.y() - next.x.y())) * h / n;
+    s = next;
+  }
+  std::printf("[ grain flight ] crossing at %.5f d/u* on the path, %.5f in 2000 steps\n", tau,
+              reference);
+  ASSERT_GT(reference, 0.0);
+  EXPECT_NEAR(tau, reference, 0.05 * reference); // the step's frozen rates against the fine path
+  EXPECT_GT(tau, 0.1 * h);
+  EXPECT_DOUBLE_EQ(at.x.y(), kContactLevel);
+  EXPECT_LT(at.u.y(), 0.0); // coming down
 }

@@ -144,6 +144,37 @@ TEST(Basset, QuadratureOrderOnAnExactIntegral) {
   EXPECT_LT(e3, 2e-3);
 }
 
+TEST(Basset, QuadratureOrderAfterAPartialFirstStep) {
+  // An impact restarts the history inside a step: the first step after it is
+  // phi h long. The slip jumps to w0 at t0, then w = w0 + (t - t0)^2, pushed at
+  // t0 + phi h, t0 + (phi + 1) h, ...: B = (8/3) tau^(3/2) at t_n (tau = t_n - t0)
+  // plus the initial-slip term w0 / sqrt(t - t0), which integral() gives as
+  // its mean over the coming step. Taken as a whole step, the first entry's
+  // weight and the time since t0 would be off by (1 - phi) h: first order.
+  const double phi = 0.3, w0 = 1.0, tau_end = 0.25;
+  auto error = [&](double h, bool phase_known) {
+    BassetHistory full(BassetMethod::Full, 8, h, true);
+    full.resize(1);
+    full.reset(0, Vec3(w0, 0, 0), phase_known ? phi : 1.0);
+    const int n = static_cast<int>(std::lround(tau_end / h));
+    double tau = 0.0;
+    for (int k = 0; k < n; ++k) {
+      tau = (phi + k) * h;
+      full.push(0, Vec3(w0 + tau * tau, 0, 0));
+    }
+    const double exact =
+        (8.0 / 3.0) * tau * std::sqrt(tau) + w0 * 2.0 * (std::sqrt(tau + h) - std::sqrt(tau)) / h;
+    return std::abs(full.integral(0).x() - exact) / exact;
+  };
+  const double e1 = error(0.01, true), e2 = error(0.005, true), e3 = error(0.0025, true);
+  const double order = std::log(e2 / e3) / std::log(2.0), whole = error(0.0025, false);
+  std::printf("[ basset ] first step %.1f h: relative errors %.3e %.3e %.3e, order %.2f; taken "
+              "as a whole step %.3e at h = 0.0025\n",
+              phi, e1, e2, e3, order, whole);
+  EXPECT_GT(order, 1.3);
+  EXPECT_GT(whole, 10.0 * e3);
+}
+
 namespace {
 // v(t) of m dv/dt = -G - K v - beta int v'(tau) / sqrt(pi (t - tau)) dtau... written
 // with the Basset coefficient c: m dv/dt = -G - K v - c int v'/sqrt(t - tau), v(0) = 0.
@@ -198,9 +229,11 @@ TEST(Basset, StokesSettlingFromRestMatchesTheAnalyticSolution) {
     std::printf("[ basset stokes ] v(2e-3) exact %.6e; full quadrature rel. errors dt=h,h/2,h/4: "
                 "%.2e %.2e %.2e (order %.2f); window+tail at h/2: %.2e; drag-only terminal %.3e\n",
                 exact, e1, e2, e3, std::log(e1 / e3) / std::log(4.0), ew, no_basset);
-    EXPECT_LT(e3, 1e-4);
+    // Second order: the force is the history's mean over each step, its own
+    // part implicit (held at its start value instead: 1.7e-4 at h, order 1.0).
+    EXPECT_LT(e3, 1e-6);
     EXPECT_LT(ew, 1e-3);
-    EXPECT_GT(std::log(e1 / e3) / std::log(4.0), 0.8);
+    EXPECT_GT(std::log(e1 / e3) / std::log(4.0), 1.8);
     // The history force matters here: the velocity is well below the drag-only terminal one.
     EXPECT_GT(std::abs(exact - no_basset) / std::abs(no_basset), 0.05);
   }

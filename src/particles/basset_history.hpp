@@ -20,9 +20,20 @@ class BassetHistory {
 public:
   BassetHistory(BassetMethod method, int window, double h, bool initial_slip);
   void resize(std::size_t n);
-  void reset(std::size_t p, const Vec3& w0);
-  // B at the current time of particle p (without the 9/sqrt(pi Re*) factor).
+  // Restarts the history at t0 with slip w0; the step from t0 is first_step
+  // (in units of h, at most 1) long: the rest of a step after an impact.
+  void reset(std::size_t p, const Vec3& w0, double first_step = 1.0);
+  // After a reset with nothing pushed: the first step is a whole one after all.
+  void make_first_step_whole(std::size_t p) { state(p)[kFirstStepSlot] = 1.0; }
+  // B at the current time t_n of particle p (without the 9/sqrt(pi Re*) factor).
   [[nodiscard]] Vec3 integral(std::size_t p) const;
+  // The mean of B over the coming step [t_n, t_n + h] from the steps already
+  // taken; the coming step's own part is own_step_gain() (w_end - last_slip(p)),
+  // w_end the slip at its end. Held at B(t_n) instead, the force lags the
+  // slip by a step: first order in h.
+  [[nodiscard]] Vec3 step_mean(std::size_t p) const;
+  [[nodiscard]] Vec3 last_slip(std::size_t p) const;
+  [[nodiscard]] double own_step_gain(std::size_t p) const;
   // Appends the slip at the end of the step just taken.
   void push(std::size_t p, const Vec3& w_new);
   // Copies the whole state of particle `from` to `to` (for compaction after migration).
@@ -34,8 +45,16 @@ public:
   void unpack(std::size_t p, const double* in);
 
   static constexpr int kTerms = 10;
+  // A first step shorter than this (in h) is taken as this long.
+  static constexpr double kShortestFirstStep = 1e-6;
 
 private:
+  static constexpr int kAtNow = 0, kStepMean = 1;
+  static constexpr std::size_t kFirstStepSlot = 7; // in the header: steps, w_last, w0, this
+  // The history part of B at t_n (kAtNow) or over the coming step (kStepMean).
+  [[nodiscard]] Vec3 history(std::size_t p, int when) const;
+  // The exact kernel weight of the step m steps back, phi h long.
+  [[nodiscard]] double lag_weight(long long m, bool step_mean, double phi) const;
   [[nodiscard]] double* state(std::size_t p) { return data_.data() + p * stride_; }
   [[nodiscard]] const double* state(std::size_t p) const { return data_.data() + p * stride_; }
 
@@ -43,8 +62,9 @@ private:
   int window_;
   double h_;
   bool initial_slip_;
-  std::vector<double> window_weight_; // exact kernel weight of lag m = 0..window-1
-  std::vector<double> tail_decay_, tail_entry_, tail_coefficient_;
+  // Exact kernel weight of lag m = 0..window-1, at t_n and over the coming step.
+  std::vector<double> weight_[2];
+  std::vector<double> tail_decay_, tail_entry_, tail_coefficient_[2];
   // Per particle: [steps, w_last(3), w0(3), spare, tail F (4 x kTerms), ring g (4 x window)]
   // (x, y, z and a zero lane per term and step)
   std::size_t stride_;

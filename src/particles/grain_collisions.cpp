@@ -138,7 +138,7 @@ void ParticleSystem::particle_collisions(const std::vector<Vec3>& start,
         // The collision drove it into the bed: it rebounds there instead.
         x_end.y() = kContactLevel;
         store_.set_position(p, x_end);
-        if (u.y() < 0.0) bed_impact(p, x_end, u, spin, time_ + h);
+        if (u.y() < 0.0) bed_impact(p, x_end, u, spin, time_ + h, 0.0);
         store_.set_velocity(p, u);
         store_.set_spin(p, spin);
       }

@@ -32,6 +32,19 @@ void relax(const Vec3& x0, const Vec3& u0, const Vec3& uf, double k, const Vec3&
   x = x0 + u0 * h + (uf - u0) * (h * (1.0 - phi1)) + a * (h * h * phi2);
 }
 
+// The acceleration a + g (c - u_end) with u_end the end velocity of relax()
+// under it (c = u_f,end - w_last: the step's own Basset part, g its gain per
+// unit mass), solved for u_end: linear, so exact.
+Vec3 with_own_step(const Vec3& u0, const Vec3& uf, double k, const Vec3& a, double h, const Vec3& c,
+                   double g) {
+  if (g == 0.0) return a;
+  double phi1, phi2;
+  exponential_factors(k * h, phi1, phi2);
+  const Vec3 u_end =
+      (u0 + (uf - u0) * (k * h * phi1) + (a + g * c) * (h * phi1)) / (1.0 + g * h * phi1);
+  return a + g * (c - u_end);
+}
+
 Vec3 relax_spin(const Vec3& s0, const Vec3& fluid_rotation, double rate, double h) {
   return s0 + (fluid_rotation - s0) * (-std::expm1(-rate * h));
 }
@@ -61,24 +74,66 @@ GrainFlight::Rates GrainFlight::rates(const FluidSample& f, const Vec3& u, const
   return r;
 }
 
-GrainFlight::Result GrainFlight::advance(const GrainState& start, const Vec3& basset, double h,
-                                         double t) const {
+GrainFlight::Result GrainFlight::advance(const GrainState& start, const BassetForce& basset,
+                                         double h, double t) const {
   // Exponential Heun: predict with the rates at the start, correct with the
-  // mean of the start and predicted rates.
+  // mean of the start and predicted rates. The Basset force is its mean over
+  // the step; the step's own part, gain (w_end - w_last) with w_end = u_f - u
+  // at the end, is taken implicitly: its gain grows as h^(-1/2), and taken
+  // from the predicted end the step would be first order again.
+  const double own_gain = basset.gain * inverse_inertia_;
   const FluidSample f0 = flow_.sample(start.x, t, needs_);
-  const Rates r0 = rates(f0, start.u, start.spin, basset);
+  const Rates r0 = rates(f0, start.u, start.spin, basset.history);
   Result out;
   GrainState& e = out.end;
-  relax(start.x, start.u, f0.u, r0.k, r0.a, h, e.x, e.u);
+  const Vec3 a0 = with_own_step(start.u, f0.u, r0.k, r0.a, h, f0.u - basset.last_slip, own_gain);
+  relax(start.x, start.u, f0.u, r0.k, a0, h, e.x, e.u);
   e.spin = relax_spin(start.spin, 0.5 * f0.vorticity, r0.spin_rate, h);
   const FluidSample f1 = flow_.sample(e.x, t + h, needs_);
-  const Rates r1 = rates(f1, e.u, e.spin, basset);
-  relax(start.x, start.u, 0.5 * (f0.u + f1.u), 0.5 * (r0.k + r1.k), 0.5 * (r0.a + r1.a), h, e.x,
-        e.u);
+  const Rates r1 = rates(f1, e.u, e.spin, basset.history);
+  const Vec3 uf = 0.5 * (f0.u + f1.u);
+  const double k = 0.5 * (r0.k + r1.k);
+  const Vec3 a =
+      with_own_step(start.u, uf, k, 0.5 * (r0.a + r1.a), h, f1.u - basset.last_slip, own_gain);
+  relax(start.x, start.u, uf, k, a, h, e.x, e.u);
   e.spin = relax_spin(start.spin, 0.25 * (f0.vorticity + f1.vorticity),
                       0.5 * (r0.spin_rate + r1.spin_rate), h);
   out.slip_end = f1.u - e.u;
+  out.k = k;
+  out.uf = uf;
+  out.a = a;
   return out;
+}
+
+double GrainFlight::first_crossing(const GrainState& start, const Result& step, double h,
+                                   double level, GrainState& at) {
+  auto along = [&](double tau, Vec3& x, Vec3& u) {
+    relax(start.x, start.u, step.uf, step.k, step.a, tau, x, u);
+  };
+  Vec3 x, u;
+  // The first of eight stops below the level brackets the crossing (a path
+  // that rises first and comes down needs a stop after its top), then bisection.
+  constexpr int kStops = 8, kHalvings = 50;
+  double lo = 0.0, hi = h;
+  for (int i = 1; i <= kStops; ++i) {
+    const double tau = h * i / kStops;
+    along(tau, x, u);
+    if (x.y() < level) {
+      hi = tau;
+      break;
+    }
+    lo = tau;
+  }
+  for (int n = 0; n < kHalvings && hi - lo > 1e-15 * h; ++n) {
+    const double mid = 0.5 * (lo + hi);
+    along(mid, x, u);
+    (x.y() < level ? hi : lo) = mid;
+  }
+  along(hi, at.x, at.u);
+  at.x.y() = level;
+  const double lambda = hi / h;
+  at.spin = start.spin + lambda * (step.end.spin - start.spin);
+  return hi;
 }
 
 } // namespace salto

@@ -22,6 +22,17 @@ struct GrainState {
   Vec3 x, u, spin;
 };
 
+// The Basset force (per unit volume) over a step: its mean from the history
+// already taken, plus the step's own part, linear in the slip w_end at its end.
+struct BassetForce {
+  Vec3 history = Vec3::Zero();
+  Vec3 last_slip = Vec3::Zero(); // the slip the history ends with
+  double gain = 0.0;
+  [[nodiscard]] Vec3 with_end_slip(const Vec3& w_end) const {
+    return history + gain * (w_end - last_slip);
+  }
+};
+
 class GrainFlight {
 public:
   GrainFlight(const ParticleParams& params, const FlowSampler& flow, const SampleNeeds& needs);
@@ -29,12 +40,24 @@ public:
   struct Result {
     GrainState end;
     Vec3 slip_end; // u_f - u at the end of the step, for the history integral
+    // The corrector's frozen rates, which `end` solves for exactly: the drag
+    // rate k, the fluid velocity relaxed towards and the other forces' acceleration.
+    double k = 0.0;
+    Vec3 uf = Vec3::Zero(), a = Vec3::Zero();
   };
-  // Free flight over h from `start` at time t, with the Basset force
-  // (per unit volume) held at `basset` over the step. Second order for smooth
-  // flow, exact for frozen rates.
-  [[nodiscard]] Result advance(const GrainState& start, const Vec3& basset, double h,
+  // Free flight over h from `start` at time t, with the Basset force's mean
+  // over the step from `basset` (its own part from the predicted end slip).
+  // Second order for smooth flow, exact for frozen rates.
+  [[nodiscard]] Result advance(const GrainState& start, const BassetForce& basset, double h,
                                double t) const;
+
+  // The first time in (0, h] at which the path of a step (its frozen rates
+  // from `start`) comes down through height `level`, where the step ends below
+  // it: on the path, not the chord, so a stiff grain that rises off the bed
+  // and settles back inside one step lands where it does. Position and
+  // velocity there in `at` (spin interpolated along the step).
+  [[nodiscard]] static double first_crossing(const GrainState& start, const Result& step, double h,
+                                             double level, GrainState& at);
 
 private:
   // The frozen rates at one point: drag rate k (1/time), the other forces as

@@ -14,6 +14,11 @@
 
 namespace salto {
 
+namespace {
+// What is left of a step below this (d/u*) is its end.
+constexpr double kEndOfStep = 1e-14;
+} // namespace
+
 ParticleSystem::ParticleSystem(const ParticleRunSetup& setup, const FlowSampler& flow,
                                MPI_Comm comm)
     : setup_(setup), flow_(flow), comm_(comm), needs_(sample_needs(setup.params)),
@@ -81,7 +86,8 @@ void ParticleSystem::come_to_rest(std::size_t p, Vec3& x, Vec3& u, Vec3& spin) {
   ++counters_.rest_events;
 }
 
-void ParticleSystem::bed_impact(std::size_t p, Vec3& x, Vec3& u, Vec3& spin, double t_impact) {
+void ParticleSystem::bed_impact(std::size_t p, Vec3& x, Vec3& u, Vec3& spin, double t_impact,
+                                double rest_of_step) {
   ScopedTimer timer(timers_.slot("bed_collision"));
   const ParticleParams& P = setup_.params;
   store_.set_position(p, x);
@@ -103,7 +109,8 @@ void ParticleSystem::bed_impact(std::size_t p, Vec3& x, Vec3& u, Vec3& spin, dou
   store_.jump_steps[p] = 0;
   if (u.y() < P.rest_speed) come_to_rest(p, x, u, spin);
   if (P.forces.has(Force::Basset) && P.basset_reset == BassetReset::AtCollision)
-    basset_.reset(p, flow_.sample(x, t_impact, kVelocityOnly).u - u);
+    basset_.reset(p, flow_.sample(x, t_impact, kVelocityOnly).u - u,
+                  rest_of_step > kEndOfStep ? rest_of_step / setup_.dt : 1.0);
 }
 
 void ParticleSystem::advance_particle(std::size_t p) {
@@ -132,15 +139,20 @@ void ParticleSystem::advance_particle(std::size_t p) {
   const Vec3 weight =
       setup_.params.forces.has(Force::Weight) ? submerged_weight(setup_.params) : Vec3::Zero();
   const double s = setup_.params.s();
-  for (int sub = 0; sub < 8 && h_left > 1e-14; ++sub) {
-    // The history force is held at its value at the start of the (sub)step:
-    // an impact resets it.
-    const Vec3 basset = setup_.params.forces.has(Force::Basset)
-                            ? Vec3(basset_coefficient_ * basset_.integral(p))
-                            : Vec3::Zero();
+  const bool basset_restarts = setup_.params.forces.has(Force::Basset) &&
+                               setup_.params.basset_reset == BassetReset::AtCollision;
+  bool slip_is_the_steps = true; // slip_end ends what the history holds
+  for (int sub = 0; sub < 8 && h_left > kEndOfStep; ++sub) {
+    // The history force's mean over the (rest of the) step; an impact
+    // restarts the history, and what is left of the step is its first step.
+    BassetForce basset;
+    if (setup_.params.forces.has(Force::Basset))
+      basset = {basset_coefficient_ * basset_.step_mean(p), basset_.last_slip(p),
+                basset_coefficient_ * basset_.own_step_gain(p)};
     const GrainFlight::Result flight = flight_.advance({x, u, spin}, basset, h_left, t);
     const GrainState& f = flight.end;
     slip_end = flight.slip_end;
+    slip_is_the_steps = true;
     if (f.x.y() >= kContactLevel) {
       if (impulse_sink_) impulse += s * (f.u - u) - weight * h_left;
       x = f.x, u = f.u, spin = f.spin;
@@ -149,24 +161,30 @@ void ParticleSystem::advance_particle(std::size_t p) {
       h_left = 0.0;
       break;
     }
-    // The centre crosses the contact level inside the step: go back to the crossing.
-    const double dy = x.y() - f.x.y();
-    const double lambda = dy > 0.0 ? std::clamp((x.y() - kContactLevel) / dy, 0.0, 1.0) : 0.0;
-    const Vec3 xc = x + lambda * (f.x - x), uc = u + lambda * (f.u - u);
-    const Vec3 sc = spin + lambda * (f.spin - spin);
-    if (impulse_sink_) impulse += s * (uc - u) - weight * (lambda * h_left);
-    t += lambda * h_left;
-    h_left -= lambda * h_left;
-    x = xc, u = uc, spin = sc;
+    // The centre comes down through the contact level inside the step: go
+    // back to the crossing on the step's path.
+    GrainState c;
+    const double tau = GrainFlight::first_crossing({x, u, spin}, flight, h_left, kContactLevel, c);
+    if (impulse_sink_) impulse += s * (c.u - u) - weight * tau;
+    t += tau;
+    h_left -= tau;
+    x = c.x, u = c.u, spin = c.spin;
     ++store_.jump_steps[p];
-    bed_impact(p, x, u, spin, t);
+    bed_impact(p, x, u, spin, t, h_left);
+    // Restarted at the step's end, the history's first step is the next one.
+    if (basset_restarts) slip_is_the_steps = false;
     if (store_.resting[p]) break;
   }
   ++store_.jump_steps[p];
   store_.set_position(p, x);
   store_.set_velocity(p, u);
   store_.set_spin(p, spin);
-  if (setup_.params.forces.has(Force::Basset) && !store_.resting[p]) basset_.push(p, slip_end);
+  if (setup_.params.forces.has(Force::Basset) && !store_.resting[p]) {
+    if (slip_is_the_steps)
+      basset_.push(p, slip_end);
+    else // restarted with nothing flown after it: the next step is its first
+      basset_.make_first_step_whole(p);
+  }
   if (impulse_sink_) impulse_sink_(x, impulse);
 }
 

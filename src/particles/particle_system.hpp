@@ -105,7 +105,10 @@ public:
 
 private:
   void advance_particle(std::size_t p);
-  void bed_impact(std::size_t p, Vec3& x, Vec3& u, Vec3& spin, double t_impact);
+  // A rebound from the bed at t_impact, with rest_of_step (d/u*) of the
+  // step still to fly after it (0 at a step's end): the history restarts there.
+  void bed_impact(std::size_t p, Vec3& x, Vec3& u, Vec3& spin, double t_impact,
+                  double rest_of_step);
   void record_jump_end(std::size_t p, double t_impact);
   void come_to_rest(std::size_t p, Vec3& x, Vec3& u, Vec3& spin);
   void stop_on_nonfinite_grains() const; // throws NumericalError (collective)

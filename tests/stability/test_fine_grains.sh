@@ -2,8 +2,12 @@
 # below the step): bounded (never faster than their launch: the stiff
 # integrator must not overshoot), finite, none in the bed, and their transport
 # speed (sum of jump lengths over time) between 0 and the fluid's at 1 d, and
-# within 25 % of the same grains' at a step ten times smaller (measured 18 %:
-# hops of two or three steps are not resolved at the large step).
+# within 25 % of the same grains' at a step ten times smaller (measured 24 %:
+# hops of two or three steps are not resolved at the large step). The impact is
+# found on the step's path: found on the chord, a grain that rose off the bed
+# and settled back inside one step hit it again at once, and from about two
+# response times per step the grains stopped hopping (transport 0.001 u*
+# without the Basset force, which had hidden it).
 source "$(dirname "$0")/common.sh"
 for dt in 1.0 0.1; do
   "$SALTO" run "$HARD/fine_grains.toml" -o "$WORK/f$dt" -q --set particles.end_time=2000.0 \
