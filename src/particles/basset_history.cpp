@@ -31,7 +31,8 @@ Eigen::Map<Lanes> lanes(double* p) {
 } // namespace
 
 BassetHistory::BassetHistory(BassetMethod method, int window, double h, bool initial_slip)
-    : method_(method), window_(window), h_(h), initial_slip_(initial_slip),
+    : method_(method), window_(window), h_(h), sqrt_h_(std::sqrt(h)),
+      whole_step_gain_(4.0 / (3.0 * std::sqrt(h))), initial_slip_(initial_slip),
       stride_(kHeader + kLanes * kTerms + kLanes * static_cast<std::size_t>(window)) {
   for (int m = 0; m < window; ++m) {
     weight_[kAtNow].push_back(lag_weight(m, false, 1.0));
@@ -58,10 +59,9 @@ double BassetHistory::lag_weight(long long m, bool step_mean, double phi) const 
   // t in [t_n, t_n + h], (4/3) sqrt(h) ((m + 1 + phi)^(3/2) - (m + phi)^(3/2)
   // - (m + 1)^(3/2) + m^(3/2)) / phi.
   const auto q = static_cast<double>(m);
-  const double sh = std::sqrt(h_);
-  if (!step_mean) return 2.0 * sh * (std::sqrt(q + phi) - std::sqrt(q)) / phi;
+  if (!step_mean) return 2.0 * sqrt_h_ * (std::sqrt(q + phi) - std::sqrt(q)) / phi;
   auto p32 = [](double v) { return v * std::sqrt(v); };
-  return (4.0 / 3.0) * sh * (p32(q + 1.0 + phi) - p32(q + phi) - p32(q + 1.0) + p32(q)) / phi;
+  return (4.0 / 3.0) * sqrt_h_ * (p32(q + 1.0 + phi) - p32(q + phi) - p32(q + 1.0) + p32(q)) / phi;
 }
 
 void BassetHistory::resize(std::size_t n) {
@@ -96,8 +96,9 @@ double BassetHistory::own_step_gain(std::size_t p) const {
   // the step of 2 sqrt(t - t_n): (4/3) sqrt(phi h); phi < 1 for the part of a
   // step left after the impact that restarted the history.
   const double* s = state(p);
-  const double phi = s[0] == 0.0 && s[kFirstStepSlot] > 0.0 ? s[kFirstStepSlot] : 1.0;
-  return 4.0 / (3.0 * std::sqrt(phi * h_));
+  if (s[0] == 0.0 && s[kFirstStepSlot] > 0.0 && s[kFirstStepSlot] < 1.0)
+    return 4.0 / (3.0 * std::sqrt(s[kFirstStepSlot] * h_));
+  return whole_step_gain_;
 }
 
 Vec3 BassetHistory::history(std::size_t p, int when) const {
@@ -143,11 +144,10 @@ Vec3 BassetHistory::history(std::size_t p, int when) const {
     // w0 / sqrt(t - t0) averaged over the coming step (singular at t0: the
     // mean is what a step can use, at t_n and over the step alike); t_n - t0
     // is (steps - 1 + phi) h after the first step, phi h long.
-    const double sh = std::sqrt(h_);
-    double avg = 2.0 / (std::sqrt(phi) * sh);
+    double avg = 2.0 / (std::sqrt(phi) * sqrt_h_);
     if (steps > 0) {
       const double tn = static_cast<double>(steps) - 1.0 + phi;
-      avg = 2.0 * (std::sqrt(tn + 1.0) - std::sqrt(tn)) / sh;
+      avg = 2.0 * (std::sqrt(tn + 1.0) - std::sqrt(tn)) / sqrt_h_;
     }
     for (int c = 0; c < 3; ++c)
       b[c] += s[4 + c] * avg;

@@ -60,7 +60,8 @@ private:
 
   BassetMethod method_;
   int window_;
-  double h_;
+  double h_, sqrt_h_;
+  double whole_step_gain_; // own_step_gain of a whole step
   bool initial_slip_;
   // Exact kernel weight of lag m = 0..window-1, at t_n and over the coming step.
   std::vector<double> weight_[2];

@@ -23,12 +23,16 @@ int GrainExchange::owner_of(double z) const {
   return std::clamp(static_cast<int>(it - bounds_.begin()) - 1, 0, nranks_ - 1);
 }
 
-double GrainExchange::outside_slab(double z) const {
-  if (nranks_ == 1) return 0.0;
+std::pair<double, double> GrainExchange::slab_edges() const {
   const double slab = lz_ / nranks_;
   const bool given = !bounds_.empty();
   const double z_lo = given ? bounds_[rank_] : rank_ * slab;
-  const double z_hi = given ? bounds_[rank_ + 1] : z_lo + slab;
+  return {z_lo, given ? bounds_[rank_ + 1] : z_lo + slab};
+}
+
+double GrainExchange::outside_slab(double z) const {
+  if (nranks_ == 1) return 0.0;
+  const auto [z_lo, z_hi] = slab_edges();
   const double zw = z - lz_ * std::floor(z / lz_);
   if (zw >= z_lo && zw < z_hi) return 0.0;
   const double below = zw < z_lo ? z_lo - zw : z_lo + lz_ - zw;
@@ -40,10 +44,7 @@ std::vector<double> GrainExchange::band_copies(const std::vector<double>& own_re
                                                std::size_t width, double band) const {
   std::vector<double> copies;
   if (nranks_ == 1) return copies;
-  const double slab = lz_ / nranks_;
-  const bool given = !bounds_.empty();
-  const double z_lo = given ? bounds_[rank_] : rank_ * slab;
-  const double z_hi = given ? bounds_[rank_ + 1] : z_lo + slab;
+  const auto [z_lo, z_hi] = slab_edges();
   std::vector<double> to_down, to_up;
   for (std::size_t q = 0; q + width <= own_records.size(); q += width) {
     const double* rec = own_records.data() + q;

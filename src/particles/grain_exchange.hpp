@@ -6,6 +6,7 @@
 // grains live in a channel, or split the bed footprint evenly.
 #include <mpi.h>
 
+#include <utility>
 #include <vector>
 
 #include "particles/basset_history.hpp"
@@ -36,6 +37,8 @@ public:
                                                 std::size_t width, double band) const;
 
 private:
+  // This rank's slab [z_lo, z_hi), d.
+  [[nodiscard]] std::pair<double, double> slab_edges() const;
   double lz_;
   std::vector<double> bounds_;
   MPI_Comm comm_;

@@ -22,27 +22,22 @@ void exponential_factors(double z, double& phi1, double& phi2) {
 }
 
 // Exact solution over h of du/dt = k (u_f - u) + a with k, u_f, a frozen:
-// stable and exact however small 1/k is against h.
-void relax(const Vec3& x0, const Vec3& u0, const Vec3& uf, double k, const Vec3& a, double h,
-           Vec3& x, Vec3& u) {
+// stable and exact however small 1/k is against h. With g > 0 the
+// acceleration is a + g (c - u_end) (c = u_f,end - w_last: the step's own
+// Basset part, g its gain per unit mass), solved for u_end: linear, so exact.
+// Returns the acceleration it used.
+Vec3 relax(const Vec3& x0, const Vec3& u0, const Vec3& uf, double k, Vec3 a, double h, Vec3& x,
+           Vec3& u, const Vec3& c = Vec3::Zero(), double g = 0.0) {
   double phi1, phi2;
   exponential_factors(k * h, phi1, phi2);
   const double decay = k * h * phi1; // 1 - e^{-kh}
+  if (g != 0.0) {
+    const Vec3 u_end = (u0 + (uf - u0) * decay + (a + g * c) * (h * phi1)) / (1.0 + g * h * phi1);
+    a += g * (c - u_end);
+  }
   u = u0 + (uf - u0) * decay + a * (h * phi1);
   x = x0 + u0 * h + (uf - u0) * (h * (1.0 - phi1)) + a * (h * h * phi2);
-}
-
-// The acceleration a + g (c - u_end) with u_end the end velocity of relax()
-// under it (c = u_f,end - w_last: the step's own Basset part, g its gain per
-// unit mass), solved for u_end: linear, so exact.
-Vec3 with_own_step(const Vec3& u0, const Vec3& uf, double k, const Vec3& a, double h, const Vec3& c,
-                   double g) {
-  if (g == 0.0) return a;
-  double phi1, phi2;
-  exponential_factors(k * h, phi1, phi2);
-  const Vec3 u_end =
-      (u0 + (uf - u0) * (k * h * phi1) + (a + g * c) * (h * phi1)) / (1.0 + g * h * phi1);
-  return a + g * (c - u_end);
+  return a;
 }
 
 Vec3 relax_spin(const Vec3& s0, const Vec3& fluid_rotation, double rate, double h) {
@@ -86,16 +81,14 @@ GrainFlight::Result GrainFlight::advance(const GrainState& start, const BassetFo
   const Rates r0 = rates(f0, start.u, start.spin, basset.history);
   Result out;
   GrainState& e = out.end;
-  const Vec3 a0 = with_own_step(start.u, f0.u, r0.k, r0.a, h, f0.u - basset.last_slip, own_gain);
-  relax(start.x, start.u, f0.u, r0.k, a0, h, e.x, e.u);
+  relax(start.x, start.u, f0.u, r0.k, r0.a, h, e.x, e.u, f0.u - basset.last_slip, own_gain);
   e.spin = relax_spin(start.spin, 0.5 * f0.vorticity, r0.spin_rate, h);
   const FluidSample f1 = flow_.sample(e.x, t + h, needs_);
   const Rates r1 = rates(f1, e.u, e.spin, basset.history);
   const Vec3 uf = 0.5 * (f0.u + f1.u);
   const double k = 0.5 * (r0.k + r1.k);
-  const Vec3 a =
-      with_own_step(start.u, uf, k, 0.5 * (r0.a + r1.a), h, f1.u - basset.last_slip, own_gain);
-  relax(start.x, start.u, uf, k, a, h, e.x, e.u);
+  const Vec3 a = relax(start.x, start.u, uf, k, 0.5 * (r0.a + r1.a), h, e.x, e.u,
+                       f1.u - basset.last_slip, own_gain);
   e.spin = relax_spin(start.spin, 0.25 * (f0.vorticity + f1.vorticity),
                       0.5 * (r0.spin_rate + r1.spin_rate), h);
   out.slip_end = f1.u - e.u;

@@ -141,7 +141,7 @@ void ParticleSystem::advance_particle(std::size_t p) {
   const double s = setup_.params.s();
   const bool basset_restarts = setup_.params.forces.has(Force::Basset) &&
                                setup_.params.basset_reset == BassetReset::AtCollision;
-  bool slip_is_the_steps = true; // slip_end ends what the history holds
+  bool slip_end_is_new = true; // flown since the history last restarted: slip_end is pushed
   for (int sub = 0; sub < 8 && h_left > kEndOfStep; ++sub) {
     // The history force's mean over the (rest of the) step; an impact
     // restarts the history, and what is left of the step is its first step.
@@ -152,7 +152,7 @@ void ParticleSystem::advance_particle(std::size_t p) {
     const GrainFlight::Result flight = flight_.advance({x, u, spin}, basset, h_left, t);
     const GrainState& f = flight.end;
     slip_end = flight.slip_end;
-    slip_is_the_steps = true;
+    slip_end_is_new = true;
     if (f.x.y() >= kContactLevel) {
       if (impulse_sink_) impulse += s * (f.u - u) - weight * h_left;
       x = f.x, u = f.u, spin = f.spin;
@@ -172,7 +172,7 @@ void ParticleSystem::advance_particle(std::size_t p) {
     ++store_.jump_steps[p];
     bed_impact(p, x, u, spin, t, h_left);
     // Restarted at the step's end, the history's first step is the next one.
-    if (basset_restarts) slip_is_the_steps = false;
+    if (basset_restarts) slip_end_is_new = false;
     if (store_.resting[p]) break;
   }
   ++store_.jump_steps[p];
@@ -180,7 +180,7 @@ void ParticleSystem::advance_particle(std::size_t p) {
   store_.set_velocity(p, u);
   store_.set_spin(p, spin);
   if (setup_.params.forces.has(Force::Basset) && !store_.resting[p]) {
-    if (slip_is_the_steps)
+    if (slip_end_is_new)
       basset_.push(p, slip_end);
     else // restarted with nothing flown after it: the next step is its first
       basset_.make_first_step_whole(p);
