@@ -74,9 +74,26 @@ void H5File::write_field(const std::string& name, const Field3& f, int ny_extent
     throw std::runtime_error(path_ + ": cannot write dataset " + name);
 }
 
-void H5File::read_field(const std::string& name, Field3& f, int ny_extent, const ChannelGrid& g) {
+H5Handle H5File::open_dataset(const std::string& name) const {
   H5Handle dset(H5Dopen2(file_.get(), name.c_str(), H5P_DEFAULT), H5Dclose);
   if (!dset.valid()) throw InputError(path_ + ": no dataset '" + name + "'");
+  // salto writes 8-byte floats, stored whole: a corrupt header can claim an
+  // element type or a layout (gigabyte elements, chunks) that makes libhdf5
+  // allocate and fill gigabytes of conversion buffers before it fails.
+  const H5Handle type(H5Dget_type(dset.get()), H5Tclose);
+  const H5Handle dcpl(H5Dget_create_plist(dset.get()), H5Pclose);
+  if (!type.valid() || H5Tget_class(type.get()) != H5T_FLOAT || H5Tget_size(type.get()) != 8)
+    throw InputError(path_ + ": dataset '" + name +
+                     "' does not hold 8-byte floats (a corrupt or foreign file)");
+  if (!dcpl.valid() || H5Pget_layout(dcpl.get()) != H5D_CONTIGUOUS)
+    throw InputError(
+        path_ + ": dataset '" + name +
+        "' is not stored contiguously, as salto writes it (a corrupt or foreign file)");
+  return dset;
+}
+
+void H5File::read_field(const std::string& name, Field3& f, int ny_extent, const ChannelGrid& g) {
+  const H5Handle dset = open_dataset(name);
   H5Handle space(H5Dget_space(dset.get()), H5Sclose);
   hsize_t dims[3] = {0, 0, 0};
   if (H5Sget_simple_extent_ndims(space.get()) != 3 ||
@@ -122,8 +139,7 @@ void H5File::write_array(const std::string& name, const std::vector<double>& val
 }
 
 std::vector<double> H5File::read_array(const std::string& name) {
-  H5Handle dset(H5Dopen2(file_.get(), name.c_str(), H5P_DEFAULT), H5Dclose);
-  if (!dset.valid()) throw InputError(path_ + ": no dataset '" + name + "'");
+  const H5Handle dset = open_dataset(name);
   H5Handle space(H5Dget_space(dset.get()), H5Sclose);
   const hssize_t n = H5Sget_simple_extent_npoints(space.get());
   // salto's files store their datasets whole and uncompressed: a size the

@@ -62,6 +62,8 @@ public:
   [[nodiscard]] hid_t id() const { return file_.get(); }
 
 private:
+  // The dataset, refused (InputError) unless it holds contiguous 8-byte floats.
+  [[nodiscard]] H5Handle open_dataset(const std::string& name) const;
   H5Handle file_;
   MPI_Comm comm_;
   std::string path_;
