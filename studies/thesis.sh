@@ -21,6 +21,9 @@ THESIS_DEVELOP_TIME=${THESIS_DEVELOP_TIME:-30.0}
 THESIS_SETTLE_TIME=${THESIS_SETTLE_TIME:-2.0}
 THESIS_GRAIN_TIME=${THESIS_GRAIN_TIME:-7.3}
 THESIS_COARSE_GRID=${THESIS_COARSE_GRID:-"60 56 50"}
+# The develop phase only has to reach developed turbulence (no statistics are
+# kept from it), so it takes the largest step the scheme holds at 590.
+THESIS_DEVELOP_CFL=${THESIS_DEVELOP_CFL:-2.0}
 # Keys for the flow on top of cases/thesis.toml, for develop and run alike
 # (e.g. the smooth wall the thesis had: THESIS_FLOW_KEYS="flow.roughness.height=0
 # flow.roughness.alpha=0"); words, each one key=value.
@@ -35,8 +38,9 @@ if [ ! -f "$THESIS_STATE" ]; then
   echo "thesis: no developed state at $THESIS_STATE: developing the rough 590 LES from the" \
        "initial condition for $THESIS_DEVELOP_TIME h/u_tau on the coarse grid $THESIS_COARSE_GRID"
   SALTO=$SALTO RANKS=$RANKS DEVELOP_TIME=$THESIS_DEVELOP_TIME DEVELOP_GRID=$THESIS_COARSE_GRID \
-    bash studies/develop_state.sh cases/thesis_flow.toml "$THESIS_STATE" "${THESIS_FLOW_KEYS[@]}"
-  timing+=("develop from the initial condition on $THESIS_COARSE_GRID ($THESIS_DEVELOP_TIME h/u_tau): $(( $(date +%s) - start )) s")
+    bash studies/develop_state.sh cases/thesis_flow.toml "$THESIS_STATE" \
+    --set flow.time.cfl="$THESIS_DEVELOP_CFL" "${THESIS_FLOW_KEYS[@]}"
+  timing+=("develop from the initial condition on $THESIS_COARSE_GRID ($THESIS_DEVELOP_TIME h/u_tau, CFL $THESIS_DEVELOP_CFL): $(( $(date +%s) - start )) s")
 fi
 # A new run from the stored flow (flow.init.type = "state", not a restart: the
 # groups are new); on another grid its small scales grow for a while first.

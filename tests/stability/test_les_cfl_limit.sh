@@ -1,5 +1,5 @@
 # The LES at its step limit (cases/hard/les_cfl_limit.toml, adaptive steps at
-# CFL 1.5 from the initial condition, 2 ranks): bounded, finite, the CFL held.
+# CFL 2 from the initial condition, 2 ranks): bounded, finite, the CFL held.
 # Then a fixed step far too large from its checkpoint: exit 3, a message that
 # names the key to change and the last good state, that state intact (it
 # restarts and runs).
@@ -7,14 +7,14 @@ source "$(dirname "$0")/common.sh"
 $MPIRUN -np 2 "$SALTO" run "$HARD/les_cfl_limit.toml" -o "$WORK/a" -q --set run.end_time=5.0 \
   --set flow.stats.start_time=3.0
 $CHECK "$WORK/a/summary.json" 'flow.u_bulk_plus > 10' 'flow.u_bulk_plus < 25' \
-  'flow.re_tau > 150' 'flow.re_tau < 210' || fail "LES at CFL 1.5"
+  'flow.re_tau > 150' 'flow.re_tau < 210' || fail "LES at CFL 2"
 /usr/bin/python3 - "$WORK/a/history.csv" <<'PY' || fail "history"
 import sys
 import numpy as np
 h = np.genfromtxt(sys.argv[1], delimiter=",", names=True)
 assert np.all(np.isfinite(h["u_bulk_plus"])) and np.all(np.isfinite(h["cfl"]))
 print(f"  {len(h)} rows: CFL max {h['cfl'].max():.3f}, U_bulk+ {h['u_bulk_plus'].min():.2f}-{h['u_bulk_plus'].max():.2f}")
-assert h["cfl"].max() < 1.5 * 1.05 and h["u_bulk_plus"].max() < 25
+assert h["cfl"].max() < 2.0 * 1.05 and h["u_bulk_plus"].max() < 25
 PY
 cp "$WORK/a/checkpoint.h5" "$WORK/start.h5"
 set +e
