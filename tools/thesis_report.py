@@ -353,13 +353,26 @@ def collisions(res, have, md, figures):
         save(fig, figures / "thesis_fig4-4.png")
 
 
+def longest_lags(have):
+    """'Lags reach N d/u*' with the groups whose longest lag differs named."""
+    to = {f"{p}_{tag(t)}": g["gammas"]["gamma_x_inter"]["to"]
+          for (p, t), g in sorted(have.items(), key=lambda kv: (kv[0][1], kv[0][0]))
+          if "gammas" in g and g["gammas"]["gamma_x_inter"].get("to") is not None}
+    if not to:
+        return ""
+    values = list(to.values())
+    common = max(set(values), key=values.count)
+    others = [f"{fmt(v, 1)} in {name}" for name, v in to.items() if v != common]
+    return f" Lags reach {fmt(common, 1)} d/u*" + (f" ({', '.join(others)})." if others else ".")
+
+
 def dispersion(res, have, md, figures):
     md += ["## Tables 4-2 to 4-5: dispersion exponents (ours / thesis)", "",
            "Fitted in log-log over the range given (d/u*): local from the first lag to half a "
            "mean jump, intermediate from four mean jumps to the longest lag; +- the spread, half "
            "the difference of the exponents fitted on the two halves of the range. Every group "
-           "records them; the thesis's tables are the concentration groups'. Lags reach 100 d/u* "
-           "(200 in c07_179 and c07_267, which also trace 20 grains).", ""]
+           "records them; the thesis's tables are the concentration groups'." + longest_lags(have),
+           ""]
     for key, table in TABLE_OF.items():
         md += [f"### Table {table}: {key}", "", "| group | ours | range (d/u*) | thesis |",
                "|---|---|---|---|"]
