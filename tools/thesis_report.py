@@ -25,7 +25,6 @@ spin), thesis_fig4-3.png (share of the grains' time, the thesis's two
 categories), thesis_fig4-4.png (collisions per grain: counted and kinetic
 theory), thesis_fig4-20.png (intermediate-range gammas beside the thesis's).
 """
-import csv
 import json
 import math
 import sys
@@ -84,10 +83,9 @@ def r4(x):
 
 def batch_means(jumps, column):
     """Mean, std, standard error and effective jump count from time batches."""
-    if len(jumps) < 2 * BATCHES:
+    if len(jumps["start_time"]) < 2 * BATCHES:
         return {"mean": None, "std": None, "se": None, "n_eff": None}
-    jumps = sorted(jumps, key=lambda j: j["start_time"])
-    values = np.array([j[column] for j in jumps])
+    values = jumps[column]  # read_jumps leaves them in start-time order
     blocks = np.array_split(values, BATCHES)
     means = np.array([b.mean() for b in blocks])
     se = means.std(ddof=1) / math.sqrt(BATCHES)
@@ -97,11 +95,17 @@ def batch_means(jumps, column):
 
 
 def read_jumps(path, discard):
+    """The kept jumps (index >= discard), columns as arrays in start-time order
+    (a stable sort: equal start times keep the file's order)."""
     with open(path) as f:
-        rows = csv.DictReader(f)
-        return [{"start_time": float(r["start_time"]), "H_over_d": float(r["H_over_d"]),
-                 "L_over_d": float(r["L_over_d"]), "up_over_ustar": float(r["up_over_ustar"])}
-                for r in rows if int(r["jump"]) >= discard]
+        header = f.readline().strip().split(",")
+    table = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
+    if table.size == 0:
+        table = np.zeros((0, len(header)))
+    table = table[table[:, header.index("jump")] >= discard]
+    order = np.argsort(table[:, header.index("start_time")], kind="stable")
+    return {c: table[order, header.index(c)]
+            for c in ("start_time", "H_over_d", "L_over_d", "up_over_ustar")}
 
 
 def log_fit(lag, var, lo, hi):
