@@ -214,6 +214,39 @@ TEST(Jumps, DetectedOnAnAnalyticTrajectory) {
               jumps.size(), jumps[3].height, H, jumps[3].length, L, jumps[3].duration, T);
 }
 
+TEST(Jumps, SubStepHopDrivenBackIntoTheBedIsNotAJump) {
+  // Grain 0 falls onto a flat elastic bed and rebounds mid-step; grain 1 comes
+  // down on it, and on the step's chords the two meet before that rebound, so
+  // the collision sends grain 0 back into the bed at the step's end. The hop
+  // between its rebound and the step's end is not resolved by the step: one
+  // bed contact, counted as a sub-step hop, not a jump.
+  const QuiescentSampler still;
+  ParticleRunSetup s;
+  s.params.tau_star = 0.05;
+  s.params.forces = ForceSet::from_names({"weight"});
+  s.params.restitution = 1.0;
+  s.params.friction = 0.0;
+  s.params.pocket_angle = 0.0;
+  s.params.spin = false;
+  s.collisions = true;
+  s.dt = 0.1;
+  ParticleSystem sys(s, still, MPI_COMM_WORLD);
+  sys.add_particle(0, Vec3(1.0, 0.6, 0.5), Vec3(0.0, -2.0, 0.0));
+  sys.add_particle(1, Vec3(1.0, 1.7, 0.5), Vec3(3.0, -5.0, 0.0));
+  sys.step();
+  const auto c = sys.counters();
+  EXPECT_EQ(c.bed_impacts, 2); // the rebound, then the one the collision forced
+  EXPECT_EQ(c.particle_collisions, 2);
+  EXPECT_EQ(c.sub_step_hops, 1);
+  const auto jumps = sys.gather_jumps();
+  if (!Comm().is_root()) return;
+  // Only grain 0's first jump, from its release to the rebound inside the step.
+  ASSERT_EQ(jumps.size(), 1u);
+  EXPECT_EQ(jumps[0].id, 0u);
+  EXPECT_EQ(jumps[0].start_time, 0.0);
+  EXPECT_LT(jumps[0].duration, s.dt);
+}
+
 // The layer profile behind the kinetic-theory collision check, by hand: two
 // grains in flight in the same height bin, one resting on the crests.
 TEST(LayerStatistics, SpinAndPairSpeedsByHand) {

@@ -167,6 +167,9 @@ def digest(d):
                  "u_fluid_1d": r4(g["u_fluid_1d"]), "u_fluid_2d": r4(g["u_fluid_2d"]),
                  "up_over_u_hop": r4(g["up_over_u_hop"]),
                  "collisions_per_particle": r4(g["collisions_per_particle"]),
+                 # hops a collision ended inside the step they began in: not
+                 # jumps (absent from runs before salto counted them)
+                 "sub_step_hops": g.get("sub_step_hops"),
                  "spin": {k: r4(g[f"spin_{k}_abs_mean"]) for k in ("x", "y", "z")},
                  "spin_abs": r4(g["spin_abs_mean"]),
                  "phases": {k: r4(v) for k, v in g["timing"]["particle_phases_s"].items()}}
@@ -335,6 +338,13 @@ def collisions(res, have, md, figures):
     if counted_all:
         ratio = np.concatenate([c / k for c, k in zip(counted_all.values(), theory_all.values())])
         md += ["", f"Counted over kinetic theory: {ratio.min():.2f}-{ratio.max():.2f}."]
+        hops = [(g["sub_step_hops"], g["jumps"]) for g in have.values()
+                if g.get("sub_step_hops") is not None and g["jumps"]]
+        if hops:
+            per_k = [1000.0 * h / j for h, j in hops]
+            md += ["", "Hops that a collision drove back into the bed inside the step they began "
+                   "in are one bed contact, not jumps (the step does not resolve them): "
+                   f"{min(per_k):.2f}-{max(per_k):.2f} per 1,000 jumps in a group."]
     md += ["", f"The thesis's Table 4-1 (3,500 / 25,000 / 175,000 \"por partícula\" over a run of "
            f"unstated length) grows with a log-log slope of {thesis_slope:.2f} in the grain count. "
            "A per-grain rate grows about linearly with concentration (slope 1, plus what g0 "

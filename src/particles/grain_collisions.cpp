@@ -138,7 +138,19 @@ void ParticleSystem::particle_collisions(const std::vector<Vec3>& start,
         // The collision drove it into the bed: it rebounds there instead.
         x_end.y() = kContactLevel;
         store_.set_position(p, x_end);
-        if (u.y() < 0.0) bed_impact(p, x_end, u, spin, time_ + h, 0.0);
+        if (u.y() < 0.0) {
+          // A jump begun at a bed rebound inside this step is not resolved by
+          // the step: the collision was found on the step's chord, which does
+          // not tell whether it came before or after that rebound, and the
+          // end point carries the chord's displacement and the overlap push
+          // (in a dense group such a hop read up to 10^4 u* as L/T). It is
+          // one bed contact with this rebound, not a jump.
+          if (store_.jump_t0[p] > time_) {
+            store_.jump_steps[p] = 0;
+            ++counters_.sub_step_hops;
+          }
+          bed_impact(p, x_end, u, spin, time_ + h, 0.0);
+        }
         store_.set_velocity(p, u);
         store_.set_spin(p, spin);
       }

@@ -204,6 +204,7 @@ ParticleRecorder::Result ParticleRecorder::finish(const ParticleSystem& system,
   pt["bed_impacts"] = counters.bed_impacts;
   pt["double_collisions"] = counters.double_collisions;
   pt["rest_events"] = counters.rest_events;
+  pt["sub_step_hops"] = counters.sub_step_hops;
   pt["particle_collisions"] = counters.particle_collisions;
   pt["collisions_per_particle"] =
       count > 0 ? static_cast<double>(counters.particle_collisions) / static_cast<double>(count)

@@ -270,7 +270,8 @@ void ParticleSystem::stop_on_nonfinite_grains() const {
 ParticleSystem::Counters ParticleSystem::counters() const {
   const Comm c(comm_);
   return {c.sum(counters_.bed_impacts), c.sum(counters_.particle_collisions),
-          c.sum(counters_.rest_events), c.sum(counters_.double_collisions)};
+          c.sum(counters_.rest_events), c.sum(counters_.double_collisions),
+          c.sum(counters_.sub_step_hops)};
 }
 
 std::vector<Jump> ParticleSystem::gather_jumps() const {

@@ -81,6 +81,9 @@ public:
   // Counters summed over ranks.
   struct Counters {
     long long bed_impacts = 0, particle_collisions = 0, rest_events = 0, double_collisions = 0;
+    // Hops begun at a bed rebound and driven back into the bed by a grain
+    // collision in the same step: unresolved by the step, not counted as jumps.
+    long long sub_step_hops = 0;
   };
   [[nodiscard]] Counters counters() const;
   // The integrity checks' worst values so far (setup audit_interval); the same
