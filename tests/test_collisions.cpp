@@ -123,17 +123,25 @@ TEST(CellList, FindsExactlyTheBruteForcePairs) {
                std::uniform_real_distribution<double>(0.5, 6)(g),
                std::uniform_real_distribution<double>(-box.lz, 2 * box.lz)(g));
     const double cutoff = trial < 20 ? 1.0 + 0.3 * trial / 20.0 : 1.1;
-    const auto fast = neighbour_pairs(pos, box, cutoff);
-    auto slow = neighbour_pairs_brute_force(pos, box, cutoff);
-    std::sort(slow.begin(), slow.end());
-    EXPECT_EQ(fast, slow) << "trial " << trial;
+    // The pairs come in no particular order.
+    auto sorted_pairs = [](std::vector<std::pair<int, int>> v) {
+      std::sort(v.begin(), v.end());
+      return v;
+    };
+    const auto slow = sorted_pairs(neighbour_pairs_brute_force(pos, box, cutoff));
+    EXPECT_EQ(sorted_pairs(neighbour_pairs(pos, box, cutoff)), slow) << "trial " << trial;
     EXPECT_GT(slow.size(), 10u);
-    // Only the pairs with an active particle (a quarter of them active).
-    std::vector<char> active(pos.size());
-    for (auto& a : active)
-      a = std::uniform_int_distribution<int>(0, 3)(g) == 0;
-    std::erase_if(slow, [&](const auto& q) { return !active[q.first] && !active[q.second]; });
-    EXPECT_EQ(neighbour_pairs(pos, box, cutoff, &active), slow) << "trial " << trial;
+    // Only the pairs with an active particle: every one active (the full
+    // search), a quarter, and one in fifty (coarser cells for a few).
+    for (const int one_in : {1, 4, 50}) {
+      std::vector<char> active(pos.size());
+      for (auto& a : active)
+        a = std::uniform_int_distribution<int>(0, one_in - 1)(g) == 0;
+      auto some = slow;
+      std::erase_if(some, [&](const auto& q) { return !active[q.first] && !active[q.second]; });
+      EXPECT_EQ(sorted_pairs(neighbour_pairs(pos, box, cutoff, &active)), some)
+          << "trial " << trial << ", one in " << one_in << " active";
+    }
   }
 }
 

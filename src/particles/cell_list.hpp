@@ -18,9 +18,10 @@ struct PeriodicBox {
   }
 };
 
-// Pairs (i < j) whose minimum-image distance is below `cutoff`; with
-// `active`, only the pairs with at least one active particle (a later sweep
-// of overlap removal needs only the pairs whose state changed).
+// Pairs (i < j), in no particular order, whose minimum-image distance is
+// below `cutoff`; with `active`, only the pairs with at least one active
+// particle (a later sweep of overlap removal needs only the pairs whose state
+// changed).
 std::vector<std::pair<int, int>> neighbour_pairs(const std::vector<Vec3>& positions,
                                                  const PeriodicBox& box, double cutoff,
                                                  const std::vector<char>* active = nullptr);
