@@ -23,10 +23,20 @@ EddyViscosity::EddyViscosity(const ChannelGrid& g, SgsParams params)
 
 void EddyViscosity::update(const FlowState& s, double nu, double u_tau, MPI_Comm comm,
                            const XzStrain* xz) {
-  edge_strain_rates(s, xz);
+  const int nx = g_.nx, ny = g_.ny, nzl = g_.nz_local;
+  // Without the dynamic model nu_t is final row by row, so the edge stresses
+  // are made in the same sweep, while the strain they scale is in cache: an
+  // edge as soon as nu_t of its four cells is known and no cell still to come
+  // reads its strain (cells read the edges at j, j + 1 and k, k + 1). The
+  // edges on the slab's z faces need the neighbours' nu_t: after the halo.
+  const bool fused = params_.model != SgsModel::Dynamic;
   double max_rate = 0.0;
-  for (int k = 0; k < g_.nz_local; ++k)
-    for (int j = 0; j < g_.ny; ++j) {
+  // The edge strain a plane of cells reads (edge planes k and k + 1), made
+  // one plane ahead of it, so it is still in cache when read.
+  edge_strain_plane(s, xz, 0);
+  for (int k = 0; k < nzl; ++k) {
+    edge_strain_plane(s, xz, k + 1);
+    for (int j = 0; j < ny; ++j) {
       double* nt = nu_t_.data() + s.u.index(0, j, k);
       switch (params_.model) {
       case SgsModel::Smagorinsky:
@@ -39,8 +49,14 @@ void EddyViscosity::update(const FlowState& s, double nu, double u_tau, MPI_Comm
         smagorinsky_row(s, j, k, 1.0, nt, xz);
         break; // |S|; C Delta^2 below
       }
-      max_rate = std::max(max_rate, *std::max_element(nt, nt + g_.nx) * diffusion_rate(j));
+      max_rate = std::max(max_rate, *std::max_element(nt, nt + nx) * diffusion_rate(j));
+      if (!fused) continue;
+      nt[-1] = nt[nx - 1]; // the periodic copies exchange_halo makes too
+      nt[nx] = nt[0];
+      edge_stress_row(s, j, k, {true, k > 0, k > 0});
+      if (j == ny - 1) edge_stress_row(s, ny, k, {true, false, k > 0}); // the wall's edges
     }
+  }
   // The dynamic coefficient rescales nu_t: its bound is taken again afterwards.
   if (params_.model == SgsModel::Dynamic) {
     apply_dynamic_coefficient(s, comm);
@@ -48,49 +64,51 @@ void EddyViscosity::update(const FlowState& s, double nu, double u_tau, MPI_Comm
   }
   max_rate_ = max_rate;
   exchange_halo(nu_t_, comm);
-  edge_stresses(s);
+  if (!fused) return edge_stresses(s);
+  for (const int k : {0, nzl})
+    for (int j = 0; j <= ny; ++j)
+      edge_stress_row(s, j, k, {false, j < ny, true});
 }
 
-void EddyViscosity::edge_strain_rates(const FlowState& s, const XzStrain* xz) {
+void EddyViscosity::edge_strain_plane(const FlowState& s, const XzStrain* xz, int k) {
   const int nx = g_.nx, ny = g_.ny, nzl = g_.nz_local;
   const double hx = 0.5 / g_.dx, hz = 0.5 / g_.dz;
   const std::ptrdiff_t sy = s.u.stride_y(), sz = s.u.stride_z();
   // s12 at (x face i, y face j, z_c k), j = 0..ny; s13 at (x face i, y_c j,
   // z face k), k = 0..nzl; s23 at (x_c i, y face j, z face k).
-  for (int k = 0; k <= nzl; ++k)
-    for (int j = 0; j <= ny; ++j) {
-      const double idyf = 0.5 / g_.dyf(j);
-      const auto o = s.u.index(0, j, k);
-      const double* u = s.u.data() + o;
-      const double* v = s.v.data() + o;
-      const double* w = s.w.data() + o;
-      double* e12 = s12_.data() + o;
-      double* e13 = s13_.data() + o;
-      double* e23 = s23_.data() + o;
-      if (xz) {
-        const double* dvdx = xz->dvdx.data() + o;
-        const double* dudz = xz->dudz.data() + o;
-        const double* dwdx = xz->dwdx.data() + o;
-        const double* dvdz = xz->dvdz.data() + o;
-        if (k < nzl)
-          for (int i = 0; i <= nx; ++i)
-            e12[i] = (u[i] - u[i - sy]) * idyf + 0.5 * dvdx[i];
-        if (j < ny)
-          for (int i = 0; i <= nx; ++i)
-            e13[i] = 0.5 * (dudz[i] + dwdx[i]);
-        for (int i = 0; i <= nx; ++i)
-          e23[i] = 0.5 * dvdz[i] + (w[i] - w[i - sy]) * idyf;
-        continue;
-      }
+  for (int j = 0; j <= ny; ++j) {
+    const double idyf = 0.5 / g_.dyf(j);
+    const auto o = s.u.index(0, j, k);
+    const double* u = s.u.data() + o;
+    const double* v = s.v.data() + o;
+    const double* w = s.w.data() + o;
+    double* e12 = s12_.data() + o;
+    double* e13 = s13_.data() + o;
+    double* e23 = s23_.data() + o;
+    if (xz) {
+      const double* dvdx = xz->dvdx.data() + o;
+      const double* dudz = xz->dudz.data() + o;
+      const double* dwdx = xz->dwdx.data() + o;
+      const double* dvdz = xz->dvdz.data() + o;
       if (k < nzl)
         for (int i = 0; i <= nx; ++i)
-          e12[i] = (u[i] - u[i - sy]) * idyf + (v[i] - v[i - 1]) * hx;
+          e12[i] = (u[i] - u[i - sy]) * idyf + 0.5 * dvdx[i];
       if (j < ny)
         for (int i = 0; i <= nx; ++i)
-          e13[i] = (u[i] - u[i - sz]) * hz + (w[i] - w[i - 1]) * hx;
+          e13[i] = 0.5 * (dudz[i] + dwdx[i]);
       for (int i = 0; i <= nx; ++i)
-        e23[i] = (v[i] - v[i - sz]) * hz + (w[i] - w[i - sy]) * idyf;
+        e23[i] = 0.5 * dvdz[i] + (w[i] - w[i - sy]) * idyf;
+      continue;
     }
+    if (k < nzl)
+      for (int i = 0; i <= nx; ++i)
+        e12[i] = (u[i] - u[i - sy]) * idyf + (v[i] - v[i - 1]) * hx;
+    if (j < ny)
+      for (int i = 0; i <= nx; ++i)
+        e13[i] = (u[i] - u[i - sz]) * hz + (w[i] - w[i - 1]) * hx;
+    for (int i = 0; i <= nx; ++i)
+      e23[i] = (v[i] - v[i - sz]) * hz + (w[i] - w[i - sy]) * idyf;
+  }
 }
 
 double EddyViscosity::damped_length2(int j, double nu, double u_tau) const {
@@ -157,36 +175,41 @@ double EddyViscosity::largest_diffusion_rate() const {
 }
 
 void EddyViscosity::edge_stresses(const FlowState& s) {
-  const int nx = g_.nx, ny = g_.ny, nzl = g_.nz_local;
+  for (int k = 0; k <= g_.nz_local; ++k)
+    for (int j = 0; j <= g_.ny; ++j)
+      edge_stress_row(s, j, k, {k < g_.nz_local, j < g_.ny, true});
+}
+
+void EddyViscosity::edge_stress_row(const FlowState& s, int j, int k, EdgeSet edges) {
+  const int nx = g_.nx, ny = g_.ny;
   const std::ptrdiff_t sy = s.u.stride_y(), sz = s.u.stride_z();
   // nu_t vanishes on the walls, so the stresses on wall edges are zero.
-  for (int k = 0; k <= nzl; ++k)
-    for (int j = 0; j <= ny; ++j) {
-      const bool wall = (j == 0 || j == ny);
-      const auto o = s.u.index(0, j, k);
-      const double* n = nu_t_.data() + o;
-      double* e12 = s12_.data() + o;
-      double* e13 = s13_.data() + o;
-      double* e23 = s23_.data() + o;
-      // 2 nu_t at the edge: the average of the four cells around it, times two.
-      if (k < nzl) {
-        if (wall)
-          for (int i = 0; i <= nx; ++i)
-            e12[i] = 0.0;
-        else
-          for (int i = 0; i <= nx; ++i)
-            e12[i] *= 0.5 * (n[i] + n[i - 1] + n[i - sy] + n[i - 1 - sy]);
-      }
-      if (j < ny)
-        for (int i = 0; i <= nx; ++i)
-          e13[i] *= 0.5 * (n[i] + n[i - 1] + n[i - sz] + n[i - 1 - sz]);
-      if (wall)
-        for (int i = 0; i <= nx; ++i)
-          e23[i] = 0.0;
-      else
-        for (int i = 0; i <= nx; ++i)
-          e23[i] *= 0.5 * (n[i] + n[i - sy] + n[i - sz] + n[i - sy - sz]);
-    }
+  const bool wall = (j == 0 || j == ny);
+  const auto o = s.u.index(0, j, k);
+  const double* n = nu_t_.data() + o;
+  double* e12 = s12_.data() + o;
+  double* e13 = s13_.data() + o;
+  double* e23 = s23_.data() + o;
+  // 2 nu_t at the edge: the average of the four cells around it, times two.
+  if (edges.s12) {
+    if (wall)
+      for (int i = 0; i <= nx; ++i)
+        e12[i] = 0.0;
+    else
+      for (int i = 0; i <= nx; ++i)
+        e12[i] *= 0.5 * (n[i] + n[i - 1] + n[i - sy] + n[i - 1 - sy]);
+  }
+  if (edges.s13)
+    for (int i = 0; i <= nx; ++i)
+      e13[i] *= 0.5 * (n[i] + n[i - 1] + n[i - sz] + n[i - 1 - sz]);
+  if (edges.s23) {
+    if (wall)
+      for (int i = 0; i <= nx; ++i)
+        e23[i] = 0.0;
+    else
+      for (int i = 0; i <= nx; ++i)
+        e23[i] *= 0.5 * (n[i] + n[i - sy] + n[i - sz] + n[i - sy - sz]);
+  }
 }
 
 void EddyViscosity::wale_row(const FlowState& s, int j, int k, double* nu_t_row) const {

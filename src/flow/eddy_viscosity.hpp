@@ -58,8 +58,9 @@ public:
   [[nodiscard]] const std::vector<double>& dynamic_coefficient() const { return coefficient_; }
 
 private:
-  // The off-diagonal S_ij on the cell edges, from the staggered velocity.
-  void edge_strain_rates(const FlowState& s, const XzStrain* xz);
+  // The off-diagonal S_ij on the cell edges of edge plane k (z faces k for
+  // s13 and s23, z centres k for s12), from the staggered velocity.
+  void edge_strain_plane(const FlowState& s, const XzStrain* xz, int k);
   // (C_s Delta f)^2 of cell row j, f the van Driest damping at its y+.
   [[nodiscard]] double damped_length2(int j, double nu, double u_tau) const;
   // nu_t = length2 |S| on the cells of row (j, k); with the dynamic model also
@@ -77,6 +78,13 @@ private:
   [[nodiscard]] double largest_diffusion_rate() const;
   // The edge S_ij become the stresses 2 nu_t S_ij (nu_t's halo exchanged).
   void edge_stresses(const FlowState& s);
+  // The same for the edges of row (j, k): s12 (x face, y face j, z centre k)
+  // if `s12`, s13 (x face, y centre j, z face k) if `s13`, s23 (x centre, y
+  // face j, z face k) if `s23`; nu_t of the cells around them known.
+  struct EdgeSet {
+    bool s12, s13, s23;
+  };
+  void edge_stress_row(const FlowState& s, int j, int k, EdgeSet edges);
   const ChannelGrid& g_;
   SgsParams params_;
   Field3 nu_t_, s12_, s13_, s23_; // s_ij on edges become 2 nu_t s_ij after update()
