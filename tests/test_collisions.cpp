@@ -24,6 +24,19 @@ Vec3 random_vec(std::mt19937_64& g, double scale) {
 double energy(const SphereState& s) {
   return 0.5 * s.velocity.squaredNorm() + 0.5 * 0.1 * s.spin.squaredNorm();
 }
+// Grains under their weight alone over a flat bed that returns every impact
+// elastically and without friction (pocket angle 0), no spin.
+ParticleRunSetup elastic_flat_bed(double dt) {
+  ParticleRunSetup s;
+  s.params.tau_star = 0.05;
+  s.params.forces = ForceSet::from_names({"weight"});
+  s.params.restitution = 1.0;
+  s.params.friction = 0.0;
+  s.params.pocket_angle = 0.0;
+  s.params.spin = false;
+  s.dt = dt;
+  return s;
+}
 } // namespace
 
 TEST(BedCollision, ElasticFrictionlessFlatBedConservesEnergy) {
@@ -195,14 +208,7 @@ TEST(Jumps, DetectedOnAnAnalyticTrajectory) {
   // Weight only, e = 1, f = 0, flat bed (pocket angle 0): identical parabolic hops
   // with H = v0^2 / (2 g), T = 2 v0 / g, L = u0 T, g = 1 / (tau* s).
   const QuiescentSampler still;
-  ParticleRunSetup s;
-  s.params.tau_star = 0.05;
-  s.params.forces = ForceSet::from_names({"weight"});
-  s.params.restitution = 1.0;
-  s.params.friction = 0.0;
-  s.params.pocket_angle = 0.0;
-  s.params.spin = false;
-  s.dt = 0.001;
+  const ParticleRunSetup s = elastic_flat_bed(0.001);
   ParticleSystem sys(s, still, MPI_COMM_WORLD);
   const double u0 = 3.0, v0 = 2.0, grav = 1.0 / (s.params.tau_star * s.params.s());
   sys.add_particle(0, Vec3(0.0, 0.5, 0.5), Vec3(u0, v0, 0.0));
@@ -229,15 +235,8 @@ TEST(Jumps, SubStepHopDrivenBackIntoTheBedIsNotAJump) {
   // between its rebound and the step's end is not resolved by the step: one
   // bed contact, counted as a sub-step hop, not a jump.
   const QuiescentSampler still;
-  ParticleRunSetup s;
-  s.params.tau_star = 0.05;
-  s.params.forces = ForceSet::from_names({"weight"});
-  s.params.restitution = 1.0;
-  s.params.friction = 0.0;
-  s.params.pocket_angle = 0.0;
-  s.params.spin = false;
+  ParticleRunSetup s = elastic_flat_bed(0.1);
   s.collisions = true;
-  s.dt = 0.1;
   ParticleSystem sys(s, still, MPI_COMM_WORLD);
   sys.add_particle(0, Vec3(1.0, 0.6, 0.5), Vec3(0.0, -2.0, 0.0));
   sys.add_particle(1, Vec3(1.0, 1.7, 0.5), Vec3(3.0, -5.0, 0.0));
