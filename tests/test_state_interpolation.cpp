@@ -1,12 +1,15 @@
 // A checkpoint carried onto another grid (flow.init.type = "state"): exact on
-// the same grid, second order on a smooth field, refused for another box.
+// the same grid, second order on a smooth field, refused for another box; a
+// state that is not finite is neither written as a checkpoint nor read.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <string>
 
 #include "core/errors.hpp"
+#include "core/hdf5_file.hpp"
 #include "flow/flow_output.hpp"
 #include "flow/initial_condition.hpp"
 #include "flow/projection.hpp"
@@ -144,5 +147,43 @@ TEST(InterpolationOfState, AnotherBoxIsRefused) {
   ChannelFlow target(h, no_sgs(), MPI_COMM_WORLD);
   EXPECT_THROW(interpolate_checkpoint(path, target), InputError);
   EXPECT_THROW(interpolate_checkpoint(path + ".missing", target), InputError);
+  if (c.is_root()) std::filesystem::remove(path);
+}
+
+TEST(Checkpoint, NonFiniteStateIsNeitherWrittenNorRead) {
+  const Comm c;
+  const ChannelGrid g(spec(16, 18, 8, 1.6), c.rank(), c.size());
+  const std::string path = checkpoint_path("nonfinite");
+  write_smooth_checkpoint(g, path);
+  // A NaN in the state: no checkpoint is written, the good one stays.
+  ChannelFlow bad(g, no_sgs(), MPI_COMM_WORLD);
+  if (c.rank() == c.size() - 1) bad.state().w(3, 4, 0) = std::nan("");
+  FlowStatistics stats(g);
+  EXPECT_THROW(write_checkpoint(path, bad, stats), NumericalError);
+  EXPECT_FALSE(std::filesystem::exists(path + ".tmp"));
+  ChannelFlow back(g, no_sgs(), MPI_COMM_WORLD);
+  read_checkpoint(path, back, stats);
+  EXPECT_EQ(back.state().time, 7.5);
+  // The file corrupted by another hand: refused on every rank, naming the dataset.
+  if (c.is_root()) {
+    const H5Handle file(H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose);
+    const H5Handle dset(H5Dopen2(file.get(), "v", H5P_DEFAULT), H5Dclose);
+    const H5Handle space(H5Dget_space(dset.get()), H5Sclose);
+    const hsize_t at[3] = {2, 5, 7};
+    H5Sselect_elements(space.get(), H5S_SELECT_SET, 1, at);
+    const hsize_t one = 1;
+    const H5Handle mem(H5Screate_simple(1, &one, nullptr), H5Sclose);
+    const double inf = std::numeric_limits<double>::infinity();
+    H5Dwrite(dset.get(), H5T_NATIVE_DOUBLE, mem.get(), space.get(), H5P_DEFAULT, &inf);
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+  try {
+    read_checkpoint(path, back, stats);
+    ADD_FAILURE() << "a checkpoint holding an infinity was read";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("dataset 'v' holds 1 non-finite value"), std::string::npos)
+        << e.what();
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
   if (c.is_root()) std::filesystem::remove(path);
 }

@@ -221,14 +221,29 @@ private:
       else
         flow_.step();
     } catch (const NumericalError& e) {
-      // Nothing more is written: say where the last good state is.
-      throw NumericalError(std::string(e.what()) + "; " +
-                           (loop_.last_good.empty()
-                                ? std::string("no checkpoint was written (run.checkpoint_interval)")
-                                : "the last good state, " + loop_.last_good +
-                                      " (t = " + short_number(loop_.last_good_time) +
-                                      " h/u_tau), is intact: continue from it with run.restart"));
+      fail_numerically(e);
     }
+  }
+
+  // Nothing more is written: say where the last good state is (a checkpoint
+  // is written only when finite, and a restart's state was refused if not).
+  [[noreturn]] void fail_numerically(const NumericalError& e) const {
+    throw NumericalError(std::string(e.what()) + "; " +
+                         (loop_.last_good.empty()
+                              ? std::string("no checkpoint was written (run.checkpoint_interval)")
+                              : "the last good state, " + loop_.last_good +
+                                    " (t = " + short_number(loop_.last_good_time) +
+                                    " h/u_tau), is intact: continue from it with run.restart"));
+  }
+
+  void checkpoint() {
+    try {
+      write_checkpoint(checkpoint_path(), flow_, stats_);
+    } catch (const NumericalError& e) {
+      fail_numerically(e);
+    }
+    loop_.last_good = checkpoint_path();
+    loop_.last_good_time = flow_.state().time;
   }
 
   // Statistics, history, checkpoint and snapshot when due; then the grains.
@@ -237,11 +252,7 @@ private:
     if (flow_.state().time >= rs_.stats_start && step % rs_.stats_interval == 0)
       stats_.sample(flow_);
     history_->record(flow_);
-    if (RunClock::due(step, rs_.checkpoint_interval)) {
-      write_checkpoint(checkpoint_path(), flow_, stats_);
-      loop_.last_good = checkpoint_path();
-      loop_.last_good_time = flow_.state().time;
-    }
+    if (RunClock::due(step, rs_.checkpoint_interval)) checkpoint();
     if (snapshots_ && RunClock::due(step, rs_.snapshot_interval)) snapshots_->write(flow_.state());
     if (grains_) {
       ScopedTimer t(loop_.particle_wall_s);
@@ -254,7 +265,7 @@ private:
   }
 
   int finish() {
-    write_checkpoint(checkpoint_path(), flow_, stats_);
+    checkpoint();
     if (rs_.write_fields)
       write_fields((run_.output / "fields.h5").string(), (run_.output / "fields.xdmf").string(),
                    flow_);

@@ -1,9 +1,11 @@
 #include "core/hdf5_file.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <stdexcept>
 
 #include "core/errors.hpp"
+#include "core/mpi_comm.hpp"
 
 namespace salto {
 
@@ -107,6 +109,7 @@ void H5File::read_field(const std::string& name, Field3& f, int ny_extent, const
   if (H5Dread(dset.get(), H5T_NATIVE_DOUBLE, sel.mem_space.get(), sel.file_space.get(), dxpl.get(),
               buffer.data()) < 0)
     throw InputError(path_ + ": cannot read dataset '" + name + "'");
+  refuse_nonfinite(name, buffer, true);
   std::size_t n = 0;
   for (int k = 0; k < g.nz_local; ++k)
     for (int j = 0; j < ny_extent; ++j)
@@ -154,7 +157,20 @@ std::vector<double> H5File::read_array(const std::string& name) {
   H5Handle dxpl = collective_transfer();
   if (H5Dread(dset.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, dxpl.get(), values.data()) < 0)
     throw InputError(path_ + ": cannot read dataset '" + name + "'");
+  refuse_nonfinite(name, values, false);
   return values;
+}
+
+void H5File::refuse_nonfinite(const std::string& name, const std::vector<double>& values,
+                              bool slab) const {
+  long long bad = 0;
+  for (const double v : values)
+    bad += std::isfinite(v) ? 0 : 1;
+  // A slab is this rank's part: every rank must throw, or the others would wait.
+  if (slab) bad = Comm(comm_).sum(bad);
+  if (bad > 0)
+    throw InputError(path_ + ": dataset '" + name + "' holds " + std::to_string(bad) +
+                     " non-finite value(s) (NaN or infinity): a corrupt state, refused");
 }
 
 double H5File::read_scalar(const std::string& name) {

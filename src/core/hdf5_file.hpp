@@ -64,6 +64,11 @@ public:
 private:
   // The dataset, refused (InputError) unless it holds contiguous 8-byte floats.
   [[nodiscard]] H5Handle open_dataset(const std::string& name) const;
+  // Every value salto stores is finite: a NaN or an infinity read back is a
+  // corrupt file (InputError naming it and the dataset). `slab`: the values are
+  // this rank's part of a field, so the count is summed over the ranks.
+  void refuse_nonfinite(const std::string& name, const std::vector<double>& values,
+                        bool slab) const;
   H5Handle file_;
   MPI_Comm comm_;
   std::string path_;

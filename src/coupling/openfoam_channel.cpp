@@ -61,6 +61,11 @@ std::vector<double> read_openfoam_vectors(const std::string& path) {
       const double v = std::strtod(p, &end);
       if (end == p)
         throw InputError(path + ": entry " + std::to_string(n) + " has fewer than 3 numbers");
+      // strtod reads "nan" and "inf" as numbers: a field holding them is corrupt.
+      if (!std::isfinite(v))
+        throw InputError(path + ": entry " + std::to_string(n) + " holds a non-finite value (" +
+                         std::string(p, static_cast<std::size_t>(end - p)) +
+                         "): a corrupt field, refused");
       values.push_back(v);
       p = end;
     }

@@ -6,7 +6,6 @@
 
 #include "core/errors.hpp"
 #include "core/hdf5_file.hpp"
-#include "core/mpi_comm.hpp"
 
 namespace salto {
 
@@ -88,15 +87,7 @@ void read_snapshot(const std::string& path, int n, const ChannelGrid& g, WallCon
   f.read_field(grp + "/u", s.u, g.ny, g);
   f.read_field(grp + "/v", s.v, g.ny + 1, g);
   f.read_field(grp + "/w", s.w, g.ny, g);
-  s.time = f.read_scalar(grp + "/time");
-  // A NaN in stored data would pass into every grain it touches: refuse it here.
-  long long bad = 0;
-  for (const Field3* c : {&s.u, &s.v, &s.w})
-    for (std::size_t q = 0; q < c->size(); ++q)
-      bad += std::isfinite(c->data()[q]) ? 0 : 1;
-  if (Comm(comm).sum(bad) > 0)
-    throw InputError("flow.replay.file: '" + path + "': snapshot " + std::to_string(n) +
-                     " holds NaN or infinite velocities");
+  s.time = f.read_scalar(grp + "/time"); // read_field and read_scalar refuse non-finite values
   apply_boundary_conditions(s, bottom, top, comm);
 }
 

@@ -1,17 +1,29 @@
 #include "flow/flow_output.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 
 #include "core/errors.hpp"
 #include "core/hdf5_file.hpp"
+#include "core/mpi_comm.hpp"
 
 namespace salto {
 
 void write_checkpoint(const std::string& path, const ChannelFlow& flow, FlowStatistics& stats) {
   const ChannelGrid& g = flow.grid();
   const FlowState& s = flow.state();
+  // A checkpoint is a state to continue from: one that is not finite is not
+  // written (and the one on disk stays the newest good one).
+  long long bad = 0;
+  for (const Field3* f : {&s.u, &s.v, &s.w, &s.p})
+    for (std::size_t q = 0; q < f->size(); ++q)
+      bad += std::isfinite(f->data()[q]) ? 0 : 1;
+  bad = Comm(flow.comm()).sum(bad);
+  if (bad > 0 || !std::isfinite(s.time) || !std::isfinite(s.dpdx_drive))
+    throw NumericalError("the flow state at step " + std::to_string(s.step) + " holds " +
+                         std::to_string(bad) + " non-finite value(s): no checkpoint written");
   const std::string tmp = path + ".tmp";
   {
     H5File f(tmp, H5File::Mode::Create, flow.comm());

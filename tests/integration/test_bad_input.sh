@@ -61,6 +61,18 @@ expect_bad "dy+ above uniform" "first_cell_dy_plus" "$CASE" --set flow.grid.firs
 "$SALTO" run "$CASE" -o "$WORK/box" "${SMALL[@]}" --set run.steps=1
 expect_bad "restart onto another lx" "flow.grid.lx" "$CASE" "${SMALL[@]}" --set flow.grid.lx=3.0 \
   --set "run.restart=\"$WORK/box/checkpoint.h5\""
+# A checkpoint holding a NaN is refused at the door, as a restart and as a state,
+# naming the file and the dataset (exit 2), not taken up to fail at exit 3.
+/usr/bin/python3 - "$WORK/box/checkpoint.h5" "$WORK/nan.h5" <<'PY'
+import shutil, sys, h5py
+shutil.copy(sys.argv[1], sys.argv[2])
+with h5py.File(sys.argv[2], "r+") as f:
+    f["u"][1, 2, 3] = float("nan")
+PY
+expect_bad "NaN in a restart" "$WORK/nan.h5: dataset 'u' holds 1 non-finite" "$CASE" "${SMALL[@]}" \
+  --set "run.restart=\"$WORK/nan.h5\""
+expect_bad "NaN in a state" "$WORK/nan.h5: dataset 'u' holds 1 non-finite" "$CASE" "${SMALL[@]}" \
+  --set 'flow.init.type="state"' --set "flow.init.file=\"$WORK/nan.h5\""
 # A state carried onto another grid: the file must be given, exist and be of the same box;
 # it and run.restart exclude each other. Onto a finer grid it runs, at the state's time.
 expect_bad "state without file" "flow.init.file" "$CASE" --set 'flow.init.type="state"'

@@ -54,6 +54,10 @@ bad "wrong h" "openfoam_h" --set flow.replay.openfoam_h=1.0
 sed -i 's/format      ascii/format      binary/' "$FOAM/101/U"
 bad "binary U" "$FOAM/101/U"
 sed -i 's/format      binary/format      ascii/' "$FOAM/101/U"
+cp "$FOAM/101/U" "$WORK/U_good"
+sed -i '0,/^(\([-0-9.e]*\) /s//(nan /' "$FOAM/101/U" # the first vector's x becomes nan
+bad "NaN in U" "$FOAM/101/U: entry 0 holds a non-finite value"
+mv "$WORK/U_good" "$FOAM/101/U"
 head -c 5000 "$FOAM/102/U" > "$WORK/cut" && mv "$WORK/cut" "$FOAM/102/U"
 bad "truncated U" "$FOAM/102/U"
 rm "$FOAM/100/C"
