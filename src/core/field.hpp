@@ -5,6 +5,7 @@
 // periodic copies, the z ghosts the neighbour ranks' planes, the y ghosts the
 // wall boundary values. x varies fastest so x lines are contiguous.
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <vector>
 
@@ -54,5 +55,11 @@ private:
   int sx_ = 0, sy_ = 0;
   std::vector<double> data_;
 };
+
+// How many of the n values at v are NaN or infinite (a state that is not
+// finite is neither written as a checkpoint nor read back).
+inline long long count_nonfinite(const double* v, std::size_t n) {
+  return std::count_if(v, v + n, [](double x) { return !std::isfinite(x); });
+}
 
 } // namespace salto

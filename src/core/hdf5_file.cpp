@@ -1,6 +1,5 @@
 #include "core/hdf5_file.hpp"
 
-#include <cmath>
 #include <filesystem>
 #include <stdexcept>
 
@@ -163,9 +162,7 @@ std::vector<double> H5File::read_array(const std::string& name) {
 
 void H5File::refuse_nonfinite(const std::string& name, const std::vector<double>& values,
                               bool slab) const {
-  long long bad = 0;
-  for (const double v : values)
-    bad += std::isfinite(v) ? 0 : 1;
+  long long bad = count_nonfinite(values.data(), values.size());
   // A slab is this rank's part: every rank must throw, or the others would wait.
   if (slab) bad = Comm(comm_).sum(bad);
   if (bad > 0)

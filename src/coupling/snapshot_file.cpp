@@ -68,10 +68,7 @@ std::vector<double> snapshot_times(const std::string& path, const ChannelGrid& g
   const auto t = f.read_array("times");
   if (t.size() < 2)
     throw InputError("flow.replay.file: '" + path + "' holds fewer than 2 snapshots");
-  for (std::size_t n = 0; n < t.size(); ++n) {
-    if (!std::isfinite(t[n]))
-      throw InputError("flow.replay.file: '" + path + "': snapshot " + std::to_string(n) +
-                       " has time " + short_number(t[n]));
+  for (std::size_t n = 0; n < t.size(); ++n) { // read_array refused non-finite times
     if (n > 0 && !(t[n] > t[n - 1]))
       throw InputError("flow.replay.file: '" + path + "': snapshot times must increase; " +
                        "snapshot " + std::to_string(n) + " is at t = " + short_number(t[n]) +

@@ -18,8 +18,7 @@ void write_checkpoint(const std::string& path, const ChannelFlow& flow, FlowStat
   // written (and the one on disk stays the newest good one).
   long long bad = 0;
   for (const Field3* f : {&s.u, &s.v, &s.w, &s.p})
-    for (std::size_t q = 0; q < f->size(); ++q)
-      bad += std::isfinite(f->data()[q]) ? 0 : 1;
+    bad += count_nonfinite(f->data(), f->size());
   bad = Comm(flow.comm()).sum(bad);
   if (bad > 0 || !std::isfinite(s.time) || !std::isfinite(s.dpdx_drive))
     throw NumericalError("the flow state at step " + std::to_string(s.step) + " holds " +
