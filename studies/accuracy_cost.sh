@@ -83,7 +83,8 @@ run_interpolation() {
     printf '[[particles.group]]\nname = "trilinear"\ninterpolation = "trilinear"\n'
     printf '[[particles.group]]\nname = "cubic"\ninterpolation = "cubic"\n'; } > "$scene"
   echo "accuracy-cost: interpolation, trilinear and cubic grains in one live LES at Re_tau 180"
-  "${MPIRUN[@]}" "$SALTO" run "$scene" -o "$out/run" -q --set "run.restart=\"$state\"" \
+  "${MPIRUN[@]}" "$SALTO" run "$scene" -o "$out/run" -q --set 'flow.init.type="state"' \
+    --set "flow.init.file=\"$state\"" \
     --set run.end_time="$(py -c "print($t0 + 8.0)")" --set flow.stats.start_time="$t0" \
     --set run.write_fields=false
 }

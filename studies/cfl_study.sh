@@ -39,7 +39,7 @@ else
     build/salto run "$scene" -o "$out/developed" -q --set run.end_time="$develop" \
       --set run.write_fields=false "$@"
   fi
-  start=(--set "run.restart=\"$out/developed/checkpoint.h5\"")
+  start=(--set 'flow.init.type="state"' --set "flow.init.file=\"$out/developed/checkpoint.h5\"")
 fi
 t_stats=$(/usr/bin/python3 -c "print($t0 + $develop)")
 t_end=$(/usr/bin/python3 -c "print($t0 + $develop + $average)")

@@ -71,7 +71,8 @@ mpirun --oversubscribe -np "$RANKS" "$SALTO" run cases/channel395.toml -o "$WORK
 t_end=$(py -c "print($SALTO_DEVELOP + $span)")
 echo "run_channel395: salto, $span h/u_tau from the developed state"
 mpirun --oversubscribe -np "$RANKS" "$SALTO" run cases/channel395.toml -o "$WORK/salto" -q \
-  "${keys[@]}" --set "run.restart=\"$WORK/salto_develop/checkpoint.h5\"" \
+  "${keys[@]}" --set 'flow.init.type="state"' \
+  --set "flow.init.file=\"$WORK/salto_develop/checkpoint.h5\"" \
   --set run.end_time="$t_end" --set flow.stats.start_time="$SALTO_DEVELOP"
 salto_wall=$(py -c "import json; print(round(json.load(open('$WORK/salto/summary.json'))['timing']['wall_s'], 1))")
 develop_wall=$(py -c "import json; print(round(json.load(open('$WORK/salto_develop/summary.json'))['timing']['wall_s'], 1))")
@@ -110,7 +111,7 @@ of_u_tau=$(py -c "import json; print(json.load(open('$WORK/openfoam_profiles/sum
 span_replay=$(py -c "print($REPLAY_STEPS * $dt * $u_tau_nominal)")
 salto_dt=$(py -c "print($dt * $u_tau_nominal)")
 mpirun --oversubscribe -np "$RANKS" "$SALTO" run cases/channel395.toml -o "$WORK/salto_replay" -q \
-  "${keys[@]}" --set "run.restart=\"$WORK/salto/checkpoint.h5\"" \
+  "${keys[@]}" --set 'flow.init.type="state"' --set "flow.init.file=\"$WORK/salto/checkpoint.h5\"" \
   --set run.end_time="$(py -c "print($t_end + $span_replay)")" --set flow.time.fixed_dt="$salto_dt" \
   --set run.snapshot_interval="$REPLAY_EVERY"
 grain_keys=(--set flow.mode=replay --set particles.count="$GRAINS" --set particles.collisions=false

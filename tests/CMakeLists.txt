@@ -7,7 +7,8 @@ add_executable(salto_tests
   test_main.cpp test_case_file.cpp test_poisson.cpp test_laminar.cpp test_orders.cpp
   test_channel.cpp test_particle_forces.cpp test_collisions.cpp test_interpolation.cpp
   test_two_way.cpp test_grain_flight.cpp test_state_interpolation.cpp
-  test_openfoam_channel.cpp test_orr_sommerfeld.cpp test_xz_scheme.cpp test_hdf5_file.cpp)
+  test_openfoam_channel.cpp test_orr_sommerfeld.cpp test_xz_scheme.cpp test_hdf5_file.cpp
+  test_grain_checkpoint.cpp)
 target_link_libraries(salto_tests PRIVATE salto_lib GTest::gtest)
 target_compile_options(salto_tests PRIVATE ${SALTO_WARNINGS})
 

@@ -9,11 +9,14 @@
 
 namespace salto {
 
-FlowHistory::FlowHistory(const std::filesystem::path& file, long long interval, bool append,
-                         bool is_root)
+FlowHistory::FlowHistory(const std::filesystem::path& file, long long interval,
+                         std::int64_t continue_at, bool is_root)
     : interval_(interval) {
   if (interval_ <= 0 || !is_root) return;
-  const bool fresh = !append || !std::filesystem::exists(file);
+  std::error_code ec;
+  const auto have = std::filesystem::file_size(file, ec);
+  const bool fresh = continue_at <= 0 || ec || have < static_cast<std::uintmax_t>(continue_at);
+  if (!fresh) std::filesystem::resize_file(file, static_cast<std::uintmax_t>(continue_at));
   out_.open(file, fresh ? std::ios::trunc : std::ios::app);
   if (!out_) throw InputError("cannot write " + file.string());
   if (fresh) out_ << "t,step,dt,cfl,u_bulk_plus,re_tau_wall,dpdx_drive\n";
@@ -29,6 +32,10 @@ void FlowHistory::record(const ChannelFlow& flow) {
                 flow.state().step, flow.last_dt(), flow.last_cfl(), u_bulk,
                 flow.params().re_tau * std::sqrt(std::max(tau_w, 0.0)), flow.state().dpdx_drive);
   out_ << row << std::flush;
+}
+
+std::int64_t FlowHistory::bytes() {
+  return out_.is_open() ? static_cast<std::int64_t>(out_.tellp()) : 0;
 }
 
 } // namespace salto

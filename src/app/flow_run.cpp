@@ -6,8 +6,10 @@
 
 #include "app/flow_history.hpp"
 #include "app/group_outputs.hpp"
+#include "app/run_checkpoint.hpp"
 #include "app/run_support.hpp"
 #include "core/atomic_file.hpp"
+#include "core/checkpoint_clock.hpp"
 #include "core/errors.hpp"
 #include "coupling/grains_in_flow.hpp"
 #include "coupling/snapshot_file.hpp"
@@ -119,9 +121,11 @@ class FlowRun {
 public:
   FlowRun(const PreparedRun& run, const RunOptions& options)
       : run_(run), options_(options), rs_(run.settings),
+        record_(rs_.restart.empty() ? RunRecord{} : read_run_record(rs_.restart, run)),
+        planned_((import_checkpoint_wisdom(rs_.restart, world_.get()), true)),
         grid_(grid_spec_from_case(run.scene), world_.rank(), world_.size()),
         flow_(grid_, flow_params_from_case(run.scene), world_.get()), stats_(grid_),
-        clock_(rs_.end_time, rs_.steps) {}
+        clock_(rs_.end_time, rs_.steps), checkpoints_(rs_.checkpoint_wall_s) {}
 
   int run() {
     start_flow();
@@ -133,21 +137,11 @@ public:
 private:
   bool talks() const { return world_.is_root() && !options_.quiet; }
 
-  // From a checkpoint (same grid), a state on any grid, or the initial condition.
+  // From a checkpoint of this same run (its case was checked against this
+  // one when record_ was read), a state on any grid, or the initial condition.
   void start_flow() {
     if (!rs_.restart.empty()) {
       read_checkpoint(rs_.restart, flow_, stats_);
-      // The checkpoint's averages cover this scene only from flow.stats.start_time
-      // on: a continuation onto another scene (a rough wall, another drive) that
-      // starts its statistics later begins them afresh.
-      if (stats_.samples() > 0 && stats_.first_time() < rs_.stats_start - 1e-9) {
-        if (talks())
-          std::printf("salto: the checkpoint's statistics began at t = %s h/u_tau, before "
-                      "flow.stats.start_time = %s: they start afresh\n",
-                      short_number(stats_.first_time()).c_str(),
-                      short_number(rs_.stats_start).c_str());
-        stats_.reset();
-      }
     } else if (rs_.init.type == "state") {
       interpolate_checkpoint(rs_.init_file, flow_);
     } else {
@@ -159,30 +153,41 @@ private:
   }
 
   // Input is valid: from here on files are written. A continued run keeps the
-  // checkpoint it started from and extends its history.
+  // checkpoint it started from, takes its grains back, and continues its
+  // appended outputs from the checkpoint's moment (what a killed run wrote
+  // after it is dropped).
   void open_outputs() {
     const bool continued = !rs_.restart.empty();
-    std::vector<fs::path> keep;
-    if (continued) keep = {rs_.restart, run_.output / "history.csv"};
+    std::vector<fs::path> keep; // inputs stay (a state may sit in the folder)
+    if (rs_.init.type == "state") keep.emplace_back(rs_.init_file);
+    if (continued) {
+      keep = appended_group_files(run_);
+      for (const char* name : {"history.csv", "snapshots.h5"})
+        keep.push_back(run_.output / name);
+      keep.emplace_back(rs_.restart);
+    }
     open_output_folder(run_.output, keep);
-    history_.emplace(run_.output / "history.csv", rs_.history_interval, continued,
+    history_.emplace(run_.output / "history.csv", rs_.history_interval, record_.history_bytes,
                      world_.is_root());
     if (!run_.groups.empty()) {
       grains_.emplace(group_specs(run_), grid_, flow_.params().re_tau, world_.get());
-      open_group_outputs(run_, grains_->groups());
-      if (continued && world_.is_root())
-        std::fprintf(stderr,
-                     "salto: warning: checkpoints hold the flow, not the grains: the %lld grains "
-                     "are seeded afresh after the restart (t = %.6g h/u_tau) and their jump and "
-                     "dispersion statistics count from there\n",
-                     run_.grain_count(), flow_.state().time);
+      open_group_outputs(run_, grains_->groups(), continued);
     }
     if (rs_.snapshot_interval > 0) {
-      snapshots_.emplace((run_.output / "snapshots.h5").string(), grid_, world_.get(),
-                         flow_.params().roughness.height);
-      snapshots_->write(flow_.state());
+      const std::string file = (run_.output / "snapshots.h5").string();
+      if (record_.snapshots > 0) {
+        snapshots_.emplace(file, grid_, world_.get(), record_.snapshots);
+      } else {
+        snapshots_.emplace(file, grid_, world_.get(), flow_.params().roughness.height);
+        snapshots_->write(flow_.state());
+      }
     }
-    if (grains_) grains_->step(flow_);
+    if (grains_ && continued) {
+      H5File file(rs_.restart, H5File::Mode::Read, world_.get());
+      grains_->read_state(file, flow_);
+    } else if (grains_) {
+      grains_->step(flow_);
+    }
     if (talks())
       std::fprintf(stderr,
                    "salto: case '%s', %d x %d x %d cells on %d rank(s), %s x-z, %s pressure, "
@@ -207,7 +212,9 @@ private:
       ++loop_.done;
       after_step();
       progress.update(flow_.state().step, flow_.state().time, flow_.last_dt(), flow_.last_cfl());
-      if ((loop_.stopped = stop_signal(world_)) != 0) break;
+      const CheckpointClock::Between now = checkpoints_.poll(world_);
+      if ((loop_.stopped = now.stop) != 0) break; // finish() writes the checkpoint
+      if (now.checkpoint) checkpoint();
     }
     progress.update(flow_.state().step, flow_.state().time, flow_.last_dt(), flow_.last_cfl(),
                     true);
@@ -233,31 +240,43 @@ private:
                               ? std::string("no checkpoint was written (run.checkpoint_interval)")
                               : "the last good state, " + loop_.last_good +
                                     " (t = " + short_number(loop_.last_good_time) +
-                                    " h/u_tau), is intact: continue from it with run.restart"));
+                                    " h/u_tau), is intact: continue from it with run.restart, or "
+                                    "start a new run from its flow with flow.init.type = "
+                                    "\"state\" and flow.init.file, having changed what failed"));
   }
 
+  // The whole run at the end of a step: flow, statistics, grains and where
+  // the appended outputs stood.
   void checkpoint() {
+    RunRecord record;
+    record.history_bytes = history_->bytes();
+    record.snapshots = snapshots_ ? snapshots_->count() : 0;
     try {
-      write_checkpoint(checkpoint_path(), flow_, stats_);
+      write_checkpoint(checkpoint_path(), flow_, stats_, [&](H5File& f) {
+        write_run_record(f, run_, record);
+        if (grains_) grains_->write_state(f);
+      });
     } catch (const NumericalError& e) {
       fail_numerically(e);
     }
+    checkpoints_.written();
     loop_.last_good = checkpoint_path();
     loop_.last_good_time = flow_.state().time;
   }
 
-  // Statistics, history, checkpoint and snapshot when due; then the grains.
+  // Statistics, history and snapshot when due; the grains; then the
+  // checkpoint, which so holds grains that have reached the flow's time.
   void after_step() {
     const long long step = flow_.state().step;
     if (flow_.state().time >= rs_.stats_start && step % rs_.stats_interval == 0)
       stats_.sample(flow_);
     history_->record(flow_);
-    if (RunClock::due(step, rs_.checkpoint_interval)) checkpoint();
     if (snapshots_ && RunClock::due(step, rs_.snapshot_interval)) snapshots_->write(flow_.state());
     if (grains_) {
       ScopedTimer t(loop_.particle_wall_s);
       grains_->step(flow_); // release if due, advance to the flow's time, feed back
     }
+    if (RunClock::due(step, rs_.checkpoint_interval)) checkpoint();
   }
 
   [[nodiscard]] std::string checkpoint_path() const {
@@ -324,10 +343,13 @@ private:
   const RunOptions& options_;
   const RunSettings& rs_;
   const Comm world_;
+  const RunRecord record_; // of the run a restart continues (empty: a new run)
+  const bool planned_;     // the FFTW plans of that run are known before the flow plans its own
   const ChannelGrid grid_;
   ChannelFlow flow_;
   FlowStatistics stats_;
   const RunClock clock_;
+  CheckpointClock checkpoints_;
   double start_time_ = 0.0; // h/u_tau, the flow's time when this run began
   std::optional<FlowHistory> history_;
   std::optional<GrainsInFlow> grains_;

@@ -13,12 +13,21 @@ std::vector<GrainGroupSpec> group_specs(const PreparedRun& run) {
   return specs;
 }
 
-void open_group_outputs(const PreparedRun& run, std::vector<GrainGroup>& groups) {
+void open_group_outputs(const PreparedRun& run, std::vector<GrainGroup>& groups, bool continued) {
+  const std::vector<fs::path> keep =
+      continued ? appended_group_files(run) : std::vector<fs::path>{};
   for (std::size_t i = 0; i < groups.size(); ++i) {
     const fs::path folder = run.groups[i].folder(run.output);
-    if (folder != run.output) open_output_folder(folder);
+    if (folder != run.output) open_output_folder(folder, keep);
     groups[i].recorder().set_output(folder);
   }
+}
+
+std::vector<fs::path> appended_group_files(const PreparedRun& run) {
+  std::vector<fs::path> files;
+  for (const auto& g : run.groups)
+    files.push_back(g.folder(run.output) / "trajectories.csv");
+  return files;
 }
 
 FinishedGroups finish_groups(const PreparedRun& run, std::vector<GrainGroup>& groups, double wall_s,

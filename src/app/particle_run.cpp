@@ -6,8 +6,11 @@
 #include <fstream>
 #include <memory>
 
+#include "app/run_checkpoint.hpp"
 #include "app/run_support.hpp"
 #include "core/atomic_file.hpp"
+#include "core/checkpoint_clock.hpp"
+#include "core/hdf5_file.hpp"
 #include "core/json_writer.hpp"
 #include "core/mpi_comm.hpp"
 #include "core/progress.hpp"
@@ -39,8 +42,11 @@ void write_particle_summary(const PreparedRun& run, const RunOptions& options,
   write_group_summary(run.output, run.scene, r, wall_s, stopped);
   if (!options.quiet) print_particle_result(result, run.output);
   if (stopped)
-    std::fprintf(stderr, "salto: stopped by %s at t = %.6g d/u*; the outputs so far are written\n",
-                 signal_name(stopped), result.particles.at("time").as_floating());
+    std::fprintf(stderr,
+                 "salto: stopped by %s at t = %.6g d/u*; the outputs so far and the checkpoint "
+                 "are written: continue with --set 'run.restart=\"%s\"'\n",
+                 signal_name(stopped), result.particles.at("time").as_floating(),
+                 (run.output / "checkpoint.h5").string().c_str());
 }
 
 void write_group_summary(const fs::path& folder, const CaseFile& scene,
@@ -87,43 +93,89 @@ void print_particle_result(const ParticleRecorder::Result& r, const fs::path& ou
                r.collisions, r.ns_per_particle_step, output.string().c_str());
 }
 
-int run_particle_case(const PreparedRun& run, const RunOptions& options) {
-  const auto t_start = std::chrono::steady_clock::now();
-  const CaseFile& scene = run.scene;
-  const RunSettings& rs = run.settings;
-  const Comm world;
-  const ParticleRunSetup& setup = run.particles;
-  const auto sampler = make_sampler(rs.flow_mode, setup);
-  ParticleSystem system(setup, *sampler, world.get());
-  system.seed_particles();
-  const long long count = setup.count;
-  open_output_folder(run.output);
+namespace {
 
-  const RunClock clock = RunClock::fixed_steps(setup.end_time, setup.dt, rs.steps);
+// A grain-only run's checkpoint: its record, its grains and what they recorded,
+// the wall time of the particle steps so far.
+void write_particle_checkpoint(const PreparedRun& run, ParticleSystem& system,
+                               ParticleRecorder& recorder, double step_s) {
+  write_hdf5_atomically((run.output / "checkpoint.h5").string(), Comm().get(), [&](H5File& f) {
+    write_run_record(f, run, {});
+    f.write_array("grains/0/group", {1.0, 0.0, step_s, 0.0, 0.0, 0.0, 0.0});
+    system.write_state(f, "grains/0/system");
+    recorder.write_state(f, "grains/0/record");
+  });
+}
+
+// The grains' steps to the end time, with their records and checkpoints;
+// returns the signal that stopped them early, or 0.
+int step_grains(const PreparedRun& run, const RunOptions& options, ParticleSystem& system,
+                ParticleRecorder& recorder, double& step_s) {
+  const RunSettings& rs = run.settings;
+  const ParticleRunSetup& setup = run.particles;
+  const Comm world;
+  // The end time counts the steps of the whole run; run.steps caps this one's.
+  const long long first_step = system.steps();
+  const RunClock clock = RunClock::fixed_steps(
+      setup.end_time, setup.dt, first_step + std::min(rs.steps, (1LL << 62) - first_step));
   const long long max_steps = clock.max_steps();
-  ParticleRecorder recorder(recorder_params_from_case(scene), setup, world.get());
-  recorder.set_output(run.output);
   ProgressReporter progress(world.is_root() && !options.quiet, rs.progress_interval_s, max_steps,
                             1e30);
   if (world.is_root() && !options.quiet)
     std::fprintf(stderr,
                  "salto: case '%s': %lld grains, %s flow, Re* = %.2f, tau* = %.4f, dt = %g d/u*, "
                  "%lld steps on %d rank(s)\n",
-                 scene.name().c_str(), count, sampler->name(), setup.params.re_star(),
-                 setup.params.tau_star, setup.dt, max_steps, world.size());
-  double step_s = 0.0;
+                 run.scene.name().c_str(), setup.count, system.flow().name(),
+                 setup.params.re_star(), setup.params.tau_star, setup.dt, max_steps, world.size());
   int stopped = 0; // the signal that ended the run early
+  CheckpointClock checkpoints(rs.checkpoint_wall_s);
   while (clock.running(system.time(), system.steps())) {
     const auto t0 = std::chrono::steady_clock::now();
     system.step();
     step_s += seconds_since(t0);
     recorder.after_step(system);
     progress.update(system.steps(), system.time(), setup.dt, 0.0);
-    if ((stopped = stop_signal(world)) != 0) break;
+    const CheckpointClock::Between now = checkpoints.poll(world);
+    if ((stopped = now.stop) != 0) break;
+    if (now.checkpoint || RunClock::due(system.steps(), rs.checkpoint_interval)) {
+      write_particle_checkpoint(run, system, recorder, step_s);
+      checkpoints.written();
+    }
   }
   progress.update(system.steps(), system.time(), setup.dt, 0.0, true);
+  write_particle_checkpoint(run, system, recorder, step_s);
 
-  const auto result = recorder.finish(system, run.output, step_s, count * system.steps());
+  return stopped;
+}
+
+} // namespace
+
+int run_particle_case(const PreparedRun& run, const RunOptions& options) {
+  const auto t_start = std::chrono::steady_clock::now();
+  const CaseFile& scene = run.scene;
+  const RunSettings& rs = run.settings;
+  const Comm world;
+  const ParticleRunSetup& setup = run.particles;
+  const bool continued = !rs.restart.empty();
+  if (continued) (void)read_run_record(rs.restart, run); // refuses another computation
+  const auto sampler = make_sampler(rs.flow_mode, setup);
+  ParticleSystem system(setup, *sampler, world.get());
+  if (!continued) system.seed_particles();
+  open_output_folder(run.output,
+                     continued ? std::vector<fs::path>{rs.restart, run.output / "trajectories.csv"}
+                               : std::vector<fs::path>{});
+
+  ParticleRecorder recorder(recorder_params_from_case(scene), setup, world.get());
+  recorder.set_output(run.output);
+  double step_s = 0.0; // wall time of the particle steps, those before a restart included
+  if (continued) {
+    H5File file(rs.restart, H5File::Mode::Read, world.get());
+    system.read_state(file, "grains/0/system");
+    recorder.read_state(file, "grains/0/record");
+    step_s = file.read_array("grains/0/group").at(2);
+  }
+  const int stopped = step_grains(run, options, system, recorder, step_s);
+  const auto result = recorder.finish(system, run.output, step_s, setup.count * system.steps());
   const double wall_s = seconds_since(t_start);
   if (world.is_root()) write_particle_summary(run, options, result, wall_s, 0.0, stopped);
   return stopped ? stopped_exit_code(stopped) : 0;

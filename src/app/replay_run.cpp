@@ -10,8 +10,11 @@
 #include <optional>
 
 #include "app/group_outputs.hpp"
+#include "app/run_checkpoint.hpp"
 #include "app/run_support.hpp"
+#include "core/checkpoint_clock.hpp"
 #include "core/errors.hpp"
+#include "core/hdf5_file.hpp"
 #include "core/json_writer.hpp"
 #include "core/machine_memory.hpp"
 #include "core/mpi_comm.hpp"
@@ -66,6 +69,10 @@ public:
   // Back to the first snapshot when the stored period has been gone through.
   void rewind() {
     if (!cached_) load(0, later_);
+  }
+  // Ready for levels(next) without the intervals before it (a continued run).
+  void seek(std::size_t next) {
+    if (!cached_ && next >= 1 && next < times_.size()) load(next - 1, later_);
   }
   // The two levels around the stored interval that ends at snapshot `next` (>= 1),
   // reached in order.
@@ -124,10 +131,41 @@ void print_replay_header(const PreparedRun& run, const std::vector<GrainGroup>& 
                g.d_over_h(), g.setup().dt);
 }
 
+// Where a replay stands between stored intervals: the loops over the period
+// so far, the next interval (ending at snapshot `next`), the groups still running
+// and the particle-step cap of each (run.steps more than it had at the start).
+struct ReplayPlace {
+  long long cycle = 0;
+  std::size_t next = 1;
+  std::vector<char> active;
+  std::vector<long long> step_cap;
+  // What a checkpoint keeps: a group stopped by the step cap alone runs on
+  // when continued.
+  [[nodiscard]] std::vector<double> record(const std::vector<GrainGroup>& groups) const {
+    std::vector<double> r = {static_cast<double>(cycle), static_cast<double>(next)};
+    for (const auto& g : groups)
+      r.push_back(RunClock::fits_before(g.system()->time(), g.setup().dt, g.setup().end_time));
+    return r;
+  }
+};
+
+// The replay's checkpoint: its record and place, and every group's grains.
+void write_replay_checkpoint(const PreparedRun& run, std::vector<GrainGroup>& groups,
+                             const ReplayPlace& place) {
+  write_hdf5_atomically((run.output / "checkpoint.h5").string(), Comm().get(), [&](H5File& f) {
+    RunRecord record;
+    record.loop = place.record(groups);
+    write_run_record(f, run, record);
+    for (std::size_t i = 0; i < groups.size(); ++i)
+      groups[i].write_state(f, "grains/" + std::to_string(i));
+  });
+}
+
 // Every group through the stored intervals in turn, looping over the period,
 // until each reaches its end time; returns the signal that stopped it early, or 0.
 int replay_groups(const PreparedRun& run, const RunOptions& options,
-                  std::vector<GrainGroup>& groups, StoredFlow& stored, FlowLevels& levels) {
+                  std::vector<GrainGroup>& groups, StoredFlow& stored, FlowLevels& levels,
+                  ReplayPlace& place) {
   const Comm world;
   const std::vector<double>& times = stored.times();
   double end_time = 0.0; // the longest group's, d/u*
@@ -135,30 +173,35 @@ int replay_groups(const PreparedRun& run, const RunOptions& options,
     end_time = std::max(end_time, g.setup().end_time);
   ProgressReporter progress(world.is_root() && !options.quiet, run.settings.progress_interval_s, 0,
                             end_time);
-  std::vector<char> active(groups.size(), 1);
-  for (std::size_t i = 0; i < groups.size(); ++i)
-    active[i] =
-        RunClock(groups[i].setup().end_time, run.settings.steps).fits(0.0, groups[i].setup().dt, 0);
-  long long cycle = 0;
-  std::size_t next = 1;
-  while (std::find(active.begin(), active.end(), 1) != active.end()) {
-    if (next == times.size()) { // loop: continue in time from the first snapshot
-      next = 1;
-      ++cycle;
+  CheckpointClock checkpoints(run.settings.checkpoint_wall_s);
+  long long intervals = 0; // of this run
+  stored.seek(place.next);
+  while (std::find(place.active.begin(), place.active.end(), 1) != place.active.end()) {
+    if (place.next == times.size()) { // loop: continue in time from the first snapshot
+      place.next = 1;
+      ++place.cycle;
       for (auto& g : groups)
-        g.sampler().set_time_origin(times.front() - static_cast<double>(cycle) * stored.period());
+        g.sampler().set_time_origin(times.front() -
+                                    static_cast<double>(place.cycle) * stored.period());
       stored.rewind();
     }
-    const auto [a, b] = stored.levels(next);
+    const auto [a, b] = stored.levels(place.next);
     levels.set(*a, *b, world.get());
     for (std::size_t i = 0; i < groups.size(); ++i) {
-      if (!active[i]) continue;
-      active[i] = groups[i].advance_to(times[next], groups[i].setup().end_time, run.settings.steps);
+      if (!place.active[i]) continue;
+      place.active[i] =
+          groups[i].advance_to(times[place.next], groups[i].setup().end_time, place.step_cap[i]);
     }
-    ++next;
+    ++place.next;
+    ++intervals;
     const ParticleSystem& lead = *groups.front().system();
     progress.update(lead.steps(), lead.time(), groups.front().setup().dt, 0.0);
-    if (const int stopped = stop_signal(world); stopped != 0) return stopped;
+    const CheckpointClock::Between now = checkpoints.poll(world);
+    if (now.stop != 0) return now.stop;
+    if (now.checkpoint || RunClock::due(intervals, run.settings.checkpoint_interval)) {
+      write_replay_checkpoint(run, groups, place);
+      checkpoints.written();
+    }
   }
   return 0;
 }
@@ -203,12 +246,42 @@ int run_replay_case(const PreparedRun& run, const RunOptions& options) {
   const SampleNeeds needs = combined_needs(groups);
   FlowLevels levels(grid, needs);
   levels.hold(*stored.start(), world.get());
-  for (auto& g : groups)
-    g.release(&levels, stored.times().front(), fp.roughness.height);
-  open_output_folder(run.output, {run.settings.replay_file}); // the stored LES may sit in it
-  open_group_outputs(run, groups);
+  const std::string& restart = run.settings.restart;
+  ReplayPlace place;
+  if (restart.empty()) {
+    for (auto& g : groups)
+      g.release(&levels, stored.times().front(), fp.roughness.height);
+    for (const auto& g : groups)
+      place.active.push_back(
+          RunClock(g.setup().end_time, run.settings.steps).fits(0.0, g.setup().dt, 0) ? 1 : 0);
+  } else {
+    const RunRecord record = read_run_record(restart, run); // refuses another computation
+    if (record.loop.size() != 2 + groups.size() || record.loop[1] < 1 ||
+        record.loop[1] > static_cast<double>(stored.times().size()))
+      throw InputError(restart + ": its replay record does not fit this replay (a corrupt file)");
+    place.cycle = static_cast<long long>(record.loop[0]);
+    place.next = static_cast<std::size_t>(record.loop[1]);
+    for (std::size_t i = 0; i < groups.size(); ++i)
+      place.active.push_back(record.loop[2 + i] != 0.0 ? 1 : 0);
+  }
+  std::vector<fs::path> keep = {run.settings.replay_file}; // the stored LES may sit in the folder
+  if (!restart.empty()) {
+    keep = appended_group_files(run);
+    keep.insert(keep.end(), {run.settings.replay_file, restart});
+  }
+  open_output_folder(run.output, keep);
+  open_group_outputs(run, groups, !restart.empty());
+  if (!restart.empty()) {
+    H5File file(restart, H5File::Mode::Read, world.get());
+    for (std::size_t i = 0; i < groups.size(); ++i)
+      groups[i].read_state(file, "grains/" + std::to_string(i), &levels, fp.roughness.height);
+  }
+  for (const auto& g : groups)
+    place.step_cap.push_back(g.system()->steps() +
+                             std::min(run.settings.steps, (1LL << 62) - g.system()->steps()));
   if (world.is_root() && !options.quiet) print_replay_header(run, groups, stored);
-  const int stopped = replay_groups(run, options, groups, stored, levels);
+  const int stopped = replay_groups(run, options, groups, stored, levels, place);
+  write_replay_checkpoint(run, groups, place);
   finish_replay(run, options, groups, seconds_since(t_start), stopped);
   return stopped ? stopped_exit_code(stopped) : 0;
 }

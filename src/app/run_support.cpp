@@ -23,6 +23,7 @@ RunSettings run_settings_from_case(const CaseFile& scene) {
   r.end_time = scene.real("run.end_time");
   r.progress_interval_s = scene.real("run.progress_interval_s");
   r.checkpoint_interval = scene.integer("run.checkpoint_interval");
+  r.checkpoint_wall_s = 60.0 * scene.real("run.checkpoint_wall_interval");
   r.history_interval = scene.integer("run.history_interval");
   r.snapshot_interval = scene.integer("run.snapshot_interval");
   r.restart = scene.text("run.restart");

@@ -30,6 +30,7 @@ struct RunSettings {
   double end_time = 1e30;            // h/u_tau (flow and live grains)
   double progress_interval_s = 1.0;  // wall seconds between progress lines
   long long checkpoint_interval = 0; // steps (0: at the end only)
+  double checkpoint_wall_s = 0.0;    // wall seconds between checkpoints (0: none by the clock)
   long long history_interval = 10;   // steps between history.csv rows (0: none)
   long long snapshot_interval = 0;   // steps between stored snapshots (0: none)
   std::string restart;               // checkpoint to start from

@@ -30,10 +30,15 @@ const std::vector<KeySpec>& case_schema() {
       real("run.end_time", 1e30, 0, inf, "simulated time to stop at, in h/u_tau"),
       real("run.progress_interval_s", 1.0, 0, inf, "seconds of wall time between progress lines"),
       integer("run.checkpoint_interval", 0, 0, inf,
-              "steps between checkpoints (0: only at the end)"),
+              "steps between checkpoints (0: only at the end): flow steps in an LES, particle "
+              "steps in a log-law or still-water run, stored intervals in a replay"),
+      real("run.checkpoint_wall_interval", 0.0, 0, inf,
+           "minutes of wall time between checkpoints (0: none by the clock)"),
       integer("run.history_interval", 10, 0, inf,
               "steps between rows of history.csv (bulk velocity, wall Re_tau; 0: none)"),
-      text("run.restart", "", {}, "checkpoint file to start from (empty: initial condition)"),
+      text("run.restart", "", {},
+           "checkpoint to continue the same run from: only end times, output and checkpoint "
+           "schedules and progress may change (empty: a new run)"),
       boolean("run.write_fields", true, "write the final velocity and pressure as HDF5 + XDMF"),
       integer("run.seed", 12345, 0, inf, "seed of the random initial perturbations"),
       text("flow.mode", "les", {"les", "replay", "loglaw", "quiescent"},

@@ -1,5 +1,6 @@
 #include "core/hdf5_file.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <stdexcept>
 
@@ -118,15 +119,44 @@ void H5File::read_field(const std::string& name, Field3& f, int ny_extent, const
 
 void H5File::write_array(const std::string& name, const std::vector<double>& values,
                          std::size_t cols) {
+  write_rows(name, values.data(), values.size(), cols);
+}
+
+void H5File::write_root_array(const std::string& name, const std::vector<double>& values,
+                              std::size_t cols) {
+  auto count = static_cast<unsigned long long>(values.size());
+  MPI_Bcast(&count, 1, MPI_UNSIGNED_LONG_LONG, 0, comm_);
+  write_rows(name, values.data(), static_cast<std::size_t>(count), cols);
+}
+
+void H5File::write_text(const std::string& name, const std::string& text) {
+  write_root_array(name, std::vector<double>(text.begin(), text.end()));
+}
+
+std::string H5File::read_text(const std::string& name) {
+  const std::vector<double> codes = read_array(name);
+  std::string text;
+  text.reserve(codes.size());
+  for (const double c : codes) {
+    if (c < -128.0 || c > 255.0 || c != std::floor(c))
+      throw InputError(path_ + ": dataset '" + name + "' is not text (a corrupt file)");
+    text.push_back(static_cast<char>(static_cast<int>(c)));
+  }
+  return text;
+}
+
+void H5File::write_rows(const std::string& name, const double* values, std::size_t count,
+                        std::size_t cols) {
   const int rank_dims = cols > 1 ? 2 : 1;
-  const hsize_t dims[2] = {cols > 1 ? values.size() / cols : values.size(), cols};
+  const hsize_t dims[2] = {cols > 1 ? count / cols : count, cols};
   H5Handle space(H5Screate_simple(rank_dims, dims, nullptr), H5Sclose);
   const H5Handle lcpl = intermediate_groups();
   H5Handle dset(H5Dcreate2(file_.get(), name.c_str(), H5T_NATIVE_DOUBLE, space.get(), lcpl.get(),
                            H5P_DEFAULT, H5P_DEFAULT),
                 H5Dclose);
   if (!dset.valid()) throw std::runtime_error(path_ + ": cannot create dataset " + name);
-  // Every rank holds the same values; rank 0 writes them.
+  if (count == 0) return; // every rank knows: nothing to write
+  // Rank 0 writes; the others take part in the collective call with nothing.
   int rank = 0;
   MPI_Comm_rank(comm_, &rank);
   H5Handle file_space(H5Dget_space(dset.get()), H5Sclose);
@@ -136,8 +166,9 @@ void H5File::write_array(const std::string& name, const std::vector<double>& val
     H5Sselect_none(mem_space.get());
   }
   H5Handle dxpl = collective_transfer();
-  H5Dwrite(dset.get(), H5T_NATIVE_DOUBLE, mem_space.get(), file_space.get(), dxpl.get(),
-           values.data());
+  if (H5Dwrite(dset.get(), H5T_NATIVE_DOUBLE, mem_space.get(), file_space.get(), dxpl.get(),
+               values) < 0)
+    throw std::runtime_error(path_ + ": cannot write dataset " + name);
 }
 
 std::vector<double> H5File::read_array(const std::string& name) {
@@ -153,6 +184,7 @@ std::vector<double> H5File::read_array(const std::string& name) {
                      (n < 0 ? std::string("no readable size") : std::to_string(n) + " values") +
                      ", more than the file holds (a corrupt file)");
   std::vector<double> values(static_cast<std::size_t>(n));
+  if (values.empty()) return values;
   H5Handle dxpl = collective_transfer();
   if (H5Dread(dset.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, dxpl.get(), values.data()) < 0)
     throw InputError(path_ + ": cannot read dataset '" + name + "'");
@@ -178,6 +210,18 @@ double H5File::read_scalar(const std::string& name) {
 
 bool H5File::has(const std::string& name) const {
   return H5Lexists(file_.get(), name.c_str(), H5P_DEFAULT) > 0;
+}
+
+void write_hdf5_atomically(const std::string& path, MPI_Comm comm,
+                           const std::function<void(H5File&)>& write) {
+  const std::string tmp = path + ".tmp";
+  {
+    H5File f(tmp, H5File::Mode::Create, comm);
+    write(f);
+  }
+  MPI_Barrier(comm);
+  if (Comm(comm).is_root()) std::filesystem::rename(tmp, path);
+  MPI_Barrier(comm);
 }
 
 } // namespace salto

@@ -4,6 +4,7 @@
 #include <hdf5.h>
 #include <mpi.h>
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -56,12 +57,24 @@ public:
   void write_array(const std::string& name, const std::vector<double>& values,
                    std::size_t cols = 1);
   [[nodiscard]] std::vector<double> read_array(const std::string& name);
+  // An array only the root holds (what the other ranks pass is ignored, its
+  // size included): records gathered onto the root.
+  void write_root_array(const std::string& name, const std::vector<double>& values,
+                        std::size_t cols = 1);
+  // The root's text, stored as its byte values, so that reading it back goes
+  // through read_array's checks like every other dataset.
+  void write_text(const std::string& name, const std::string& text);
+  [[nodiscard]] std::string read_text(const std::string& name);
   void write_scalar(const std::string& name, double value) { write_array(name, {value}); }
   [[nodiscard]] double read_scalar(const std::string& name);
   [[nodiscard]] bool has(const std::string& name) const;
   [[nodiscard]] hid_t id() const { return file_.get(); }
 
 private:
+  // Rows of `cols` values, `count` values in all (the same on every rank);
+  // rank 0's `values` are written.
+  void write_rows(const std::string& name, const double* values, std::size_t count,
+                  std::size_t cols);
   // The dataset, refused (InputError) unless it holds contiguous 8-byte floats.
   [[nodiscard]] H5Handle open_dataset(const std::string& name) const;
   // Every value salto stores is finite: a NaN or an infinity read back is a
@@ -73,5 +86,10 @@ private:
   MPI_Comm comm_;
   std::string path_;
 };
+
+// Writes `path` through `write` as PATH.tmp, renamed when whole, so a crash
+// never leaves a broken file under the name (collective).
+void write_hdf5_atomically(const std::string& path, MPI_Comm comm,
+                           const std::function<void(H5File&)>& write);
 
 } // namespace salto

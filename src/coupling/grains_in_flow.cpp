@@ -4,6 +4,8 @@
 #include <chrono>
 #include <utility>
 
+#include "core/errors.hpp"
+#include "core/hdf5_file.hpp"
 #include "core/mpi_comm.hpp"
 #include "core/phase_timers.hpp"
 #include "core/run_clock.hpp"
@@ -45,11 +47,15 @@ GrainGroup::GrainGroup(const GrainGroupSpec& spec, const ChannelGrid& grid, doub
       recorder_(spec.recording, setup_, comm, d_over_h_) {}
 
 void GrainGroup::release(const FlowLevels* levels, double time, double crest_height) {
+  make_system(levels, time, crest_height);
+  system_->seed_particles();
+}
+
+void GrainGroup::make_system(const FlowLevels* levels, double time, double crest_height) {
   sampler_ =
       std::make_unique<SnapshotSampler>(grid_, d_over_h_, time, coupling_.cubic, crest_height);
   sampler_->set_levels(levels);
   system_ = std::make_unique<ParticleSystem>(setup_, *sampler_, comm_);
-  system_->seed_particles();
   if (coupling_.two_way) {
     source_.emplace(grid_, d_over_h_, comm_, crest_height);
     system_->set_impulse_sink(
@@ -70,6 +76,29 @@ bool GrainGroup::advance_to(double flow_time, double end_time, long long max_ste
   step_s_ += seconds_since(t0);
   return RunClock::fits_before(system_->time(), setup_.dt, end_time) &&
          (max_steps < 0 || system_->steps() < max_steps);
+}
+
+void GrainGroup::write_state(H5File& file, const std::string& at) {
+  file.write_array(at + "/group",
+                   {released() ? 1.0 : 0.0, released() ? sampler_->time_origin() : 0.0, step_s_,
+                    static_cast<double>(particle_steps_), to_fluid_.x(), to_fluid_.y(),
+                    to_fluid_.z()});
+  if (released()) system_->write_state(file, at + "/system");
+  recorder_.write_state(file, at + "/record");
+}
+
+void GrainGroup::read_state(H5File& file, const std::string& at, const FlowLevels* levels,
+                            double crest_height) {
+  const std::vector<double> g = file.read_array(at + "/group");
+  if (g.size() != 7) throw InputError("checkpoint: '" + at + "/group' is not a group's record");
+  if (g[0] != 0.0) {
+    make_system(levels, g[1], crest_height);
+    system_->read_state(file, at + "/system");
+  }
+  step_s_ = g[2];
+  particle_steps_ = static_cast<long long>(g[3]);
+  to_fluid_ = Vec3(g[4], g[5], g[6]);
+  recorder_.read_state(file, at + "/record");
 }
 
 void GrainGroup::feed_back(ChannelFlow& flow) {
@@ -105,6 +134,39 @@ GrainsInFlow::GrainsInFlow(const CaseFile& scene, const ChannelGrid& grid, doubl
     : GrainsInFlow(std::vector<GrainGroupSpec>{grain_group_from_case("", scene)}, grid, re_tau,
                    comm) {}
 
+void GrainsInFlow::write_state(H5File& file) {
+  file.write_array("grains/capturing", {capturing_ ? 1.0 : 0.0});
+  if (captured_) {
+    file.write_field("grains/level/u", captured_->u, grid_.ny, grid_);
+    file.write_field("grains/level/v", captured_->v, grid_.ny + 1, grid_);
+    file.write_field("grains/level/w", captured_->w, grid_.ny, grid_);
+    file.write_scalar("grains/level/time", captured_->time);
+  }
+  for (std::size_t i = 0; i < groups_.size(); ++i)
+    groups_[i].write_state(file, "grains/" + std::to_string(i));
+}
+
+void GrainsInFlow::read_state(H5File& file, const ChannelFlow& flow) {
+  const double crest = flow.params().roughness.height;
+  for (std::size_t i = 0; i < groups_.size(); ++i)
+    groups_[i].read_state(file, "grains/" + std::to_string(i), &levels_, crest);
+  // The checkpoint was written after the grains had reached this flow state,
+  // which was then the later level: it becomes the earlier one at the next step.
+  capturing_ = file.read_scalar("grains/capturing") != 0.0;
+  if (!capturing_) return;
+  if (!file.has("grains/level/u")) { // one-way: the level is the checkpoint's flow
+    levels_.hold(flow.state(), comm_);
+    return;
+  }
+  captured_.emplace(grid_);
+  file.read_field("grains/level/u", captured_->u, grid_.ny, grid_);
+  file.read_field("grains/level/v", captured_->v, grid_.ny + 1, grid_);
+  file.read_field("grains/level/w", captured_->w, grid_.ny, grid_);
+  captured_->time = file.read_scalar("grains/level/time");
+  apply_boundary_conditions(*captured_, flow.params().bottom, flow.params().top, comm_);
+  levels_.hold(*captured_, comm_);
+}
+
 double GrainsInFlow::sampled_top() const {
   // A grain's top, plus a margin far beyond what it travels in a flow step
   // (0.1 d to 1 d at the thesis's steps), for the levels' two time slots.
@@ -120,9 +182,19 @@ double GrainsInFlow::sampled_top() const {
   return Comm(comm_).max(top);
 }
 
+bool GrainsInFlow::two_way() const {
+  return std::any_of(groups_.begin(), groups_.end(),
+                     [](const GrainGroup& g) { return g.two_way(); });
+}
+
 void GrainsInFlow::step(ChannelFlow& flow) {
   const FlowState& state = flow.state();
   if (capturing_) levels_.push(state, comm_, sampled_top());
+  if (two_way()) {
+    if (!captured_) captured_.emplace(grid_);
+    captured_->u = state.u, captured_->v = state.v, captured_->w = state.w;
+    captured_->time = state.time;
+  }
   for (auto& g : groups_) {
     if (g.released()) {
       g.advance_to(levels_.later_time());

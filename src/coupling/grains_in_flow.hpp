@@ -62,6 +62,12 @@ public:
   // Seeds the grains in the flow at `time` (h/u_tau); they sample `levels`
   // (not owned) from then on.
   void release(const FlowLevels* levels, double time, double crest_height);
+  // The group's state under `at` in a checkpoint: whether it is released,
+  // its clock, grains and records (ParticleSystem::write_state). read_state
+  // makes a released group sample `levels` without seeding it. Collective.
+  void write_state(H5File& file, const std::string& at);
+  void read_state(H5File& file, const std::string& at, const FlowLevels* levels,
+                  double crest_height);
   // Particle steps up to the channel time `flow_time` (never past end_time
   // in d/u*, when given); returns false once the group's end is reached.
   bool advance_to(double flow_time, double end_time = 1e300, long long max_steps = -1);
@@ -77,8 +83,11 @@ public:
   ParticleRecorder& recorder() { return recorder_; }
   [[nodiscard]] const ParticleRunSetup& setup() const { return setup_; }
   [[nodiscard]] double d_over_h() const { return d_over_h_; }
+  [[nodiscard]] bool two_way() const { return coupling_.two_way; }
 
 private:
+  // The sampler, the grains (none yet) and the two-way source of a released group.
+  void make_system(const FlowLevels* levels, double time, double crest_height);
   std::string name_;
   const ChannelGrid& grid_;
   MPI_Comm comm_;
@@ -111,6 +120,11 @@ public:
   GrainsInFlow(const CaseFile& scene, const ChannelGrid& grid, double re_tau, MPI_Comm comm);
   // Steps 2a-2d above, after each flow step. Collective.
   void step(ChannelFlow& flow);
+  // Every group's state under "grains/" in a checkpoint written after step(),
+  // and back: a restored run holds the restart's flow as its level and goes
+  // on with step() after the next flow step. Collective.
+  void write_state(H5File& file);
+  void read_state(H5File& file, const ChannelFlow& flow);
 
   [[nodiscard]] std::vector<GrainGroup>& groups() { return groups_; }
   [[nodiscard]] const std::vector<GrainGroup>& groups() const { return groups_; }
@@ -133,6 +147,10 @@ private:
   [[nodiscard]] double sampled_top() const;
   FlowLevels levels_;
   bool capturing_ = false; // a level is held (some group released)
+  // Two-way, the flow as captured this step, before the grains fed back: the
+  // level a continued run must hold (the checkpoint's flow is fed back).
+  std::optional<FlowState> captured_;
+  [[nodiscard]] bool two_way() const;
 };
 
 } // namespace salto

@@ -27,6 +27,7 @@ public:
   void set_levels(const FlowLevels* levels) { levels_ = levels; }
   // Channel time at particle time 0 (a replay that loops moves it back a period).
   void set_time_origin(double t0) { t0_ = t0; }
+  [[nodiscard]] double time_origin() const { return t0_; }
   [[nodiscard]] FluidSample sample(const Vec3& x, double t,
                                    const SampleNeeds& needs) const override;
   void prefetch(const Vec3& x, const SampleNeeds& needs) const override;

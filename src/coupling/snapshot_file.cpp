@@ -26,6 +26,26 @@ SnapshotWriter::SnapshotWriter(std::string path, const ChannelGrid& g, MPI_Comm 
   f.write_array("grid_dims", {double(g.nx), double(g.ny), double(g.nz), g.lx, g.lz});
 }
 
+SnapshotWriter::SnapshotWriter(std::string path, const ChannelGrid& g, MPI_Comm comm,
+                               long long keep)
+    : path_(std::move(path)), g_(g), comm_(comm) {
+  if (!std::filesystem::exists(path_))
+    throw InputError(path_ + ": a continued run appends to the " + std::to_string(keep) +
+                     " snapshots it held at the checkpoint, and it is missing: continue in the "
+                     "run's own output folder");
+  H5File f(path_, H5File::Mode::Append, comm_);
+  times_ = f.read_array("times");
+  if (static_cast<long long>(times_.size()) < keep)
+    throw InputError(path_ + ": holds " + std::to_string(times_.size()) +
+                     " snapshots, fewer than the " + std::to_string(keep) +
+                     " of the checkpoint the run continues from");
+  for (auto n = static_cast<int>(times_.size()) - 1; n >= keep; --n)
+    H5Ldelete(f.id(), group(n).c_str(), H5P_DEFAULT);
+  times_.resize(static_cast<std::size_t>(keep));
+  H5Ldelete(f.id(), "times", H5P_DEFAULT);
+  f.write_array("times", times_);
+}
+
 void SnapshotWriter::write(const FlowState& s) {
   const int n = count();
   {

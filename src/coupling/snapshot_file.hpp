@@ -18,6 +18,9 @@ class SnapshotWriter {
 public:
   SnapshotWriter(std::string path, const ChannelGrid& g, MPI_Comm comm,
                  double roughness_height = 0.0);
+  // Continues the file of a run stopped when it held `keep` snapshots: later
+  // ones (written after its checkpoint) are dropped. InputError if it holds fewer.
+  SnapshotWriter(std::string path, const ChannelGrid& g, MPI_Comm comm, long long keep);
   void write(const FlowState& s);
   [[nodiscard]] int count() const { return static_cast<int>(times_.size()); }
 

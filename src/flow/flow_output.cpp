@@ -8,10 +8,12 @@
 #include "core/errors.hpp"
 #include "core/hdf5_file.hpp"
 #include "core/mpi_comm.hpp"
+#include "flow/xz_transform.hpp"
 
 namespace salto {
 
-void write_checkpoint(const std::string& path, const ChannelFlow& flow, FlowStatistics& stats) {
+void write_checkpoint(const std::string& path, const ChannelFlow& flow, FlowStatistics& stats,
+                      const std::function<void(H5File&)>& more) {
   const ChannelGrid& g = flow.grid();
   const FlowState& s = flow.state();
   // A checkpoint is a state to continue from: one that is not finite is not
@@ -23,9 +25,7 @@ void write_checkpoint(const std::string& path, const ChannelFlow& flow, FlowStat
   if (bad > 0 || !std::isfinite(s.time) || !std::isfinite(s.dpdx_drive))
     throw NumericalError("the flow state at step " + std::to_string(s.step) + " holds " +
                          std::to_string(bad) + " non-finite value(s): no checkpoint written");
-  const std::string tmp = path + ".tmp";
-  {
-    H5File f(tmp, H5File::Mode::Create, flow.comm());
+  write_hdf5_atomically(path, flow.comm(), [&](H5File& f) {
     f.write_field("u", s.u, g.ny, g);
     f.write_field("v", s.v, g.ny + 1, g);
     f.write_field("w", s.w, g.ny, g);
@@ -39,12 +39,40 @@ void write_checkpoint(const std::string& path, const ChannelFlow& flow, FlowStat
     f.write_array("stats_meta",
                   {static_cast<double>(stats.raw_samples()), stats.raw_time_window(),
                    stats.raw_last_time(), stats.raw_tau_sum(), stats.raw_layer_sum()});
+    write_fftw_wisdom(f, flow.comm());
+    if (more) more(f);
+  });
+}
+
+void write_fftw_wisdom(H5File& f, MPI_Comm comm) {
+  const Comm world(comm);
+  const std::string mine = fftw_wisdom();
+  const std::vector<double> all =
+      world.gather_to_root(std::vector<double>(mine.begin(), mine.end()));
+  const std::vector<double> sizes = world.gather_to_root({static_cast<double>(mine.size())});
+  f.write_scalar("fftw_wisdom/ranks", world.size());
+  std::size_t at = 0;
+  for (int r = 0; r < world.size(); ++r) {
+    std::string text;
+    if (world.is_root()) {
+      const auto n = static_cast<std::size_t>(sizes[static_cast<std::size_t>(r)]);
+      text.assign(all.begin() + static_cast<std::ptrdiff_t>(at),
+                  all.begin() + static_cast<std::ptrdiff_t>(at + n));
+      at += n;
+    }
+    f.write_text("fftw_wisdom/" + std::to_string(r), text);
   }
-  MPI_Barrier(flow.comm());
-  int rank = 0;
-  MPI_Comm_rank(flow.comm(), &rank);
-  if (rank == 0) std::filesystem::rename(tmp, path);
-  MPI_Barrier(flow.comm());
+}
+
+void import_checkpoint_wisdom(const std::string& path, MPI_Comm comm) {
+  if (path.empty() || !std::filesystem::is_regular_file(path)) return;
+  const Comm world(comm);
+  H5File f(path, H5File::Mode::Read, comm);
+  if (!f.has("fftw_wisdom/ranks") || f.read_scalar("fftw_wisdom/ranks") != world.size()) return;
+  for (int r = 0; r < world.size(); ++r) {
+    const std::string text = f.read_text("fftw_wisdom/" + std::to_string(r));
+    if (r == world.rank()) import_fftw_wisdom(text);
+  }
 }
 
 void read_checkpoint(const std::string& path, ChannelFlow& flow, FlowStatistics& stats) {

@@ -4,6 +4,18 @@
 
 namespace salto {
 
+std::string fftw_wisdom() {
+  char* text = fftw_export_wisdom_to_string();
+  if (text == nullptr) return {};
+  std::string out(text);
+  fftw_free(text);
+  return out;
+}
+
+void import_fftw_wisdom(const std::string& wisdom) {
+  if (!wisdom.empty()) (void)fftw_import_wisdom_from_string(wisdom.c_str());
+}
+
 XzTransform::XzTransform(const ChannelGrid& grid, MPI_Comm comm)
     : grid_(grid), comm_(comm), nkx_(grid.nx / 2 + 1) {
   const int nx = grid.nx, ny = grid.ny, nz = grid.nz, nzl = grid.nz_local;

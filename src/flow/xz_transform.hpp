@@ -9,6 +9,7 @@
 
 #include <complex>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "core/field.hpp"
@@ -22,6 +23,14 @@ struct FftwPlanDeleter {
 using FftwPlan = std::unique_ptr<fftw_plan_s, FftwPlanDeleter>;
 
 using Spectrum = std::vector<std::complex<double>>;
+
+// The plans are measured (FFTW_MEASURE: about a third faster than estimated
+// ones in the pressure solve), and a measured plan may differ from run to run
+// in its rounding (1e-14 after a few steps). A checkpoint keeps each rank's
+// wisdom (the plans it chose), and a restart that imports it before planning
+// gets the same plans, so it continues bit for bit.
+std::string fftw_wisdom();
+void import_fftw_wisdom(const std::string& wisdom); // an empty or foreign one is ignored
 
 class XzTransform {
 public:

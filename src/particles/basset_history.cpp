@@ -210,4 +210,13 @@ void BassetHistory::unpack(std::size_t p, const double* in) {
   std::copy(in, in + stride_, state(p));
 }
 
+const std::vector<double>& BassetHistory::full_history(std::size_t p) const {
+  static const std::vector<double> none;
+  return method_ == BassetMethod::Full ? full_[p] : none;
+}
+
+void BassetHistory::set_full_history(std::size_t p, std::vector<double> history) {
+  if (method_ == BassetMethod::Full) full_[p] = std::move(history);
+}
+
 } // namespace salto

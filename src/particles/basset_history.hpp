@@ -43,6 +43,11 @@ public:
   [[nodiscard]] std::size_t doubles_per_particle() const { return stride_; }
   void pack(std::size_t p, std::vector<double>& out) const;
   void unpack(std::size_t p, const double* in);
+  // The Full method's whole history of particle p (3 values a step, oldest
+  // first; empty for WindowTail), for checkpoints.
+  [[nodiscard]] const std::vector<double>& full_history(std::size_t p) const;
+  void set_full_history(std::size_t p, std::vector<double> history);
+  [[nodiscard]] BassetMethod method() const { return method_; }
 
   static constexpr int kTerms = 10;
   // A first step shorter than this (in h) is taken as this long.

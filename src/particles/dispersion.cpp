@@ -4,6 +4,8 @@
 #include <cmath>
 #include <unordered_map>
 
+#include "core/errors.hpp"
+
 namespace salto {
 
 DispersionStats::DispersionStats(double interval, int origin_every, int max_lag)
@@ -67,6 +69,66 @@ DispersionStats::Fit DispersionStats::fit(const Curve& c, bool spanwise, double 
   const double slope = (f.points * sxy - sx * sy) / (f.points * sxx - sx * sx);
   f.gamma = 0.5 * slope;
   return f;
+}
+
+} // namespace salto
+
+namespace salto {
+
+// [samples, origins, max_lag, then per origin: sample, n, ids(n), x0(n), z0(n),
+//  then count, sx, sxx, sz, szz (max_lag + 1 each)]
+std::vector<double> DispersionStats::raw() const {
+  std::vector<double> r = {static_cast<double>(samples_), static_cast<double>(origins_.size()),
+                           static_cast<double>(max_lag_)};
+  for (const Origin& o : origins_) {
+    r.push_back(static_cast<double>(o.sample));
+    r.push_back(static_cast<double>(o.ids.size()));
+    for (const std::uint64_t id : o.ids)
+      r.push_back(static_cast<double>(id));
+    r.insert(r.end(), o.x0.begin(), o.x0.end());
+    r.insert(r.end(), o.z0.begin(), o.z0.end());
+  }
+  for (const auto* sums : {&count_, &sx_, &sxx_, &sz_, &szz_})
+    r.insert(r.end(), sums->begin(), sums->end());
+  return r;
+}
+
+void DispersionStats::set_raw(const std::vector<double>& r) {
+  std::size_t at = 0;
+  auto take = [&](double max_value) {
+    if (at >= r.size() || r[at] < 0.0 || r[at] > max_value || r[at] != std::floor(r[at]))
+      throw InputError("the dispersion record is not one of these settings (a corrupt file)");
+    return r[at++];
+  };
+  const auto samples = static_cast<long long>(take(9e15));
+  const auto origins = static_cast<std::size_t>(take(1e9));
+  if (static_cast<int>(take(1e9)) != max_lag_)
+    throw InputError("the dispersion record has another particles.stats.max_lag");
+  std::vector<Origin> kept;
+  for (std::size_t n = 0; n < origins; ++n) {
+    Origin o;
+    o.sample = static_cast<long long>(take(9e15));
+    const auto count = static_cast<std::size_t>(take(static_cast<double>(r.size())));
+    for (std::size_t q = 0; q < count; ++q)
+      o.ids.push_back(static_cast<std::uint64_t>(take(9e15)));
+    if (r.size() - at < 2 * count) take(-1.0); // too short: refused
+    o.x0.assign(r.begin() + static_cast<std::ptrdiff_t>(at),
+                r.begin() + static_cast<std::ptrdiff_t>(at + count));
+    o.z0.assign(r.begin() + static_cast<std::ptrdiff_t>(at + count),
+                r.begin() + static_cast<std::ptrdiff_t>(at + 2 * count));
+    at += 2 * count;
+    kept.push_back(std::move(o));
+  }
+  const std::size_t lags = static_cast<std::size_t>(max_lag_) + 1;
+  if (r.size() - at != 5 * lags)
+    throw InputError("the dispersion record is not one of these settings (a corrupt file)");
+  for (auto* sums : {&count_, &sx_, &sxx_, &sz_, &szz_}) {
+    sums->assign(r.begin() + static_cast<std::ptrdiff_t>(at),
+                 r.begin() + static_cast<std::ptrdiff_t>(at + lags));
+    at += lags;
+  }
+  samples_ = samples;
+  origins_ = std::move(kept);
 }
 
 } // namespace salto

@@ -24,6 +24,10 @@ public:
   };
   [[nodiscard]] Curve curve() const;
   [[nodiscard]] double interval() const { return interval_; }
+  // Everything sampled so far as one flat record (for checkpoints), and back;
+  // set_raw throws InputError for a record of other settings.
+  [[nodiscard]] std::vector<double> raw() const;
+  void set_raw(const std::vector<double>& record);
 
   struct Fit {
     double gamma = 0.0, t_min = 0.0, t_max = 0.0;

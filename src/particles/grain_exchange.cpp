@@ -75,6 +75,12 @@ void GrainExchange::migrate(ParticleStore& store, BassetHistory& basset) const {
     leaving[p] = 1;
     store.pack(p, out[owner]);
     basset.pack(p, out[owner]);
+    // The Full method's whole history goes along, its length first.
+    const std::vector<double>& full = basset.full_history(p);
+    if (basset.method() == BassetMethod::Full) {
+      out[owner].push_back(static_cast<double>(full.size()));
+      out[owner].insert(out[owner].end(), full.begin(), full.end());
+    }
   }
   std::vector<int> send_counts(nranks_), recv_counts(nranks_), sdispl(nranks_), rdispl(nranks_);
   for (int r = 0; r < nranks_; ++r)
@@ -100,12 +106,22 @@ void GrainExchange::migrate(ParticleStore& store, BassetHistory& basset) const {
       ++keep;
     }
   const std::size_t rec = ParticleStore::kRecord + basset.doubles_per_particle();
-  const std::size_t arrivals = recv.size() / rec;
-  store.resize(keep + arrivals);
-  basset.resize(keep + arrivals);
-  for (std::size_t a = 0; a < arrivals; ++a) {
-    store.unpack(keep + a, recv.data() + a * rec);
-    basset.unpack(keep + a, recv.data() + a * rec + ParticleStore::kRecord);
+  store.resize(keep);
+  basset.resize(keep);
+  for (std::size_t at = 0; at + rec <= recv.size();) {
+    const std::size_t p = store.size();
+    store.resize(p + 1);
+    basset.resize(p + 1);
+    store.unpack(p, recv.data() + at);
+    basset.unpack(p, recv.data() + at + ParticleStore::kRecord);
+    at += rec;
+    if (basset.method() == BassetMethod::Full) {
+      const auto length = static_cast<std::size_t>(recv[at]);
+      basset.set_full_history(
+          p, std::vector<double>(recv.begin() + static_cast<std::ptrdiff_t>(at + 1),
+                                 recv.begin() + static_cast<std::ptrdiff_t>(at + 1 + length)));
+      at += 1 + length;
+    }
   }
 }
 

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/errors.hpp"
 #include "particles/grain_flight.hpp"
 
 namespace salto {
@@ -54,6 +55,34 @@ void LayerStatistics::write(toml::table& out) const {
   layer["vrel_mean"] = vrel; // mean |v_a - v_b| of pairs in the bin, u*
   layer["samples"] = samples_;
   out["layer"] = layer;
+}
+
+} // namespace salto
+
+namespace salto {
+
+std::vector<double> LayerStatistics::raw() const {
+  std::vector<double> r = {static_cast<double>(samples_), static_cast<double>(airborne_),
+                           spin_sum_};
+  r.insert(r.end(), spin_component_sum_.begin(), spin_component_sum_.end());
+  for (const auto* bins : {&grains_, &vrel_sum_, &pairs_})
+    r.insert(r.end(), bins->begin(), bins->end());
+  return r;
+}
+
+void LayerStatistics::set_raw(const std::vector<double>& r) {
+  if (r.size() != 6 + 3 * kBins || r[0] < 0.0 || r[1] < 0.0)
+    throw InputError("the layer statistics record is not one (a corrupt file)");
+  samples_ = static_cast<long long>(r[0]);
+  airborne_ = static_cast<long long>(r[1]);
+  spin_sum_ = r[2];
+  std::copy(r.begin() + 3, r.begin() + 6, spin_component_sum_.begin());
+  std::size_t at = 6;
+  for (auto* bins : {&grains_, &vrel_sum_, &pairs_}) {
+    std::copy(r.begin() + static_cast<std::ptrdiff_t>(at),
+              r.begin() + static_cast<std::ptrdiff_t>(at + kBins), bins->begin());
+    at += kBins;
+  }
 }
 
 } // namespace salto

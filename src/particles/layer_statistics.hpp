@@ -26,6 +26,10 @@ public:
   void sample(const std::vector<std::array<double, 10>>& rows);
   // Into summary.json's particles table: spin means, and the layer profile.
   void write(toml::table& out) const;
+  // The sums as one flat record (for checkpoints), and back (InputError if
+  // the record is not one).
+  [[nodiscard]] std::vector<double> raw() const;
+  void set_raw(const std::vector<double>& record);
 
 private:
   long long samples_ = 0, airborne_ = 0;

@@ -67,6 +67,13 @@ public:
   Result finish(const ParticleSystem& system, const std::filesystem::path& output, double step_s,
                 long long particle_steps);
 
+  // What has been sampled so far under `at` in a checkpoint, with the length
+  // trajectories.csv had then (grain_checkpoint.cpp); collective. read_state
+  // (after set_output) cuts trajectories.csv back to that length and appends
+  // from there; InputError if it is shorter, or the record does not fit.
+  void write_state(H5File& file, const std::string& at);
+  void read_state(H5File& file, const std::string& at);
+
 private:
   RecorderParams params_;
   ParticleRunSetup setup_;

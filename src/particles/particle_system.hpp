@@ -25,6 +25,8 @@
 
 namespace salto {
 
+class H5File;
+
 struct ParticleRunSetup {
   ParticleParams params;
   double dt = 0.02;              // d/u*
@@ -105,6 +107,16 @@ public:
   // Unwrapped positions of every particle, gathered on the root.
   void gather_positions(std::vector<std::uint64_t>& ids, std::vector<double>& x,
                         std::vector<double>& z) const;
+
+  // The whole state under `at` in a checkpoint (grain_checkpoint.cpp): every
+  // grain with its jump in progress, Basset history and draw counts (the
+  // counter-based streams need nothing else), the jumps so far, the counters,
+  // the audit and the clock. Collective. Read back on as many ranks as wrote
+  // it, each rank takes its own grains in their order, so the run continues
+  // bit for bit; on another rank count each takes the grains of its slab.
+  // read_state throws InputError for a record that does not fit the setup.
+  void write_state(H5File& file, const std::string& at) const;
+  void read_state(H5File& file, const std::string& at);
 
 private:
   void advance_particle(std::size_t p);

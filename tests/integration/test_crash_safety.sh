@@ -15,20 +15,21 @@ for np in 1 2; do
 done
 "$SALTO" run "$CASE" -o "$WORK/blow" "${SMALL[@]}" --set run.steps=10
 good=$(md5sum < "$WORK/blow/checkpoint.h5")
-# Continue in the same folder with a time step far past the CFL limit.
+# A new run from that state, in the same folder, with a time step far past the
+# CFL limit: the state it starts from is its input, and stays as it was.
+STATE=(--set 'flow.init.type="state"' --set "flow.init.file=\"$WORK/blow/checkpoint.h5\"")
 set +e
 "$SALTO" run "$CASE" -o "$WORK/blow" "${SMALL[@]}" --set run.steps=200 \
-  --set run.checkpoint_interval=1 --set flow.time.fixed_dt=0.5 \
-  --set "run.restart=\"$WORK/blow/checkpoint.h5\"" 2>"$WORK/blow.err"
+  --set flow.time.fixed_dt=0.5 "${STATE[@]}" 2>"$WORK/blow.err"
 rc=$?
 set -e
 [ $rc -eq 3 ] || fail "blow-up exited $rc, expected 3: $(cat "$WORK/blow.err")"
 grep -q "numerical failure" "$WORK/blow.err" || fail "no numerical-failure message"
 echo "ok: $(cat "$WORK/blow.err")"
-[ "$(md5sum < "$WORK/blow/checkpoint.h5")" = "$good" ] || fail "the last good checkpoint was replaced"
-# The kept checkpoint is a good state: a restart with a sane dt runs.
-"$SALTO" run "$CASE" -o "$WORK/resume" "${SMALL[@]}" --set run.steps=2 \
-  --set "run.restart=\"$WORK/blow/checkpoint.h5\"" || fail "cannot restart from the kept checkpoint"
+[ "$(md5sum < "$WORK/blow/checkpoint.h5")" = "$good" ] || fail "the state the run started from was replaced"
+# The kept checkpoint is a good state: a run from it with a sane dt runs.
+"$SALTO" run "$CASE" -o "$WORK/resume" "${SMALL[@]}" --set run.steps=2 "${STATE[@]}" ||
+  fail "cannot start from the kept checkpoint"
 for attempt in 1 2 3; do
   "$SALTO" run "$CASE" -o "$WORK/kill$attempt" "${SMALL[@]}" --set run.steps=100000 \
     --set run.checkpoint_interval=1 &

@@ -18,15 +18,11 @@ for np in 1 2; do
   grep -q "^[0-9.]*,20," "$WORK/half$np/history.csv" || fail "continued history lacks step 20"
 done
 # A folder reused by another run holds only that run's files: no stale jumps.csv
-# of an earlier grain run beside a flow-only summary. A restart with grains says
-# that they are seeded afresh.
+# of an earlier grain run beside a flow-only summary.
 QS=(--set flow.grid.nx=16 --set flow.grid.ny=24 --set flow.grid.nz=16 --set run.write_fields=false
     --set particles.count=10 --set particles.release_time=0.0 --set run.steps=20 -q)
 "$SALTO" run "$SRC/cases/quickstart.toml" -o "$WORK/reuse" "${QS[@]}"
 [ -f "$WORK/reuse/jumps.csv" ] || fail "the grain run wrote no jumps.csv: the test would see nothing"
-"$SALTO" run "$SRC/cases/quickstart.toml" -o "$WORK/reuse2" "${QS[@]}" \
-  --set "run.restart=\"$WORK/reuse/checkpoint.h5\"" 2> "$WORK/warn.log"
-grep -q "seeded afresh" "$WORK/warn.log" || fail "no warning that grains restart afresh"
 "$SALTO" run "$CASE" -o "$WORK/reuse" "${SMALL[@]}" --set run.steps=2
 [ -f "$WORK/reuse/jumps.csv" ] && fail "a stale jumps.csv stayed beside a flow-only run"
 echo "1 passed, 0 failed"

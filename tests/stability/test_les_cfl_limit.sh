@@ -1,8 +1,8 @@
 # The LES at its step limit (cases/hard/les_cfl_limit.toml, adaptive steps at
 # CFL 2 from the initial condition, 2 ranks): bounded, finite, the CFL held.
-# Then a fixed step far too large from its checkpoint: exit 3, a message that
-# names the key to change and the last good state, that state intact (it
-# restarts and runs).
+# Then a new run from its checkpoint (flow.init.type = "state") with a fixed
+# step far too large: exit 3, a message that names the key to change and the
+# last good state, that state intact (a run from it with a sane step runs).
 source "$(dirname "$0")/common.sh"
 $MPIRUN -np 2 "$SALTO" run "$HARD/les_cfl_limit.toml" -o "$WORK/a" -q --set run.end_time=5.0 \
   --set flow.stats.start_time=3.0
@@ -19,7 +19,8 @@ PY
 cp "$WORK/a/checkpoint.h5" "$WORK/start.h5"
 set +e
 $MPIRUN -np 2 "$SALTO" run "$HARD/les_cfl_limit.toml" -o "$WORK/b" -q \
-  --set "run.restart=\"$WORK/start.h5\"" --set run.end_time=10.0 --set flow.time.fixed_dt=0.02 \
+  --set 'flow.init.type="state"' --set "flow.init.file=\"$WORK/start.h5\"" --set run.end_time=10.0 \
+  --set flow.time.fixed_dt=0.02 \
   --set run.checkpoint_interval=5 2> "$WORK/b.err"
 code=$?
 set -e
@@ -27,11 +28,13 @@ cat "$WORK/b.err"
 [ $code -eq 3 ] || fail "a fixed step far too large gave exit $code, not 3"
 grep -q "flow.time.fixed_dt" "$WORK/b.err" || fail "the message does not name flow.time.fixed_dt"
 grep -q "is intact: continue from it with run.restart" "$WORK/b.err" || fail "no last good state named"
+grep -q 'flow.init.type = "state"' "$WORK/b.err" || fail "no way named to start afresh from it"
 cmp "$WORK/a/checkpoint.h5" "$WORK/start.h5" || fail "the starting checkpoint changed"
 good=$(grep -o "the last good state, [^ ]*" "$WORK/b.err" | sed 's/.*state, //')
 [ -f "$good" ] || fail "the named state $good is missing"
 $MPIRUN -np 2 "$SALTO" run "$HARD/les_cfl_limit.toml" -o "$WORK/c" -q \
-  --set "run.restart=\"$good\"" --set run.steps=20 --set run.end_time=100.0 \
+  --set 'flow.init.type="state"' --set "flow.init.file=\"$good\"" --set run.steps=20 \
+  --set run.end_time=100.0 \
   || fail "the last good state does not restart"
 $CHECK "$WORK/c/summary.json" 'flow.u_bulk_instant > 0' 'flow.steps > 0' || fail "restarted run"
 echo "1 passed, 0 failed"
