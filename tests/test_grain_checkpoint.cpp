@@ -147,9 +147,9 @@ TEST(GrainCheckpoint, TextAndRootArraysComeBack) {
   {
     H5File f(path, H5File::Mode::Create, MPI_COMM_WORLD);
     f.write_text("run/case", Comm().is_root() ? text : "ignored elsewhere");
-    f.write_root_array("rows", Comm().is_root() ? std::vector<double>{1, 2, 3, 4, 5, 6}
-                                                : std::vector<double>{},
-                       2);
+    f.write_root_array(
+        "rows", Comm().is_root() ? std::vector<double>{1, 2, 3, 4, 5, 6} : std::vector<double>{},
+        2);
     f.write_root_array("none", {});
   }
   H5File f(path, H5File::Mode::Read, MPI_COMM_WORLD);

@@ -122,7 +122,6 @@ public:
   FlowRun(const PreparedRun& run, const RunOptions& options)
       : run_(run), options_(options), rs_(run.settings),
         record_(rs_.restart.empty() ? RunRecord{} : read_run_record(rs_.restart, run)),
-        planned_((import_checkpoint_wisdom(rs_.restart, world_.get()), true)),
         grid_(grid_spec_from_case(run.scene), world_.rank(), world_.size()),
         flow_(grid_, flow_params_from_case(run.scene), world_.get()), stats_(grid_),
         clock_(rs_.end_time, rs_.steps), checkpoints_(rs_.checkpoint_wall_s) {}
@@ -344,7 +343,6 @@ private:
   const RunSettings& rs_;
   const Comm world_;
   const RunRecord record_; // of the run a restart continues (empty: a new run)
-  const bool planned_;     // the FFTW plans of that run are known before the flow plans its own
   const ChannelGrid grid_;
   ChannelFlow flow_;
   FlowStatistics stats_;

@@ -131,6 +131,17 @@ double ChannelFlow::cfl_number(double dt) const {
   return dt * Comm(comm_).max(std::isnan(m) ? HUGE_VAL : m);
 }
 
+std::vector<double> ChannelFlow::step_memory() const {
+  return {last_dt_, last_cfl_, sgs_ ? sgs_->max_nu_t_over_dx2() : 0.0};
+}
+
+void ChannelFlow::restore_step_memory(const std::vector<double>& memory) {
+  if (memory.size() != 3) throw InputError("checkpoint: 'step_memory' is not 3 values");
+  last_dt_ = memory[0];
+  last_cfl_ = memory[1];
+  if (sgs_) sgs_->set_max_nu_t_over_dx2(memory[2]);
+}
+
 double ChannelFlow::stable_dt() const {
   if (p_.fixed_dt > 0.0) return p_.fixed_dt;
   const double conv = cfl_number(1.0);

@@ -67,7 +67,11 @@ public:
   [[nodiscard]] double max_divergence() const;
   [[nodiscard]] double last_dt() const { return last_dt_; }
   [[nodiscard]] double last_cfl() const { return last_cfl_; }
-
+  // What the next step takes over from the last one besides the state: its dt
+  // and CFL, and the eddy viscosity's largest rate (stable_dt's diffusion
+  // bound). A checkpoint keeps them, so a continued run steps as the first did.
+  [[nodiscard]] std::vector<double> step_memory() const;
+  void restore_step_memory(const std::vector<double>& memory); // InputError if not 3 values
   FlowState& state() { return state_; }
   [[nodiscard]] const FlowState& state() const { return state_; }
   [[nodiscard]] const ChannelGrid& grid() const { return g_; }

@@ -54,6 +54,7 @@ public:
   [[nodiscard]] const Field3& stress13() const { return s13_; }
   [[nodiscard]] const Field3& stress23() const { return s23_; }
   [[nodiscard]] double max_nu_t_over_dx2() const { return max_rate_; }
+  void set_max_nu_t_over_dx2(double rate) { max_rate_ = rate; } // a continued run's
   // C(y) per cell row of the last update (dynamic model only).
   [[nodiscard]] const std::vector<double>& dynamic_coefficient() const { return coefficient_; }
 

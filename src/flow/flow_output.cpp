@@ -8,7 +8,6 @@
 #include "core/errors.hpp"
 #include "core/hdf5_file.hpp"
 #include "core/mpi_comm.hpp"
-#include "flow/xz_transform.hpp"
 
 namespace salto {
 
@@ -39,40 +38,9 @@ void write_checkpoint(const std::string& path, const ChannelFlow& flow, FlowStat
     f.write_array("stats_meta",
                   {static_cast<double>(stats.raw_samples()), stats.raw_time_window(),
                    stats.raw_last_time(), stats.raw_tau_sum(), stats.raw_layer_sum()});
-    write_fftw_wisdom(f, flow.comm());
+    f.write_array("step_memory", flow.step_memory());
     if (more) more(f);
   });
-}
-
-void write_fftw_wisdom(H5File& f, MPI_Comm comm) {
-  const Comm world(comm);
-  const std::string mine = fftw_wisdom();
-  const std::vector<double> all =
-      world.gather_to_root(std::vector<double>(mine.begin(), mine.end()));
-  const std::vector<double> sizes = world.gather_to_root({static_cast<double>(mine.size())});
-  f.write_scalar("fftw_wisdom/ranks", world.size());
-  std::size_t at = 0;
-  for (int r = 0; r < world.size(); ++r) {
-    std::string text;
-    if (world.is_root()) {
-      const auto n = static_cast<std::size_t>(sizes[static_cast<std::size_t>(r)]);
-      text.assign(all.begin() + static_cast<std::ptrdiff_t>(at),
-                  all.begin() + static_cast<std::ptrdiff_t>(at + n));
-      at += n;
-    }
-    f.write_text("fftw_wisdom/" + std::to_string(r), text);
-  }
-}
-
-void import_checkpoint_wisdom(const std::string& path, MPI_Comm comm) {
-  if (path.empty() || !std::filesystem::is_regular_file(path)) return;
-  const Comm world(comm);
-  H5File f(path, H5File::Mode::Read, comm);
-  if (!f.has("fftw_wisdom/ranks") || f.read_scalar("fftw_wisdom/ranks") != world.size()) return;
-  for (int r = 0; r < world.size(); ++r) {
-    const std::string text = f.read_text("fftw_wisdom/" + std::to_string(r));
-    if (r == world.rank()) import_fftw_wisdom(text);
-  }
 }
 
 void read_checkpoint(const std::string& path, ChannelFlow& flow, FlowStatistics& stats) {
@@ -114,6 +82,7 @@ void read_checkpoint(const std::string& path, ChannelFlow& flow, FlowStatistics&
     stats.raw_tau_sum() = meta[3];
     stats.raw_layer_sum() = meta.size() > 4 ? meta[4] : 0.0; // older checkpoints: smooth walls
   }
+  if (f.has("step_memory")) flow.restore_step_memory(f.read_array("step_memory"));
   flow.apply_boundary_conditions();
 }
 

@@ -13,11 +13,6 @@ namespace salto {
 // `more` writes the rest of the run's state (its grains) into the same file.
 void write_checkpoint(const std::string& path, const ChannelFlow& flow, FlowStatistics& stats,
                       const std::function<void(H5File&)>& more = {});
-// Each rank's FFTW wisdom (xz_transform.hpp), and back before the flow is
-// built: a restart on as many ranks plans as the run it continues did. A
-// checkpoint without wisdom, or of another rank count, is ignored.
-void write_fftw_wisdom(H5File& f, MPI_Comm comm);
-void import_checkpoint_wisdom(const std::string& path, MPI_Comm comm);
 // Throws InputError if the file is missing, unreadable or for another grid.
 void read_checkpoint(const std::string& path, ChannelFlow& flow, FlowStatistics& stats);
 

@@ -4,18 +4,6 @@
 
 namespace salto {
 
-std::string fftw_wisdom() {
-  char* text = fftw_export_wisdom_to_string();
-  if (text == nullptr) return {};
-  std::string out(text);
-  fftw_free(text);
-  return out;
-}
-
-void import_fftw_wisdom(const std::string& wisdom) {
-  if (!wisdom.empty()) (void)fftw_import_wisdom_from_string(wisdom.c_str());
-}
-
 XzTransform::XzTransform(const ChannelGrid& grid, MPI_Comm comm)
     : grid_(grid), comm_(comm), nkx_(grid.nx / 2 + 1) {
   const int nx = grid.nx, ny = grid.ny, nz = grid.nz, nzl = grid.nz_local;
@@ -46,8 +34,13 @@ XzTransform::XzTransform(const ChannelGrid& grid, MPI_Comm comm)
   auto* modes = reinterpret_cast<fftw_complex*>(slab_modes_.data());
   auto* zl = reinterpret_cast<fftw_complex*>(z_line_data());
   const int lines_x = ny * nzl;
-  // FFTW_MEASURE overwrites the buffers while planning; they hold no data yet.
-  const unsigned flags = FFTW_MEASURE;
+  // Estimated plans, not measured: a measured plan is chosen by timing, so
+  // two runs of one case could take different plans and differ by 1e-14
+  // after a few steps, and a continued run would not be the run it
+  // continues. On SIMD-aligned buffers the estimated plans are as fast
+  // (thesis grid, 2 ranks: pressure solve 1.06 / 1.03 s against 1.09 / 0.99 s
+  // measured, 30 steps; docs/performance.md).
+  const unsigned flags = FFTW_ESTIMATE;
   forward_x_.reset(fftw_plan_many_dft_r2c(1, &nx, lines_x, real_lines_.data(), nullptr, 1, nx,
                                           modes, nullptr, 1, nkx_, flags));
   backward_x_.reset(fftw_plan_many_dft_c2r(1, &nx, lines_x, modes, nullptr, 1, nkx_,

@@ -9,7 +9,7 @@
 
 #include <complex>
 #include <memory>
-#include <string>
+#include <new>
 #include <vector>
 
 #include "core/field.hpp"
@@ -24,13 +24,23 @@ using FftwPlan = std::unique_ptr<fftw_plan_s, FftwPlanDeleter>;
 
 using Spectrum = std::vector<std::complex<double>>;
 
-// The plans are measured (FFTW_MEASURE: about a third faster than estimated
-// ones in the pressure solve), and a measured plan may differ from run to run
-// in its rounding (1e-14 after a few steps). A checkpoint keeps each rank's
-// wisdom (the plans it chose), and a restart that imports it before planning
-// gets the same plans, so it continues bit for bit.
-std::string fftw_wisdom();
-void import_fftw_wisdom(const std::string& wisdom); // an empty or foreign one is ignored
+// Storage from fftw_malloc, aligned for FFTW's SIMD kernels whatever malloc
+// returns: a plan is chosen for its arrays' alignment (an estimated plan on
+// 16-byte aligned vectors ran the pressure solve 30 % slower), and buffers
+// aligned otherwise from run to run would run other kernels and round otherwise.
+template <class T> struct FftwAllocator {
+  using value_type = T;
+  FftwAllocator() = default;
+  template <class U> explicit FftwAllocator(const FftwAllocator<U>& /*other*/) {}
+  T* allocate(std::size_t n) {
+    void* p = fftw_malloc(n * sizeof(T));
+    if (p == nullptr) throw std::bad_alloc();
+    return static_cast<T*>(p);
+  }
+  void deallocate(T* p, std::size_t /*n*/) { fftw_free(p); }
+  friend bool operator==(const FftwAllocator&, const FftwAllocator&) { return true; }
+};
+template <class T> using FftwBuffer = std::vector<T, FftwAllocator<T>>;
 
 class XzTransform {
 public:
@@ -66,9 +76,9 @@ private:
   int nkx_;
   int kx0_ = 0, nkxl_ = 0;
   std::vector<int> kx_starts_, kx_sizes_;
-  std::vector<double> real_lines_; // [k][j][i]
-  Spectrum slab_modes_;            // [k][j][kx]
-  Spectrum z_lines_;               // [m][j][a], several ranks only
+  FftwBuffer<double> real_lines_;               // [k][j][i]
+  FftwBuffer<std::complex<double>> slab_modes_; // [k][j][kx]
+  FftwBuffer<std::complex<double>> z_lines_;    // [m][j][a], several ranks only
   Spectrum send_, recv_;
   std::vector<int> send_counts_, send_displs_, recv_counts_, recv_displs_;
   FftwPlan forward_x_, backward_x_, forward_z_, backward_z_;

@@ -6,7 +6,7 @@ for np in 1 2; do
   $MPIRUN -np $np "$SALTO" run "$CASE" -o "$WORK/half$np" "${SMALL[@]}" --set run.steps=10
   $MPIRUN -np $np "$SALTO" run "$CASE" -o "$WORK/rest$np" "${SMALL[@]}" --set run.steps=10 \
     --set "run.restart=\"$WORK/half$np/checkpoint.h5\""
-  "$COMPARE" "$WORK/full$np/checkpoint.h5" "$WORK/rest$np/checkpoint.h5" 1e-13 ||
+  "$COMPARE" "$WORK/full$np/checkpoint.h5" "$WORK/rest$np/checkpoint.h5" 0 ||
     fail "restart on $np rank(s) does not reproduce the uninterrupted run"
   grep -q '"steps": 20' "$WORK/rest$np/summary.json" || fail "restarted run did not continue the step count"
   # Continuing in the same folder appends to its history.csv (header once).

@@ -93,6 +93,20 @@ expect_bad "restart with another seed" "run.seed" "$SCENE" "${LES[@]}" \
   --set run.seed=7 --set "run.restart=\"$WORK/les_full1/checkpoint.h5\""
 expect_bad "restart of a grain run without its groups" "flow.init.type = \"state\"" "$CASE" \
   "${LES[@]}" --set "run.restart=\"$WORK/les_full1/checkpoint.h5\""
+# The thesis scene at reduced size (20 groups, 45,000 grains, adaptive steps at
+# CFL 2, 2 ranks): 60 steps in one run, and 30 continued for 30 more. The first
+# part ends by its step count: one ended by an earlier run.end_time would land
+# its last step on that time, and so not be the same computation.
+THESIS=(-q --set flow.grid.nx=48 --set flow.grid.ny=40 --set flow.grid.nz=40
+        --set run.checkpoint_interval=0 --set run.end_time=0.3)
+$MPIRUN -np 2 "$SALTO" run "$SRC/cases/thesis.toml" -o "$WORK/thesis_one" "${THESIS[@]}"
+$MPIRUN -np 2 "$SALTO" run "$SRC/cases/thesis.toml" -o "$WORK/thesis_two" "${THESIS[@]}" \
+  --set run.steps=30
+$MPIRUN -np 2 "$SALTO" run "$SRC/cases/thesis.toml" -o "$WORK/thesis_two" "${THESIS[@]}" \
+  --set "run.restart=\"$WORK/thesis_two/checkpoint.h5\""
+grep -q '"steps": 60' "$WORK/thesis_one/summary.json" || fail "the reduced thesis run is not 60 steps"
+$SAME "$WORK/thesis_one" "$WORK/thesis_two" || fail "the thesis scene stopped and continued differs"
+
 # Killed with -9 at random moments and continued each time from the checkpoint
 # it left (every 5 steps and every 0.3 s of wall time), ten times, the run ends
 # with the outputs of the uninterrupted one, and no file torn.
