@@ -1,3 +1,4 @@
+#include "app/inert_keys.hpp"
 #include "app/run_support.hpp"
 
 #include <cstdio>
@@ -23,7 +24,19 @@ std::string default_text(const toml::value& v) {
 }
 } // namespace
 
-int print_case_keys() {
+int print_case_keys(bool tsv) {
+  if (tsv) {
+    const char* kinds[] = {"integer", "float", "boolean", "string", "string_list"};
+    for (const auto& spec : case_schema()) {
+      std::string choices;
+      for (const auto& c : spec.choices)
+        choices += (choices.empty() ? "" : ",") + c;
+      std::printf("%s\t%s\t%s\t%.17g\t%.17g\t%s\n", spec.key.c_str(),
+                  kinds[static_cast<int>(spec.kind)], default_text(spec.default_value).c_str(),
+                  spec.min, spec.max, choices.c_str());
+    }
+    return 0;
+  }
   std::printf("| key | type | default | meaning |\n|---|---|---|---|\n");
   for (const auto& spec : case_schema())
     std::printf("| `%s` | %s | `%s` | %s |\n", spec.key.c_str(), describe_expected(spec).c_str(),
@@ -52,6 +65,7 @@ int check_case(const RunOptions& options) {
     }
   }
   if (combinations) what += ", " + std::to_string(combinations) + " sweep runs";
+  warn_inert_keys(r);
   if (Comm().is_root())
     std::printf("%s: ok (case '%s', %s)\n", options.case_path.c_str(), r.scene.name().c_str(),
                 what.c_str());
@@ -60,6 +74,7 @@ int check_case(const RunOptions& options) {
 
 int run_case(const RunOptions& options) {
   const PreparedRun run = prepare(options);
+  warn_inert_keys(run);
   switch (run.settings.flow_mode) {
   case FlowMode::Les:
     return run_flow_case(run, options);

@@ -17,7 +17,8 @@ struct RunOptions {
 
 int run_case(const RunOptions& options);
 int check_case(const RunOptions& options);
-int print_case_keys();
+// As Markdown (docs/case-keys.md), or tab-separated: key, kind, default, min, max, choices.
+int print_case_keys(bool tsv = false);
 // A sweep of particle keys over a one-way live LES runs as one LES with a
 // grain group per combination, unless `separate`; others run as processes.
 int sweep_case(const RunOptions& options, int jobs, bool separate = false);

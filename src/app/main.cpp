@@ -22,6 +22,7 @@ struct CommandLine {
   salto::RunOptions options;
   int jobs = 1;
   bool separate = false;
+  bool keys_tsv = false;
   CLI::App* run = nullptr;
   CLI::App* check = nullptr;
   CLI::App* sweep = nullptr;
@@ -54,6 +55,8 @@ struct CommandLine {
                     "run every combination as its own process, even a sweep of particle keys "
                     "over a one-way LES (which otherwise runs as one LES with a group each)");
     keys = app.add_subcommand("keys", "list every case-file key as a Markdown table");
+    keys->add_flag("--tsv", keys_tsv,
+                   "tab-separated, for scripts: key, kind, default, min, max, choices");
   }
 };
 
@@ -79,7 +82,7 @@ int dispatch(const CommandLine& cli, bool root) {
     if (cli.run->parsed()) return salto::run_case(cli.options);
     if (cli.check->parsed()) return salto::check_case(cli.options);
     if (cli.sweep->parsed()) return salto::sweep_case(cli.options, cli.jobs, cli.separate);
-    if (cli.keys->parsed()) return root ? salto::print_case_keys() : 0;
+    if (cli.keys->parsed()) return root ? salto::print_case_keys(cli.keys_tsv) : 0;
   } catch (const salto::InputError& e) {
     if (root) std::fprintf(stderr, "salto: error: %s\n", e.what());
     return 2;

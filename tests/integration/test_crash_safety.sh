@@ -68,6 +68,10 @@ set +e; wait $pid; rc=$?; set -e
 [ $rc -eq 130 ] || fail "SIGINT of a grain run: exit $rc, expected 130"
 grep -q '"status": "stopped by SIGINT"' "$WORK/int/summary.json" || fail "no summary after SIGINT"
 [ -s "$WORK/int/jumps.csv" ] || fail "no jumps.csv after SIGINT"
+# ... and a checkpoint of the grains it continues from.
+"$SALTO" run "$SRC/cases/saltation_validation.toml" -o "$WORK/int" -q \
+  --set particles.end_time=1e7 --set particles.count=20 --set run.steps=5 \
+  --set "run.restart=\"$WORK/int/checkpoint.h5\"" || fail "no continuing after SIGINT"
 # Progress into a pipe that closes (`| head -1`): the run goes on to the end and its
 # summary replaces the earlier one whole. PETSc's signal handler once made this exit 59.
 "$SALTO" run "$CASE" -o "$WORK/pipe" "${SMALL[@]}" --set run.steps=2

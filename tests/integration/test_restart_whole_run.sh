@@ -4,34 +4,12 @@
 # live LES with two grain groups (one free, one colliding with two-way
 # coupling), a log-law run with collisions and a replay, on 1 and 2 ranks.
 # On another rank count a run continues (statistically the same run); a
-# restart that changes the computation is refused naming the key.
+# restart that changes the computation is refused naming the key. (A run
+# killed with -9 ten times: tests/stability/test_killed_ten_times.sh.)
 source "$(dirname "$0")/common.sh"
 SAME="/usr/bin/python3 $SRC/tests/integration/same_results.py"
-SCENE=$WORK/two_groups.toml
-{ cat "$SRC/cases/channel180.toml"
-  cat <<'EOF'
-
-[particles]
-release_time = 0.01
-tau_ratio = 2.0
-rp = 73.0
-dt = 0.01
-seed_height = 2.0
-[[particles.group]]
-name = "free"
-count = 30
-collisions = false
-trace_count = 3
-[[particles.group]]
-name = "dense"
-count = 60
-collisions = true
-two_way = true
-trace_count = 2
-EOF
-} > "$SCENE"
-LES=(--set flow.grid.nx=16 --set flow.grid.ny=24 --set flow.grid.nz=16 --set flow.time.fixed_dt=0.002
-     --set run.write_fields=false --set flow.stats.start_time=0.0 --set run.history_interval=5 -q)
+SCENE=$SRC/cases/hard/two_groups_stopped.toml
+LES=(-q)
 for np in 1 2; do
   $MPIRUN -np $np "$SALTO" run "$SCENE" -o "$WORK/les_full$np" "${LES[@]}" --set run.steps=40
   $MPIRUN -np $np "$SALTO" run "$SCENE" -o "$WORK/les_cont$np" "${LES[@]}" --set run.steps=20
@@ -107,24 +85,4 @@ $MPIRUN -np 2 "$SALTO" run "$SRC/cases/thesis.toml" -o "$WORK/thesis_two" "${THE
 grep -q '"steps": 60' "$WORK/thesis_one/summary.json" || fail "the reduced thesis run is not 60 steps"
 $SAME "$WORK/thesis_one" "$WORK/thesis_two" || fail "the thesis scene stopped and continued differs"
 
-# Killed with -9 at random moments and continued each time from the checkpoint
-# it left (every 5 steps and every 0.3 s of wall time), ten times, the run ends
-# with the outputs of the uninterrupted one, and no file torn.
-KILLED=("${LES[@]}" --set run.end_time=3.0 --set run.checkpoint_interval=5
-        --set run.checkpoint_wall_interval=0.005)
-"$SALTO" run "$SCENE" -o "$WORK/whole" "${KILLED[@]}"
-kills=0
-for attempt in $(seq 1 10); do
-  from=()
-  [ -f "$WORK/killed/checkpoint.h5" ] && from=(--set "run.restart=\"$WORK/killed/checkpoint.h5\"")
-  "$SALTO" run "$SCENE" -o "$WORK/killed" "${KILLED[@]}" "${from[@]}" &
-  pid=$!
-  sleep "$(awk -v a="$attempt" 'BEGIN{srand(a); print 0.4 + 0.8 * rand()}')"
-  kill -9 $pid 2>/dev/null && kills=$((kills + 1))
-  wait $pid 2>/dev/null || true
-done
-[ "$kills" -ge 5 ] || fail "only $kills of 10 runs were killed before they ended: the test is too short"
-"$SALTO" run "$SCENE" -o "$WORK/killed" "${KILLED[@]}" --set "run.restart=\"$WORK/killed/checkpoint.h5\""
-$SAME "$WORK/whole" "$WORK/killed" || fail "a run killed $kills times differs from the whole run"
-echo "killed $kills times with -9 and continued: the same outputs as the run uninterrupted"
 echo "1 passed, 0 failed"
