@@ -1,5 +1,6 @@
 #include "app/inert_keys.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <functional>
 #include <map>
@@ -135,14 +136,26 @@ std::vector<InertKey> inert_keys(const PreparedRun& run) {
                    : "in a scene without grains (particles.count = 0, no groups)";
     if (!why.empty()) out.push_back({key, why});
   }
-  for (const GroupRun& g : run.groups) {
-    if (!c.has_groups()) break; // the scene's own grains: judged above
-    for (const KeySpec& spec : case_schema()) {
-      if (!starts(spec.key, "particles.") || !set_otherwise(g.scene, spec)) continue;
+  if (!c.has_groups()) return out; // the scene's own grains: judged above
+  for (const KeySpec& spec : case_schema()) {
+    if (!starts(spec.key, "particles.")) continue;
+    // Left out in every group (a key of the scene's [particles] table they
+    // share, most often): named once.
+    std::vector<InertKey> in_groups;
+    for (const GroupRun& g : run.groups) {
+      if (!set_otherwise(g.scene, spec)) continue;
       std::string why = flow_key_left_out(g.scene, spec.key, mode);
       if (why.empty()) why = grain_key_left_out(g.scene, spec.key);
-      if (!why.empty()) out.push_back({spec.key + " (group " + g.name + ")", why});
+      if (!why.empty()) in_groups.push_back({spec.key + " (group " + g.name + ")", why});
     }
+    const bool all_alike = in_groups.size() == run.groups.size() && in_groups.size() > 1 &&
+                           std::all_of(in_groups.begin(), in_groups.end(), [&](const InertKey& k) {
+                             return k.why == in_groups.front().why;
+                           });
+    if (all_alike)
+      out.push_back({spec.key + " (every group)", in_groups.front().why});
+    else
+      out.insert(out.end(), in_groups.begin(), in_groups.end());
   }
   return out;
 }

@@ -1,5 +1,7 @@
 #include "app/run_checkpoint.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <map>
 #include <sstream>
 
@@ -104,7 +106,11 @@ RunRecord read_run_record(const std::string& path, const PreparedRun& run) {
                        "' continues a run with " + key + " = " + trimmed(value) +
                        ", which this case does not have" + state_instead);
   const std::vector<double> outputs = file.read_array("run/outputs");
-  if (outputs.size() != 3) throw InputError(path + ": 'run/outputs' is not a run record");
+  const bool counts =
+      outputs.size() == 3 && std::all_of(outputs.begin(), outputs.end(), [](double v) {
+        return v >= 0.0 && v < 9e15 && v == std::floor(v);
+      });
+  if (!counts) throw InputError(path + ": 'run/outputs' is not a run record (a corrupt file)");
   RunRecord r;
   r.ranks = static_cast<int>(outputs[0]);
   r.history_bytes = static_cast<std::int64_t>(outputs[1]);

@@ -106,9 +106,15 @@ void ParticleSystem::write_state(H5File& file, const std::string& at) const {
 void ParticleSystem::read_state(H5File& file, const std::string& at) {
   const std::string g = at + "/grains/";
   const std::vector<double> per_rank = file.read_array(g + "per_rank");
-  std::size_t total = 0;
+  // The ids' column says how many grains the file holds (its size is checked
+  // against the file's); the counts per rank must add up to it.
+  const std::size_t total = file.read_array(g + "id").size();
+  double counted = 0.0;
   for (const double n : per_rank)
-    total += static_cast<std::size_t>(whole(g + "per_rank", n));
+    counted += whole(g + "per_rank", n);
+  if (counted != static_cast<double>(total))
+    throw InputError("checkpoint: '" + g + "per_rank' counts " + short_number(counted) +
+                     " grains, its columns hold " + std::to_string(total) + " (a corrupt file)");
   // The rows this rank takes back: its own in their order, or those in its slab.
   std::vector<std::size_t> rows;
   if (per_rank.size() == static_cast<std::size_t>(nranks_)) {
@@ -145,9 +151,12 @@ void ParticleSystem::read_state(H5File& file, const std::string& at) {
     const std::vector<double> lengths = read_sized(file, g + "basset_full_lengths", total);
     const std::vector<double> full = file.read_array(g + "basset_full");
     std::vector<std::size_t> start(total + 1, 0);
-    for (std::size_t q = 0; q < total; ++q)
-      start[q + 1] =
-          start[q] + static_cast<std::size_t>(whole(g + "basset_full_lengths", lengths[q]));
+    for (std::size_t q = 0; q < total; ++q) {
+      const double length = whole(g + "basset_full_lengths", lengths[q]);
+      if (length > static_cast<double>(full.size() - start[q]))
+        throw InputError("checkpoint: '" + g + "basset_full' is shorter than its lengths");
+      start[q + 1] = start[q] + static_cast<std::size_t>(length);
+    }
     if (start[total] != full.size())
       throw InputError("checkpoint: '" + g + "basset_full' does not match its lengths");
     for (std::size_t p = 0; p < rows.size(); ++p)

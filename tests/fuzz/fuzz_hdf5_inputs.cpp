@@ -1,4 +1,4 @@
-// Fuzz target: the HDF5 readers (checkpoint, replay snapshots). The input
+// Fuzz target: the HDF5 readers (checkpoint with its grains, replay snapshots). The input
 // drives what an HDF5 file holds (structure-aware: which of the datasets the
 // readers look for are present, their lengths, grid sizes and values, NaN and
 // inf included), or, with the first byte odd, what a byte-level corruption
@@ -19,10 +19,13 @@
 
 #include "core/errors.hpp"
 #include "core/hdf5_file.hpp"
+#include "coupling/analytic_samplers.hpp"
 #include "coupling/snapshot_file.hpp"
 #include "flow/channel_flow.hpp"
 #include "flow/flow_output.hpp"
 #include "flow/statistics.hpp"
+#include "particles/particle_recorder.hpp"
+#include "particles/particle_system.hpp"
 
 namespace {
 
@@ -49,6 +52,22 @@ const std::string& scratch() {
   static const std::string path = "/tmp/salto_fuzz_" + std::to_string(getpid()) + ".h5";
   return path;
 }
+
+// A few grains after a few steps, with what they recorded: the grains' part
+// of a checkpoint, to corrupt and read back.
+struct Grains {
+  salto::LogLawSampler flow{17.5, 0.25};
+  salto::ParticleRunSetup setup = [] {
+    salto::ParticleRunSetup s;
+    s.params.tau_star = 0.0573;
+    s.params.forces = salto::ForceSet::from_names({"weight", "drag", "basset"});
+    s.lx = 10.0, s.lz = 5.0, s.collisions = true;
+    return s;
+  }();
+  salto::ParticleSystem system{setup, flow, MPI_COMM_SELF};
+  salto::ParticleRecorder recorder{salto::RecorderParams{}, setup, MPI_COMM_SELF};
+  Grains() { recorder.set_output("/tmp"); } // no trajectories: nothing there is touched
+};
 
 salto::GridSpec reader_spec() {
   salto::GridSpec g;
@@ -126,7 +145,16 @@ void write_corrupted(Bytes& in) {
     const salto::ChannelGrid g(reader_spec(), 0, 1);
     salto::ChannelFlow flow(g, salto::FlowParams{}, MPI_COMM_SELF);
     salto::FlowStatistics stats(g);
-    salto::write_checkpoint(scratch(), flow, stats);
+    Grains grains;
+    grains.system.seed_particles(6, 2.0);
+    for (int n = 0; n < 4; ++n) {
+      grains.system.step();
+      grains.recorder.after_step(grains.system);
+    }
+    salto::write_checkpoint(scratch(), flow, stats, [&](salto::H5File& f) {
+      grains.system.write_state(f, "grains/0/system");
+      grains.recorder.write_state(f, "grains/0/record");
+    });
   }
   std::fstream file(scratch(), std::ios::in | std::ios::out | std::ios::binary);
   file.seekg(0, std::ios::end);
@@ -173,6 +201,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       salto::ChannelFlow flow(g, salto::FlowParams{}, MPI_COMM_SELF);
       salto::FlowStatistics stats(g);
       salto::read_checkpoint(scratch(), flow, stats);
+      salto::H5File f(scratch(), salto::H5File::Mode::Read, MPI_COMM_SELF);
+      if (f.has("grains")) {
+        Grains grains;
+        grains.system.read_state(f, "grains/0/system");
+        grains.recorder.read_state(f, "grains/0/record");
+      }
     }
   } catch (const salto::InputError&) {
   } catch (const salto::NumericalError&) {

@@ -8,23 +8,32 @@
 # killed with -9 ten times: tests/stability/test_killed_ten_times.sh.)
 source "$(dirname "$0")/common.sh"
 SAME="/usr/bin/python3 $SRC/tests/integration/same_results.py"
+# The same run whole ($WORK/NAME_whole) and stopped by STOP, then continued
+# from its checkpoint ($WORK/NAME_cont): same_results.py must find them equal.
+# Usage: stopped_and_continued NP CASE NAME "STOP KEYS" ARGS...
+stopped_and_continued() {
+  local np=$1 case=$2 name=$3 stop
+  read -r -a stop <<<"$4"
+  shift 4
+  $MPIRUN -np "$np" "$SALTO" run "$case" -o "$WORK/${name}_whole" "$@"
+  $MPIRUN -np "$np" "$SALTO" run "$case" -o "$WORK/${name}_cont" "$@" "${stop[@]}"
+  $MPIRUN -np "$np" "$SALTO" run "$case" -o "$WORK/${name}_cont" "$@" \
+    --set "run.restart=\"$WORK/${name}_cont/checkpoint.h5\""
+  $SAME "$WORK/${name}_whole" "$WORK/${name}_cont" || fail "$name: stopped and continued differs"
+}
 SCENE=$SRC/cases/hard/two_groups_stopped.toml
 LES=(-q)
 for np in 1 2; do
-  $MPIRUN -np $np "$SALTO" run "$SCENE" -o "$WORK/les_full$np" "${LES[@]}" --set run.steps=40
-  $MPIRUN -np $np "$SALTO" run "$SCENE" -o "$WORK/les_cont$np" "${LES[@]}" --set run.steps=20
-  $MPIRUN -np $np "$SALTO" run "$SCENE" -o "$WORK/les_cont$np" "${LES[@]}" --set run.steps=20 \
-    --set "run.restart=\"$WORK/les_cont$np/checkpoint.h5\""
-  $SAME "$WORK/les_full$np" "$WORK/les_cont$np" || fail "continued LES with groups on $np rank(s)"
-  "$COMPARE" "$WORK/les_full$np/checkpoint.h5" "$WORK/les_cont$np/checkpoint.h5" 0 ||
+  stopped_and_continued $np "$SCENE" les$np "--set run.steps=20" -q --set run.end_time=0.08
+  "$COMPARE" "$WORK/les${np}_whole/checkpoint.h5" "$WORK/les${np}_cont/checkpoint.h5" 0 ||
     fail "continued LES flow on $np rank(s) is not bit-identical"
 done
-jumps=$(($(wc -l < "$WORK/les_full1/groups/dense/jumps.csv") - 1))
+jumps=$(($(wc -l < "$WORK/les1_whole/groups/dense/jumps.csv") - 1))
 [ "$jumps" -gt 5 ] || fail "only $jumps jumps in the dense group: too few to compare"
 # On another rank count: the run goes on with every grain and every jump kept.
-$MPIRUN -np 2 "$SALTO" run "$SCENE" -o "$WORK/les_cont1" "${LES[@]}" --set run.steps=10 \
-  --set "run.restart=\"$WORK/les_cont1/checkpoint.h5\""
-/usr/bin/python3 - "$WORK/les_full1" "$WORK/les_cont1" <<'PY' || fail "1 -> 2 ranks lost grains or jumps"
+$MPIRUN -np 2 "$SALTO" run "$SCENE" -o "$WORK/les1_cont" "${LES[@]}" --set run.steps=10 \
+  --set "run.restart=\"$WORK/les1_cont/checkpoint.h5\""
+/usr/bin/python3 - "$WORK/les1_whole" "$WORK/les1_cont" <<'PY' || fail "1 -> 2 ranks lost grains or jumps"
 import json, sys
 a, b = (json.load(open(f"{d}/summary.json")) for d in sys.argv[1:])
 for name in ("free", "dense"):
@@ -45,44 +54,30 @@ REPLAY=("${STORE[@]}" --set flow.mode=replay --set "flow.replay.file=\"$WORK/sto
         --set particles.trace_count=2 --set particles.tau_ratio=2.0 --set particles.rp=73.0
         --set particles.dt=0.01)
 for np in 1 2; do
-  C=$SRC/cases/saltation_concentration.toml
-  $MPIRUN -np $np "$SALTO" run "$C" -o "$WORK/log_full$np" "${LOGLAW[@]}"
-  $MPIRUN -np $np "$SALTO" run "$C" -o "$WORK/log_cont$np" "${LOGLAW[@]}" --set run.steps=250 \
-    --set run.checkpoint_interval=100
-  $MPIRUN -np $np "$SALTO" run "$C" -o "$WORK/log_cont$np" "${LOGLAW[@]}" \
-    --set "run.restart=\"$WORK/log_cont$np/checkpoint.h5\""
-  $SAME "$WORK/log_full$np" "$WORK/log_cont$np" || fail "continued log-law run on $np rank(s)"
-  $MPIRUN -np $np "$SALTO" run "$CASE" -o "$WORK/rep_full$np" "${REPLAY[@]}"
-  $MPIRUN -np $np "$SALTO" run "$CASE" -o "$WORK/rep_cont$np" "${REPLAY[@]}" --set run.steps=1200 \
-    --set run.checkpoint_interval=2
-  $MPIRUN -np $np "$SALTO" run "$CASE" -o "$WORK/rep_cont$np" "${REPLAY[@]}" \
-    --set "run.restart=\"$WORK/rep_cont$np/checkpoint.h5\""
-  $SAME "$WORK/rep_full$np" "$WORK/rep_cont$np" || fail "continued replay on $np rank(s)"
+  stopped_and_continued $np "$SRC/cases/saltation_concentration.toml" log$np \
+    "--set run.steps=250 --set run.checkpoint_interval=100" "${LOGLAW[@]}"
+  stopped_and_continued $np "$CASE" replay$np "--set run.steps=1200 --set run.checkpoint_interval=2" \
+    "${REPLAY[@]}"
 done
-grep -q '"particle_collisions": [1-9]' "$WORK/log_full1/summary.json" ||
+grep -q '"particle_collisions": [1-9]' "$WORK/log1_whole/summary.json" ||
   fail "the log-law run had no grain collisions: the test would not see them"
 
 # A restart continues the same computation: another model, seed or group set
 # is refused before anything is written, naming the key and the way to start
 # a new run from the stored flow instead.
 expect_bad "restart with another SGS model" "flow.sgs.model" "$SCENE" "${LES[@]}" \
-  --set 'flow.sgs.model="wale"' --set "run.restart=\"$WORK/les_full1/checkpoint.h5\""
+  --set 'flow.sgs.model="wale"' --set "run.restart=\"$WORK/les1_whole/checkpoint.h5\""
 expect_bad "restart with another seed" "run.seed" "$SCENE" "${LES[@]}" \
-  --set run.seed=7 --set "run.restart=\"$WORK/les_full1/checkpoint.h5\""
+  --set run.seed=7 --set "run.restart=\"$WORK/les1_whole/checkpoint.h5\""
 expect_bad "restart of a grain run without its groups" "flow.init.type = \"state\"" "$CASE" \
-  "${LES[@]}" --set "run.restart=\"$WORK/les_full1/checkpoint.h5\""
+  "${LES[@]}" --set "run.restart=\"$WORK/les1_whole/checkpoint.h5\""
 # The thesis scene at reduced size (20 groups, 45,000 grains, adaptive steps at
 # CFL 2, 2 ranks): 60 steps in one run, and 30 continued for 30 more. The first
 # part ends by its step count: one ended by an earlier run.end_time would land
 # its last step on that time, and so not be the same computation.
 THESIS=(-q --set flow.grid.nx=48 --set flow.grid.ny=40 --set flow.grid.nz=40
         --set run.checkpoint_interval=0 --set run.end_time=0.3)
-$MPIRUN -np 2 "$SALTO" run "$SRC/cases/thesis.toml" -o "$WORK/thesis_one" "${THESIS[@]}"
-$MPIRUN -np 2 "$SALTO" run "$SRC/cases/thesis.toml" -o "$WORK/thesis_two" "${THESIS[@]}" \
-  --set run.steps=30
-$MPIRUN -np 2 "$SALTO" run "$SRC/cases/thesis.toml" -o "$WORK/thesis_two" "${THESIS[@]}" \
-  --set "run.restart=\"$WORK/thesis_two/checkpoint.h5\""
-grep -q '"steps": 60' "$WORK/thesis_one/summary.json" || fail "the reduced thesis run is not 60 steps"
-$SAME "$WORK/thesis_one" "$WORK/thesis_two" || fail "the thesis scene stopped and continued differs"
+stopped_and_continued 2 "$SRC/cases/thesis.toml" thesis "--set run.steps=30" "${THESIS[@]}"
+grep -q '"steps": 60' "$WORK/thesis_whole/summary.json" || fail "the reduced thesis run is not 60 steps"
 
 echo "1 passed, 0 failed"
