@@ -5,6 +5,7 @@
 #include <map>
 #include <sstream>
 
+#include "core/case_schema.hpp"
 #include "core/errors.hpp"
 #include "core/mpi_comm.hpp"
 
@@ -91,6 +92,10 @@ RunRecord read_run_record(const std::string& path, const PreparedRun& run) {
   flatten(run.scene.resolved(), "", now);
   for (const auto& [key, value] : now) {
     const auto it = before.find(key);
+    // A key newer than the checkpoint, at its default, is what the run had.
+    const KeySpec* spec = find_key_spec(key);
+    if (it == before.end() && spec && trimmed(toml::format(spec->default_value)) == trimmed(value))
+      continue;
     const std::string was = it == before.end() ? "(not set)" : trimmed(it->second);
     if (was != trimmed(value) && !may_change_on_restart(key))
       throw InputError(run.scene.where("run.restart") + ": key 'run.restart': '" + path +
