@@ -62,6 +62,23 @@ done
 grep -q '"particle_collisions": [1-9]' "$WORK/log1_whole/summary.json" ||
   fail "the log-law run had no grain collisions: the test would not see them"
 
+# A checkpoint written before a key existed (its record lacks it) continues
+# while the case leaves that key at its default.
+cp "$WORK/les1_whole/checkpoint.h5" "$WORK/older.h5"
+/usr/bin/python3 - "$WORK/older.h5" <<'PY'
+import sys
+import h5py
+import numpy as np
+with h5py.File(sys.argv[1], "r+") as f:
+    text = bytes(int(c) for c in f["run/case"][()]).decode()
+    kept = [l for l in text.splitlines() if not l.startswith("checkpoint_wall_interval")]
+    assert len(kept) == len(text.splitlines()) - 1, "the record had no checkpoint_wall_interval"
+    del f["run/case"]
+    f["run/case"] = np.array([float(b) for b in "\n".join(kept).encode()])
+PY
+"$SALTO" run "$SCENE" -o "$WORK/les1_whole" "${LES[@]}" --set run.steps=2 \
+  --set "run.restart=\"$WORK/older.h5\"" || fail "a checkpoint older than a key is not continued"
+
 # A restart continues the same computation: another model, seed or group set
 # is refused before anything is written, naming the key and the way to start
 # a new run from the stored flow instead.
