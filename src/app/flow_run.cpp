@@ -157,20 +157,14 @@ private:
   // after it is dropped).
   void open_outputs() {
     const bool continued = !rs_.restart.empty();
-    std::vector<fs::path> keep; // inputs stay (a state may sit in the folder)
-    if (rs_.init.type == "state") keep.emplace_back(rs_.init_file);
-    if (continued) {
-      keep = appended_group_files(run_);
-      for (const char* name : {"history.csv", "snapshots.h5"})
-        keep.push_back(run_.output / name);
-      keep.emplace_back(rs_.restart);
-    }
+    std::vector<fs::path> keep = kept_by_continued_run(run_);
+    if (rs_.init.type == "state") keep.emplace_back(rs_.init_file); // an input may sit there
     open_output_folder(run_.output, keep);
     history_.emplace(run_.output / "history.csv", rs_.history_interval, record_.history_bytes,
                      world_.is_root());
     if (!run_.groups.empty()) {
       grains_.emplace(group_specs(run_), grid_, flow_.params().re_tau, world_.get());
-      open_group_outputs(run_, grains_->groups(), continued);
+      open_group_outputs(run_, grains_->groups());
     }
     if (rs_.snapshot_interval > 0) {
       const std::string file = (run_.output / "snapshots.h5").string();

@@ -13,9 +13,8 @@ std::vector<GrainGroupSpec> group_specs(const PreparedRun& run) {
   return specs;
 }
 
-void open_group_outputs(const PreparedRun& run, std::vector<GrainGroup>& groups, bool continued) {
-  const std::vector<fs::path> keep =
-      continued ? appended_group_files(run) : std::vector<fs::path>{};
+void open_group_outputs(const PreparedRun& run, std::vector<GrainGroup>& groups) {
+  const std::vector<fs::path> keep = kept_by_continued_run(run);
   for (std::size_t i = 0; i < groups.size(); ++i) {
     const fs::path folder = run.groups[i].folder(run.output);
     if (folder != run.output) open_output_folder(folder, keep);
@@ -23,8 +22,10 @@ void open_group_outputs(const PreparedRun& run, std::vector<GrainGroup>& groups,
   }
 }
 
-std::vector<fs::path> appended_group_files(const PreparedRun& run) {
-  std::vector<fs::path> files;
+std::vector<fs::path> kept_by_continued_run(const PreparedRun& run) {
+  if (run.settings.restart.empty()) return {};
+  std::vector<fs::path> files = {run.settings.restart, run.output / "history.csv",
+                                 run.output / "snapshots.h5"};
   for (const auto& g : run.groups)
     files.push_back(g.folder(run.output) / "trajectories.csv");
   return files;

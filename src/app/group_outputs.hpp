@@ -18,10 +18,11 @@ std::vector<GrainGroupSpec> group_specs(const PreparedRun& run);
 // Collective: opens every group's folder (DIR/groups/NAME; the scene's own
 // grains write into DIR itself) and points its recorder there. A continued
 // run keeps the trajectories it appends to.
-void open_group_outputs(const PreparedRun& run, std::vector<GrainGroup>& groups,
-                        bool continued = false);
-// The files a continued run appends to in the grains' folders.
-std::vector<std::filesystem::path> appended_group_files(const PreparedRun& run);
+void open_group_outputs(const PreparedRun& run, std::vector<GrainGroup>& groups);
+// What a continued run keeps in its folders: the checkpoint it continues
+// from and the files it appends to (history, snapshots, each group's
+// trajectories). Empty for a new run.
+std::vector<std::filesystem::path> kept_by_continued_run(const PreparedRun& run);
 
 // The released groups at the end of a run, in the run's order.
 struct FinishedGroups {

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <memory>
 
+#include "app/group_outputs.hpp"
 #include "app/run_checkpoint.hpp"
 #include "app/run_support.hpp"
 #include "core/atomic_file.hpp"
@@ -161,9 +162,7 @@ int run_particle_case(const PreparedRun& run, const RunOptions& options) {
   const auto sampler = make_sampler(rs.flow_mode, setup);
   ParticleSystem system(setup, *sampler, world.get());
   if (!continued) system.seed_particles();
-  open_output_folder(run.output,
-                     continued ? std::vector<fs::path>{rs.restart, run.output / "trajectories.csv"}
-                               : std::vector<fs::path>{});
+  open_output_folder(run.output, kept_by_continued_run(run));
 
   ParticleRecorder recorder(recorder_params_from_case(scene), setup, world.get());
   recorder.set_output(run.output);

@@ -264,13 +264,10 @@ int run_replay_case(const PreparedRun& run, const RunOptions& options) {
     for (std::size_t i = 0; i < groups.size(); ++i)
       place.active.push_back(record.loop[2 + i] != 0.0 ? 1 : 0);
   }
-  std::vector<fs::path> keep = {run.settings.replay_file}; // the stored LES may sit in the folder
-  if (!restart.empty()) {
-    keep = appended_group_files(run);
-    keep.insert(keep.end(), {run.settings.replay_file, restart});
-  }
+  std::vector<fs::path> keep = kept_by_continued_run(run);
+  keep.emplace_back(run.settings.replay_file); // the stored LES may sit in the folder
   open_output_folder(run.output, keep);
-  open_group_outputs(run, groups, !restart.empty());
+  open_group_outputs(run, groups);
   if (!restart.empty()) {
     H5File file(restart, H5File::Mode::Read, world.get());
     for (std::size_t i = 0; i < groups.size(); ++i)

@@ -111,7 +111,8 @@ void DispersionStats::set_raw(const std::vector<double>& r) {
     const auto count = static_cast<std::size_t>(take(static_cast<double>(r.size())));
     for (std::size_t q = 0; q < count; ++q)
       o.ids.push_back(static_cast<std::uint64_t>(take(9e15)));
-    if (r.size() - at < 2 * count) take(-1.0); // too short: refused
+    if (r.size() - at < 2 * count)
+      throw InputError("the dispersion record is shorter than its origins (a corrupt file)");
     o.x0.assign(r.begin() + static_cast<std::ptrdiff_t>(at),
                 r.begin() + static_cast<std::ptrdiff_t>(at + count));
     o.z0.assign(r.begin() + static_cast<std::ptrdiff_t>(at + count),
