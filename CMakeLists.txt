@@ -8,9 +8,19 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
+# The instruction set: x86-64-v3 (AVX2, FMA; any x86-64 CPU since about 2015)
+# by default, so a binary and its bit-identical results hold on every such
+# machine; SALTO_NATIVE=ON builds for this CPU alone (-march=native, AVX-512
+# where it has it).
+option(SALTO_NATIVE "build for this machine's CPU only (-march=native)" OFF)
+if(SALTO_NATIVE)
+  set(SALTO_ARCH_FLAGS "-march=native")
+else()
+  set(SALTO_ARCH_FLAGS "-march=x86-64-v3")
+endif()
 # -fno-math-errno: salto never reads errno, and sqrt without it vectorises (the
 # SGS viscosity); results are the same bits (IEEE sqrt is exact-rounded).
-set(CMAKE_CXX_FLAGS_RELEASE "-O3 -march=native -fno-math-errno -DNDEBUG")
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 ${SALTO_ARCH_FLAGS} -fno-math-errno -DNDEBUG")
 # `make sanitize`: the whole suite under AddressSanitizer and UBSan.
 option(SALTO_SANITIZE "build with -fsanitize=address,undefined" OFF)
 if(SALTO_SANITIZE)
@@ -55,6 +65,7 @@ file(GLOB SALTO_APP_SOURCES CONFIGURE_DEPENDS src/app/*.cpp)
 add_executable(salto ${SALTO_APP_SOURCES})
 target_link_libraries(salto PRIVATE salto_lib)
 target_compile_options(salto PRIVATE ${SALTO_WARNINGS})
+
 
 enable_testing()
 add_subdirectory(tests)

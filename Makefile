@@ -4,6 +4,8 @@ JOBS ?= 2
 CASE ?= cases/quickstart.toml
 # ON in CI: every compiler warning is an error.
 SALTO_WERROR ?= OFF
+# ON: build for this CPU only (-march=native); OFF: portable x86-64-v3 (AVX2).
+SALTO_NATIVE ?= OFF
 APT_PACKAGES = cmake g++ make pkg-config petsc-dev libeigen3-dev libhdf5-openmpi-dev \
   libfftw3-dev libfftw3-mpi-dev libopenmpi-dev openmpi-bin libgtest-dev libbenchmark-dev \
   libtoml11-dev libcli11-dev nlohmann-json3-dev librandom123-dev clang-format codespell \
@@ -23,7 +25,8 @@ setup:
 	fi
 
 build: setup
-	@cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release -DSALTO_WERROR=$(SALTO_WERROR) > /dev/null
+	@cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release -DSALTO_WERROR=$(SALTO_WERROR) \
+	  -DSALTO_NATIVE=$(SALTO_NATIVE) > /dev/null
 	@cmake --build $(BUILD_DIR) -j $(JOBS)
 
 run: build
