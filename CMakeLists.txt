@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.20)
-project(salto LANGUAGES C CXX)
+project(salto VERSION 0.1.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -66,6 +66,21 @@ add_executable(salto ${SALTO_APP_SOURCES})
 target_link_libraries(salto PRIVATE salto_lib)
 target_compile_options(salto PRIVATE ${SALTO_WARNINGS})
 
+# What made the binary (`salto --version`, summary.json's `build`): the commit
+# is read at every build, the rest at configure time.
+add_custom_target(salto_git_commit
+  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR}
+          -DOUT=${CMAKE_BINARY_DIR}/generated/salto_git_commit.hpp
+          -P ${CMAKE_SOURCE_DIR}/tools/git_commit.cmake
+  BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/salto_git_commit.hpp)
+add_dependencies(salto salto_git_commit)
+target_include_directories(salto PRIVATE ${CMAKE_BINARY_DIR}/generated)
+string(TOUPPER "${CMAKE_BUILD_TYPE}" SALTO_BUILD_TYPE_UPPER)
+string(STRIP "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${SALTO_BUILD_TYPE_UPPER}}" SALTO_CXX_FLAGS)
+set_source_files_properties(src/app/build_info.cpp PROPERTIES COMPILE_DEFINITIONS
+  "SALTO_VERSION=\"${PROJECT_VERSION}\";SALTO_BUILD_TYPE=\"${CMAKE_BUILD_TYPE}\";\
+SALTO_COMPILER=\"${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}\";\
+SALTO_CXX_FLAGS=\"${SALTO_CXX_FLAGS}\"")
 
 enable_testing()
 add_subdirectory(tests)

@@ -3,6 +3,7 @@
 #include <csignal>
 #include <cstdio>
 
+#include "app/build_info.hpp"
 #include "app/commands.hpp"
 #include "core/errors.hpp"
 #include "core/mpi_comm.hpp"
@@ -30,6 +31,9 @@ struct CommandLine {
 
   CommandLine() {
     app.require_subcommand(1);
+    app.set_version_flag(
+        "--version", [] { return salto::version_text(); },
+        "print the version, commit, build and library versions, and exit");
     run = app.add_subcommand("run", "run a case file");
     run->add_option("case", options.case_path, "case file (TOML)")->required();
     run->add_option("-o,--output", options.output_dir, "output folder (default output/<case name>)")

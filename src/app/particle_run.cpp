@@ -6,6 +6,7 @@
 #include <fstream>
 #include <memory>
 
+#include "app/build_info.hpp"
 #include "app/group_outputs.hpp"
 #include "app/run_checkpoint.hpp"
 #include "app/run_support.hpp"
@@ -64,8 +65,10 @@ void write_group_summary(const fs::path& folder, const CaseFile& scene,
 }
 
 void write_summary_json(const fs::path& folder, const toml::value& root) {
+  toml::value with_build = root;
+  if (with_build.is_table()) with_build.as_table()["build"] = build_info();
   AtomicFile file(folder / "summary.json");
-  write_json(file.stream(), root);
+  write_json(file.stream(), with_build);
   file.stream() << "\n";
   file.commit();
 }
