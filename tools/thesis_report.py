@@ -240,7 +240,7 @@ def fig41(res, md, figures):
     if not rows:
         return
     md += ["## Fig. 4-1: saltation against stress (groups v_TAU, no grain-grain collisions)", "",
-           "Means +- their standard errors (batch means). Scored as issue 20 set it: u_p "
+           "Means +- their standard errors (batch means). Scored: u_p "
            "against Sklar & Dietrich (2004) within +-25 %, H and L inside the band between "
            "Sklar & Dietrich's and van Rijn's (1984) fits (tools/saltation_reference.py).", "",
            "| tau*/tau*c | grains (per d^2) | d/u* | jumps (independent) | H/d | range | L/d | "

@@ -7,7 +7,7 @@
 //   face -> centre derivative  e^{+i theta/2} i k'(theta)
 //   centre -> face             the same with e^{-i theta/2}
 //   second derivative          -k'(theta)^2 (the product of the two derivatives)
-// fd2:      T = cos(theta/2), k' h = 2 sin(theta/2) (today's stencils, exactly);
+// fd2:      T = cos(theta/2), k' h = 2 sin(theta/2) (the fd2 stencils, exactly);
 // spectral: T = 1, k' = kappa, and the 2/3 rule: modes with 3|k| >= N removed
 //           from the velocity at every projection (Orszag 1971);
 // compact6: Lele's (1992) staggered sixth-order compact interpolation

@@ -23,4 +23,22 @@ set -e
 [ $rc -eq 1 ] || fail "check_docs passed a tree with a broken link (exit $rc)"
 grep -q 'missing file: docs/missing.md' <<< "$report" || fail "broken link not reported: $report"
 grep -q 'docs/orphan.png: linked from no page' <<< "$report" || fail "orphan not reported: $report"
-echo "docs: case-keys page equals the schema; links and orphans checked"
+# ... and a page that tells history: an issue number, a date, who measured when.
+mkdir -p "$WORK/history/docs"
+printf '# x\n\nFixed in issue 12.\n' > "$WORK/history/README.md"
+printf '# y\n\n[x](../README.md) Measured on 2026-12-21 in the morning.\n' > "$WORK/history/docs/page.md"
+printf 'Its first run found 40 silent pairs.\n' > "$WORK/report.md"
+set +e
+report=$(/usr/bin/python3 "$SRC/tools/check_docs.py" "$WORK/history")
+rc=$?
+pages=$(/usr/bin/python3 "$SRC/tools/check_docs.py" --pages "$WORK/report.md")
+pages_rc=$?
+set -e
+[ $rc -eq 1 ] || fail "check_docs passed pages that tell history (exit $rc): $report"
+for why in 'README.md:3: a tracker issue number' 'docs/page.md:3: a date' \
+  'docs/page.md:3: a word of who measured when'; do
+  grep -qF "$why" <<< "$report" || fail "not reported: $why ($report)"
+done
+[ $pages_rc -eq 1 ] && grep -qF 'a before/after narrative' <<< "$pages" ||
+  fail "check_docs --pages passed a generated report that tells history: $pages"
+echo "docs: case-keys page equals the schema; links, orphans and history checked"

@@ -36,4 +36,7 @@ done
 /usr/bin/python3 "$REPORT" --results "$WORK/run/thesis_results.json" --out "$WORK/rerender" --no-figures
 cmp -s "$WORK/run/thesis_report.md" "$WORK/rerender/thesis_report.md" ||
   fail "the run's report differs from the one its thesis_results.json renders"
+# A generated report states what is, as the manual does (tools/check_docs.py).
+/usr/bin/python3 "$SRC/tools/check_docs.py" --pages "$WORK/run/thesis_report.md" ||
+  fail "the generated report tells history"
 echo "thesis report: regenerates from the committed results; a run's digest renders the same report"
