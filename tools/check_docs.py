@@ -32,7 +32,7 @@ NARRATIVE = [
                 r'\b(its|the) first run\b|\bhas since\b|\bnow (is|are|runs|takes|gives|reads)\b',
                 re.I), 'a before/after narrative'),
     (re.compile(r'\((was|were)\b|\b(was|were) \d[\d,.]* (before|then)\b|'
-                r'\bbefore\s*\|\s*after\b', re.I), 'a before/after figure'),
+                r'\b(before)\s*\|\s*(after)\b', re.I), 'a before/after figure'),
 ]
 
 LINK = re.compile(r'!?\[(?:[^\]\[]|\[[^\]]*\])*\]\(([^)\s]+)\)')
