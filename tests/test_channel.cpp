@@ -13,6 +13,7 @@
 #include "flow/projection.hpp"
 #include "flow/roughness_forcing.hpp"
 #include "flow_test_utils.hpp"
+#include "order_check.hpp"
 
 using namespace salto;
 
@@ -78,7 +79,7 @@ TEST(Channel, InviscidEnergyConservedToTimeError) {
                 "(order %.2f)\n",
                 d1, d2, order);
   EXPECT_LT(d1, 1e-3);
-  EXPECT_GT(order, 2.5);
+  test::expect_order(order, 3.0); // RK3's dissipation over a fixed time
 }
 
 TEST(Channel, SpectralInviscidEnergyConservedToTimeError) {
@@ -95,7 +96,7 @@ TEST(Channel, SpectralInviscidEnergyConservedToTimeError) {
                 "%.3e (order %.2f), compact6 %.3e / %.3e (order %.2f)\n",
                 d1, d2, order, c1, c2, test::observed_order(c1, c2));
   EXPECT_LT(d1, 1e-3);
-  EXPECT_GT(order, 2.5);
+  test::expect_order(order, 3.0);
 }
 
 TEST(Channel, SmagorinskyViscosityOfUniformShear) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "order_check.hpp"
 #include "particles/drag.hpp"
 #include "particles/grain_flight.hpp"
 
@@ -72,8 +73,7 @@ TEST(GrainFlight, SecondOrderInTheStep) {
   const double order = std::log2(err[1] / err[2]);
   std::printf("[ grain flight ] errors %.3e %.3e %.3e, order %.2f\n", err[0], err[1], err[2],
               order);
-  EXPECT_GT(order, 1.8);
-  EXPECT_LT(order, 2.5);
+  test::expect_order(order, 2.0);
 }
 
 TEST(GrainFlight, StiffGrainRelaxesInOneStep) {

@@ -10,6 +10,7 @@
 #include "core/mpi_comm.hpp"
 #include "coupling/les_sampler.hpp"
 #include "coupling/staggered_interpolation.hpp"
+#include "order_check.hpp"
 
 using namespace salto;
 
@@ -89,7 +90,7 @@ TEST(Interpolation, SecondOrderForSmoothPeriodicFieldsAcrossSeams) {
     if (Comm().is_root())
       std::printf("[ interpolation %d ] errors %.3e %.3e %.3e, order %.2f\n",
                   static_cast<int>(where), e1, e2, e3, order);
-    EXPECT_GT(order, 1.8);
+    test::expect_order(order, 2.0);
   }
 }
 
@@ -129,7 +130,7 @@ TEST(Interpolation, CubicIsFourthOrderAcrossSlabsAndSeams) {
     if (Comm().is_root())
       std::printf("[ cubic interpolation %d ] errors %.3e %.3e %.3e, order %.2f\n",
                   static_cast<int>(where), e1, e2, e3, order);
-    EXPECT_GT(order, 3.5);
+    test::expect_order(order, 4.0);
   }
 }
 

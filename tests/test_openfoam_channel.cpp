@@ -14,6 +14,7 @@
 #include "core/errors.hpp"
 #include "coupling/openfoam_channel.hpp"
 #include "flow_test_utils.hpp"
+#include "order_check.hpp"
 
 using namespace salto;
 using salto::test::At;
@@ -83,13 +84,24 @@ GridSpec salto_grid() {
   return test::channel_spec(24, 30, 16, 4.0, 2.0, 2.0);
 }
 
+// The trilinear mapping's error bound on a mesh of nx x ny x nz cells:
+// (hx^2 max|f_xx| + hy^2 max|f_yy| + hz^2 max|f_zz|) / 8, with the largest
+// second derivatives of the three fields above and the widest y cell of the
+// graded mesh (its centre: dy/d eta = 1.5 / tanh(1.5) there).
+double trilinear_bound(int nx, int ny, int nz) {
+  const double k = 0.5 * M_PI, hx = 4.0 / nx, hz = 2.0 / nz;
+  const double hy = (2.0 / ny) * 1.5 / std::tanh(1.5);
+  const double fxx = k * k, fyy = 11.0 * k * k, fzz = M_PI * M_PI; // u's, the largest of u, v, w
+  return (hx * hx * fxx + hy * hy * fyy + hz * hz * fzz) / 8.0;
+}
+
 } // namespace
 
 TEST(InterpolationOfOpenFoam, SecondOrderOntoSaltoGridInChannelUnits) {
   const Comm c;
   const ChannelGrid g(salto_grid(), c.rank(), c.size());
-  double error[2] = {0.0, 0.0};
-  for (int level = 0; level < 2; ++level) {
+  double error[3] = {0.0, 0.0, 0.0};
+  for (int level = 0; level < 3; ++level) {
     const int n = 8 << level;
     const fs::path dir = write_case("order" + std::to_string(level), n, 2 * n, n);
     const OpenFoamChannel foam(dir.string(), g, kUtau, kH);
@@ -101,10 +113,17 @@ TEST(InterpolationOfOpenFoam, SecondOrderOntoSaltoGridInChannelUnits) {
     error[level] = std::max({test::max_error(g, s.u, At::UFace, u_exact),
                              test::max_error(g, s.v, At::VFace, v_exact),
                              test::max_error(g, s.w, At::WFace, w_exact)});
-    if (c.is_root()) fs::remove_all(dir);
+    if (c.is_root()) {
+      std::printf("[ openfoam mapping ] %d x %d x %d cells: max error %.3e, trilinear bound %.3e\n",
+                  n, 2 * n, n, error[level], trilinear_bound(n, 2 * n, n));
+      fs::remove_all(dir);
+    }
+    EXPECT_LT(error[level], trilinear_bound(n, 2 * n, n));
   }
-  EXPECT_GT(test::observed_order(error[0], error[1]), 1.7) << error[0] << ", " << error[1];
-  EXPECT_LT(error[1], 0.1);
+  // The order over the whole range: from one level to the next the salto points
+  // sit at other places within the mesh's cells, so a maximum over them moves
+  // by more than the h^2 trend (orders 2.31 then 1.56; 1.93 over both).
+  test::expect_order(test::observed_order(error[0], error[2], 4.0), 2.0);
 }
 
 TEST(InterpolationOfOpenFoam, BadInputIsRefusedNamingTheFile) {

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "flow_test_utils.hpp"
+#include "order_check.hpp"
 
 using namespace salto;
 
@@ -93,10 +94,8 @@ TEST(Orders, TaylorGreenSpatialSecondOrder) {
     std::printf("[ taylor-green space ] u errors n=16,32,64: %.3e %.3e %.3e (order %.3f); "
                 "w order %.3f\n",
                 e16.u, e32.u, e64.u, ou, ow);
-  EXPECT_GT(ou, 1.9);
-  EXPECT_LT(ou, 2.2);
-  EXPECT_GT(ow, 1.9);
-  EXPECT_LT(ow, 2.2);
+  test::expect_order(ou, 2.0, 0.1);
+  test::expect_order(ow, 2.0, 0.1);
 }
 
 TEST(Orders, TaylorGreenTemporal) {
@@ -111,7 +110,7 @@ TEST(Orders, TaylorGreenTemporal) {
     std::printf("[ taylor-green time ] |error - spatial error| dt=0.1,0.05,0.025: %.3e %.3e %.3e; "
                 "order %.3f then %.3f\n",
                 e1, e2, e3, test::observed_order(e1, e2), order);
-  EXPECT_GT(order, 1.8);
+  test::expect_order(order, 3.0); // low-storage RK3
 }
 
 TEST(Orders, WallNormalDiffusionCrankNicolsonSecondOrderInTime) {
@@ -122,8 +121,7 @@ TEST(Orders, WallNormalDiffusionCrankNicolsonSecondOrderInTime) {
   const double order = test::observed_order(e2, e3);
   if (Comm().is_root())
     std::printf("[ wall mode time ] CN: %.3e %.3e %.3e; order %.3f\n", e1, e2, e3, order);
-  EXPECT_GT(order, 1.8);
-  EXPECT_LT(order, 2.5);
+  test::expect_order(order, 2.0);
 }
 
 TEST(Orders, WallNormalModeSpatialSecondOrder) {
@@ -133,5 +131,5 @@ TEST(Orders, WallNormalModeSpatialSecondOrder) {
   if (Comm().is_root())
     std::printf("[ wall mode space ] ny=16,32,64: %.3e %.3e %.3e; order %.3f\n", e16, e32, e64,
                 order);
-  EXPECT_GT(order, 1.8);
+  test::expect_order(order, 2.0);
 }

@@ -8,6 +8,7 @@
 #include "core/mpi_comm.hpp"
 #include "coupling/analytic_samplers.hpp"
 #include "flow/initial_condition.hpp"
+#include "order_check.hpp"
 #include "particles/basset_history.hpp"
 #include "particles/drag.hpp"
 #include "particles/hydrodynamic_forces.hpp"
@@ -140,7 +141,7 @@ TEST(Basset, QuadratureOrderOnAnExactIntegral) {
   const double order = std::log(e2 / e3) / std::log(2.0);
   std::printf("[ basset ] piecewise-constant g: errors %.3e %.3e %.3e, order %.2f\n", e1, e2, e3,
               order);
-  EXPECT_GT(order, 0.9);
+  test::expect_order(order, 1.5); // a piecewise-constant g against the t^(-1/2) kernel: h^(3/2)
   EXPECT_LT(e3, 2e-3);
 }
 
@@ -171,7 +172,7 @@ TEST(Basset, QuadratureOrderAfterAPartialFirstStep) {
   std::printf("[ basset ] first step %.1f h: relative errors %.3e %.3e %.3e, order %.2f; taken "
               "as a whole step %.3e at h = 0.0025\n",
               phi, e1, e2, e3, order, whole);
-  EXPECT_GT(order, 1.3);
+  test::expect_order(order, 1.5);
   EXPECT_GT(whole, 10.0 * e3);
 }
 

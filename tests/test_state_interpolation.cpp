@@ -16,6 +16,7 @@
 #include "flow/state_interpolation.hpp"
 #include "flow/statistics.hpp"
 #include "flow_test_utils.hpp"
+#include "order_check.hpp"
 
 using namespace salto;
 using salto::test::At;
@@ -112,7 +113,10 @@ TEST(InterpolationOfState, SecondOrderOntoAFinerStretchedGrid) {
     if (c.is_root()) std::filesystem::remove(path);
   }
   const double order = test::observed_order(error[0], error[1]);
-  EXPECT_GT(order, 1.8) << "errors " << error[0] << ", " << error[1];
+  if (c.is_root())
+    std::printf("[ state interpolation ] max errors %.3e %.3e, order %.2f\n", error[0], error[1],
+                order);
+  test::expect_order(order, 2.0);
   EXPECT_LT(error[1], 2e-2);
 }
 

@@ -85,4 +85,3 @@ set -e
 [ "$rc" -eq 0 ] || fail "a closed progress pipe ended the run with exit $rc"
 grep -q '"steps": 40' "$WORK/pipe/summary.json" || fail "summary.json after a closed pipe is not the new run's"
 ls "$WORK/pipe" | grep -q '\.tmp$' && fail "a temporary file was left behind"
-echo "1 passed, 0 failed"

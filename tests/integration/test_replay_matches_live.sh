@@ -60,4 +60,3 @@ PY
   [ $rc -eq 2 ] || fail "replay of $damage snapshots: exit $rc, expected 2 ($msg)"
   echo "ok: $damage snapshots -> $msg"
 done
-echo "1 passed, 0 failed"

@@ -97,4 +97,3 @@ THESIS=(-q --set flow.grid.nx=48 --set flow.grid.ny=40 --set flow.grid.nz=40
 stopped_and_continued 2 "$SRC/cases/thesis.toml" thesis "--set run.steps=30" "${THESIS[@]}"
 grep -q '"steps": 60' "$WORK/thesis_whole/summary.json" || fail "the reduced thesis run is not 60 steps"
 
-echo "1 passed, 0 failed"

@@ -1,13 +1,23 @@
 # The LES at its step limit (cases/hard/les_cfl_limit.toml, adaptive steps at
-# CFL 2 from the initial condition, 2 ranks): bounded, finite, the CFL held.
+# CFL 2 from the initial condition, 2 ranks): bounded, finite, the CFL held,
+# and its mean flow that of the same case at CFL 1 (U_bulk+ and Re_tau over
+# t = 3-5 h/u_tau within 3 %; they differ by 0.6 % and 0.55 %).
 # Then a new run from its checkpoint (flow.init.type = "state") with a fixed
 # step far too large: exit 3, a message that names the key to change and the
 # last good state, that state intact (a run from it with a sane step runs).
 source "$(dirname "$0")/common.sh"
 $MPIRUN -np 2 "$SALTO" run "$HARD/les_cfl_limit.toml" -o "$WORK/a" -q --set run.end_time=5.0 \
   --set flow.stats.start_time=3.0
-$CHECK "$WORK/a/summary.json" 'flow.u_bulk_plus > 10' 'flow.u_bulk_plus < 25' \
-  'flow.re_tau > 150' 'flow.re_tau < 210' || fail "LES at CFL 2"
+$MPIRUN -np 2 "$SALTO" run "$HARD/les_cfl_limit.toml" -o "$WORK/cfl1" -q --set run.end_time=5.0 \
+  --set flow.stats.start_time=3.0 --set flow.time.cfl=1.0
+/usr/bin/python3 - "$WORK/a/summary.json" "$WORK/cfl1/summary.json" <<'PY' || fail "LES at CFL 2"
+import json, sys
+at2, at1 = (json.load(open(f))["flow"] for f in sys.argv[1:])
+for key in ("u_bulk_plus", "re_tau"):
+    change = at2[key] / at1[key] - 1
+    print(f"  {key}: {at2[key]:.3f} at CFL 2, {at1[key]:.3f} at CFL 1 ({100 * change:+.2f} %)")
+    assert abs(change) < 0.03, f"{key} at CFL 2 is {100 * change:+.2f} % from CFL 1"
+PY
 /usr/bin/python3 - "$WORK/a/history.csv" <<'PY' || fail "history"
 import sys
 import numpy as np
@@ -37,4 +47,3 @@ $MPIRUN -np 2 "$SALTO" run "$HARD/les_cfl_limit.toml" -o "$WORK/c" -q \
   --set run.end_time=100.0 \
   || fail "the last good state does not restart"
 $CHECK "$WORK/c/summary.json" 'flow.u_bulk_instant > 0' 'flow.steps > 0' || fail "restarted run"
-echo "1 passed, 0 failed"

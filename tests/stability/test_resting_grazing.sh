@@ -19,4 +19,3 @@ print(f"  {len(y)} grains: y in [{y.min()}, {y.max()}] d, largest speed {speed.m
       f"drift between the two ends {drift} d")
 assert np.all(y == 0.5) and np.all(speed == 0.0) and drift == 0.0
 PY
-echo "1 passed, 0 failed"

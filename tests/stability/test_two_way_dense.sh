@@ -18,4 +18,3 @@ two, one = (json.load(open(f))["flow"]["u_bulk_plus"] for f in sys.argv[1:3])
 print(f"  U_bulk+ two-way {two:.3f}, one-way {one:.3f} ({100 * (two / one - 1):+.2f} %)")
 assert abs(two / one - 1.0) < 0.05
 PY
-echo "1 passed, 0 failed"
