@@ -98,3 +98,4 @@ awk -v a="$t_box" -v b="$t_fine" 'BEGIN { exit !(b > a) }' ||
 "$SALTO" check "$CASE" | grep -q ok || fail "check rejected a good case"
 set +e; "$SALTO" check "$WORK/unknown.toml" >/dev/null 2>&1; rc=$?; set -e
 [ $rc -eq 2 ] || fail "check of a bad case exited $rc"
+echo "test_bad_input: every check passed"

@@ -85,3 +85,4 @@ set -e
 [ "$rc" -eq 0 ] || fail "a closed progress pipe ended the run with exit $rc"
 grep -q '"steps": 40' "$WORK/pipe/summary.json" || fail "summary.json after a closed pipe is not the new run's"
 ls "$WORK/pipe" | grep -q '\.tmp$' && fail "a temporary file was left behind"
+echo "test_crash_safety: every check passed"

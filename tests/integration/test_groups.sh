@@ -91,3 +91,4 @@ bad "taken already" $'[[particles.group]]\nname = "x"\n[[particles.group]]\nname
 bad "particles.count" $'[[particles.group]]\nname = "x"\ncount = -1'
 bad "a group needs grains" $'[[particles.group]]\nname = "x"\ncount = 0'
 bad "expected at most 100" $'[[particles.group]]\nname = "../x"'
+echo "test_groups: every check passed"

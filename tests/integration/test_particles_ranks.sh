@@ -14,3 +14,4 @@ grep -q '"particle_collisions": '"$collisions" "$WORK/p2/summary.json" || fail "
 # No flow phases in a particle-only run.
 grep -q 'momentum_terms' "$WORK/p1/summary.json" && fail "a log-law scene ran the LES"
 echo "jumps: $(wc -l < "$WORK/p1/jumps.csv") lines identical; $collisions grain collisions on both"
+echo "test_particles_ranks: every check passed"

@@ -25,3 +25,4 @@ for scheme in spectral compact6; do
     fail "$scheme differs between 1 and 2 ranks"
   grep -q '"scheme": "'$scheme'"' "$WORK/${scheme}1/summary.json" || fail "summary lacks the scheme"
 done
+echo "test_ranks_match: every check passed"

@@ -60,3 +60,4 @@ PY
   [ $rc -eq 2 ] || fail "replay of $damage snapshots: exit $rc, expected 2 ($msg)"
   echo "ok: $damage snapshots -> $msg"
 done
+echo "test_replay_matches_live: every check passed"

@@ -25,3 +25,4 @@ QS=(--set flow.grid.nx=16 --set flow.grid.ny=24 --set flow.grid.nz=16 --set run.
 [ -f "$WORK/reuse/jumps.csv" ] || fail "the grain run wrote no jumps.csv: the test would see nothing"
 "$SALTO" run "$CASE" -o "$WORK/reuse" "${SMALL[@]}" --set run.steps=2
 [ -f "$WORK/reuse/jumps.csv" ] && fail "a stale jumps.csv stayed beside a flow-only run"
+echo "test_restart: every check passed"

@@ -96,4 +96,4 @@ THESIS=(-q --set flow.grid.nx=48 --set flow.grid.ny=40 --set flow.grid.nz=40
         --set run.checkpoint_interval=0 --set run.end_time=0.3)
 stopped_and_continued 2 "$SRC/cases/thesis.toml" thesis "--set run.steps=30" "${THESIS[@]}"
 grep -q '"steps": 60' "$WORK/thesis_whole/summary.json" || fail "the reduced thesis run is not 60 steps"
-
+echo "test_restart_whole_run: every check passed"

@@ -29,3 +29,4 @@ set +e; "$SALTO" sweep "$WORK/bad.toml" -o "$WORK/bad" 2> "$WORK/bad.log"; rc=$?
 [ $rc -eq 2 ] || fail "bad sweep value exited $rc"
 grep -q "particles.tau_ratio" "$WORK/bad.log" || fail "message does not name the key: $(cat "$WORK/bad.log")"
 [ ! -e "$WORK/bad" ] || fail "a rejected sweep wrote its folder"
+echo "test_sweep: every check passed"

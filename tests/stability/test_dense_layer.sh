@@ -13,3 +13,4 @@ $CHECK "$WORK/d1/summary.json" "${CLEAN[@]}" 'particles.audit.collision_checks =
   'particles.collisions_per_particle > 100' 'particles.H_mean > 0.2' 'particles.H_mean < 2.0' \
   || fail "dense layer"
 cmp "$WORK/d1/jumps.csv" "$WORK/d2/jumps.csv" || fail "jumps differ between 1 and 2 ranks"
+echo "test_dense_layer: every check passed"

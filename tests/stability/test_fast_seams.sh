@@ -62,3 +62,4 @@ PY
 }
 energy_drift "$WORK/free" 1e-7 || fail "energy not conserved without collisions"
 energy_drift "$WORK/s1" 1e-3 || fail "energy not conserved with collisions"
+echo "test_fast_seams: every check passed"

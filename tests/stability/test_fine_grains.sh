@@ -32,3 +32,4 @@ ratio = speed["1.0"] / speed["0.1"]
 print(f"  transport at the large step / at the small step: {ratio:.3f}")
 assert abs(ratio - 1.0) < 0.25
 PY
+echo "test_fine_grains: every check passed"

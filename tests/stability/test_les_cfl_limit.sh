@@ -47,3 +47,4 @@ $MPIRUN -np 2 "$SALTO" run "$HARD/les_cfl_limit.toml" -o "$WORK/c" -q \
   --set run.end_time=100.0 \
   || fail "the last good state does not restart"
 $CHECK "$WORK/c/summary.json" 'flow.u_bulk_instant > 0' 'flow.steps > 0' || fail "restarted run"
+echo "test_les_cfl_limit: every check passed"

@@ -19,3 +19,4 @@ print(f"  {len(y)} grains: y in [{y.min()}, {y.max()}] d, largest speed {speed.m
       f"drift between the two ends {drift} d")
 assert np.all(y == 0.5) and np.all(speed == 0.0) and drift == 0.0
 PY
+echo "test_resting_grazing: every check passed"
