@@ -21,10 +21,10 @@ KeySpec text(std::string key, std::string def, std::vector<std::string> choices,
   return {std::move(key),     KeyKind::String, toml::value(std::move(def)), -inf, inf,
           std::move(choices), std::move(doc)};
 }
-} // namespace
 
-const std::vector<KeySpec>& case_schema() {
-  static const std::vector<KeySpec> schema = {
+// The keys of the run: its length, schedules, restart and seed.
+std::vector<KeySpec> run_keys() {
+  return {
       text("case.name", "", {}, "name of the run; default: the case file's stem"),
       integer("run.steps", 1000000000, 0, inf, "cap on flow time steps"),
       real("run.end_time", 1e30, 0, inf, "simulated time to stop at, in h/u_tau"),
@@ -41,6 +41,12 @@ const std::vector<KeySpec>& case_schema() {
            "schedules and progress may change (empty: a new run)"),
       boolean("run.write_fields", true, "write the final velocity and pressure as HDF5 + XDMF"),
       integer("run.seed", 12345, 0, inf, "seed of the random initial perturbations"),
+  };
+}
+
+// The keys of the LES: grid, walls, time step, scheme, pressure, drive, SGS, roughness.
+std::vector<KeySpec> flow_keys() {
+  return {
       text("flow.mode", "les", {"les", "replay", "loglaw", "quiescent"},
            "flow the particles see: live channel LES, replay of stored LES fields, log-law "
            "mean profile over the rough bed, or still water"),
@@ -81,6 +87,13 @@ const std::vector<KeySpec>& case_schema() {
            "crest height of the parametric roughness layer at each wall, in h (0: smooth)"),
       real("flow.roughness.alpha", 0.0, 0, 1e6,
            "drag factor of the roughness layer, -alpha |u_i| u_i, in 1/h (0: smooth)"),
+  };
+}
+
+// The keys of where the flow starts and what it keeps: initial field, statistics, snapshots,
+// replay.
+std::vector<KeySpec> flow_input_keys() {
+  return {
       text("flow.init.type", "turbulent", {"turbulent", "laminar", "rest", "state"},
            "initial condition: Reichardt profile + streaks and noise, laminar parabola, rest, "
            "or the checkpoint flow.init.file interpolated onto this grid"),
@@ -103,6 +116,12 @@ const std::vector<KeySpec>& case_schema() {
       real("flow.replay.openfoam_h", 1.0, 1e-12, inf,
            "channel half-height of an OpenFOAM case, in its units (m)"),
       // Particles (units: d, u*, d/u*).
+  };
+}
+
+// The keys of the grains: how many, where, which physics, their material.
+std::vector<KeySpec> grain_keys() {
+  return {
       integer("particles.count", 0, 0, 1e8, "number of grains (0: no particles)"),
       real("particles.grains_per_area", 0.0, 0, 1.1547,
            "grains per d^2 of bed, instead of particles.count: the count is this times the "
@@ -139,6 +158,12 @@ const std::vector<KeySpec>& case_schema() {
       text("particles.drag_reynolds", "slip", {"slip", "settling"},
            "the drag coefficient's Reynolds number: from the slip speed at each instant, or "
            "held at the grain's settling velocity in still fluid"),
+  };
+}
+
+// The keys of the grains' step, box, seeding, bed, Basset, Magnus and statistics.
+std::vector<KeySpec> grain_run_keys() {
+  return {
       real("particles.dt", 0.02, 1e-9, 10, "particle time step in d/u*"),
       real("particles.end_time", 1000.0, 0, 1e12, "particle run length in d/u*"),
       real("particles.lx", 255.0, 1, 1e9, "bed footprint in x, in d (thesis: 2 pi h)"),
@@ -183,6 +208,17 @@ const std::vector<KeySpec>& case_schema() {
       real("particles.stats.intermediate_min", 4.0, 0, 1e6,
            "intermediate range starts at this many mean jump durations"),
   };
+}
+
+} // namespace
+
+const std::vector<KeySpec>& case_schema() {
+  static const std::vector<KeySpec> schema = [] {
+    std::vector<KeySpec> all;
+    for (auto part : {run_keys(), flow_keys(), flow_input_keys(), grain_keys(), grain_run_keys()})
+      all.insert(all.end(), part.begin(), part.end());
+    return all;
+  }();
   return schema;
 }
 

@@ -85,8 +85,14 @@ void FlowLevels::compute_derived(int slot, int rows, MPI_Comm comm) {
           for (int q = 0; q < 3; ++q)
             d[6 + 2 * q] = c[0] * ddx[q] + c[1] * ddy[q] + c[2] * ddz[q];
       }
-  // Ghosts: linear extrapolation to the wall ghosts in y; periodic in x and z.
-  for (int k = 0; k < nzl; ++k) {
+  fill_derived_ghosts(slot, last, all_rows);
+  exchange_record_planes(derived_, comm);
+}
+
+void FlowLevels::fill_derived_ghosts(int slot, int last, bool all_rows) {
+  const int nx = g_.nx, ny = g_.ny;
+  // Linear extrapolation to the wall ghosts in y; periodic in x (z: the planes' exchange).
+  for (int k = 0; k < g_.nz_local; ++k) {
     for (int i = 0; i < nx; ++i)
       for (int q = slot; q < kDerivedValues; q += 2) {
         derived_.at(i, -1, k)[q] = 2.0 * derived_.at(i, 0, k)[q] - derived_.at(i, 1, k)[q];
@@ -100,7 +106,6 @@ void FlowLevels::compute_derived(int slot, int rows, MPI_Comm comm) {
         derived_.at(nx, j, k)[q] = derived_.at(0, j, k)[q];
       }
   }
-  exchange_record_planes(derived_, comm);
 }
 
 void FlowLevels::push_fields(const Field3& u, const Field3& v, const Field3& w, double time,

@@ -75,6 +75,9 @@ private:
   // The derived fields of slot `slot` on rows 0..rows-2 (all rows and both
   // wall ghosts when rows reaches ny).
   void compute_derived(int slot, int rows, MPI_Comm comm);
+  // The derived records' wall ghost rows (extrapolated) and x ghosts (periodic)
+  // of rows -1..last (all rows with all_rows).
+  void fill_derived_ghosts(int slot, int last, bool all_rows);
 
   const ChannelGrid& g_;
   SampleNeeds needs_;

@@ -97,20 +97,17 @@ int level_of(const std::vector<double>& lv, double x) {
   return static_cast<int>(it - lv.begin());
 }
 
-} // namespace
-
-OpenFoamChannel::OpenFoamChannel(const std::string& case_dir, const ChannelGrid& g, double u_tau,
-                                 double h)
-    : g_(g), u_tau_(u_tau), h_(h) {
-  if (!is_openfoam_case(case_dir))
-    throw InputError(case_dir + ": not an OpenFOAM case (no system/controlDict)");
-  if (!(u_tau > 0.0) || !(h > 0.0))
-    throw InputError("flow.replay.openfoam_u_tau and flow.replay.openfoam_h must be > 0 to "
-                     "read the OpenFOAM case " +
-                     case_dir);
-  // Time directories holding U, in time order; the centres from the first holding C.
+// The case's time directories holding a nonuniform U, by time (s), and the
+// cell centres C of the first directory that holds them ("" if none).
+struct TimeDirectories {
   std::map<double, std::string> dirs;
   std::string centres;
+};
+
+TimeDirectories time_directories(const std::string& case_dir) {
+  TimeDirectories found;
+  auto& dirs = found.dirs;
+  auto& centres = found.centres;
   for (const auto& entry : fs::directory_iterator(case_dir)) {
     if (!entry.is_directory()) continue;
     const std::string name = entry.path().filename().string();
@@ -131,6 +128,21 @@ OpenFoamChannel::OpenFoamChannel(const std::string& case_dir, const ChannelGrid&
       }
     if (!uniform) dirs.emplace(t, entry.path().string());
   }
+  return found;
+}
+
+} // namespace
+
+OpenFoamChannel::OpenFoamChannel(const std::string& case_dir, const ChannelGrid& g, double u_tau,
+                                 double h)
+    : g_(g), u_tau_(u_tau), h_(h) {
+  if (!is_openfoam_case(case_dir))
+    throw InputError(case_dir + ": not an OpenFOAM case (no system/controlDict)");
+  if (!(u_tau > 0.0) || !(h > 0.0))
+    throw InputError("flow.replay.openfoam_u_tau and flow.replay.openfoam_h must be > 0 to "
+                     "read the OpenFOAM case " +
+                     case_dir);
+  const auto [dirs, centres] = time_directories(case_dir);
   if (centres.empty())
     throw InputError(case_dir + ": no cell centres C in any time directory (run postProcess "
                                 "-func writeCellCentres)");
@@ -140,6 +152,10 @@ OpenFoamChannel::OpenFoamChannel(const std::string& case_dir, const ChannelGrid&
     times_.push_back(t * u_tau_ / h_);
     dirs_.push_back(dir);
   }
+  map_mesh(centres, g);
+}
+
+void OpenFoamChannel::map_mesh(const std::string& centres, const ChannelGrid& g) {
   const std::vector<double> c = read_openfoam_vectors(centres);
   const std::size_t cells = c.size() / 3;
   double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};

@@ -37,6 +37,9 @@ public:
             FlowState& s) const;
 
 private:
+  // The structured mesh of the cell centres in `centres`: its levels, their
+  // place in salto's box, and each cell's structured index.
+  void map_mesh(const std::string& centres, const ChannelGrid& g);
   const ChannelGrid& g_;
   double u_tau_, h_;
   std::vector<std::string> dirs_;

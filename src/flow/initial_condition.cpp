@@ -24,32 +24,16 @@ double reichardt_u_plus(double y_plus) {
          7.8 * (1.0 - std::exp(-y_plus / 11.0) - y_plus / 11.0 * std::exp(-y_plus / 3.0));
 }
 
-void set_initial_condition(ChannelFlow& flow, const InitialCondition& ic) {
+namespace {
+
+// The turbulent start: Reichardt's mean profile with near-wall streaks,
+// channel-filling vortex pairs, oblique waves and hashed noise, projected.
+void set_turbulent_field(ChannelFlow& flow, const InitialCondition& ic) {
   const ChannelGrid& g = flow.grid();
   FlowState& s = flow.state();
   const double re_tau = flow.params().re_tau;
   const bool both_walls = flow.params().top == WallCondition::NoSlip;
   auto wall_distance = [&](double y) { return both_walls ? std::min(y, 2.0 - y) : y; };
-  s.u.fill(0.0);
-  s.v.fill(0.0);
-  s.w.fill(0.0);
-  s.p.fill(0.0);
-  if (ic.type == "rest") {
-    flow.apply_boundary_conditions();
-    return;
-  }
-  if (ic.type == "laminar") {
-    // nu u'' = -dP/dx with u = 0 on the no-slip walls.
-    for (int k = 0; k < g.nz_local; ++k)
-      for (int j = 0; j < g.ny; ++j)
-        for (int i = 0; i < g.nx; ++i) {
-          const double y = g.yc(j);
-          s.u(i, j, k) = both_walls ? 0.5 * re_tau * y * (2.0 - y) : 0.5 * re_tau * y * (4.0 - y);
-        }
-    flow.apply_boundary_conditions();
-    return;
-  }
-  if (ic.type != "turbulent") throw InputError("flow.init.type: unknown '" + ic.type + "'");
   const double u_centre = reichardt_u_plus(re_tau);
   // Near-wall streaks: spanwise wavelength near 100 wall units, >= 4 cells a wave.
   const int streaks =
@@ -90,6 +74,36 @@ void set_initial_condition(ChannelFlow& flow, const InitialCondition& ic) {
                             0.1 * bump * hash_uniform(ic.seed, 3 * id + 2));
       }
   flow.project();
+}
+
+} // namespace
+
+void set_initial_condition(ChannelFlow& flow, const InitialCondition& ic) {
+  const ChannelGrid& g = flow.grid();
+  FlowState& s = flow.state();
+  const double re_tau = flow.params().re_tau;
+  const bool both_walls = flow.params().top == WallCondition::NoSlip;
+  s.u.fill(0.0);
+  s.v.fill(0.0);
+  s.w.fill(0.0);
+  s.p.fill(0.0);
+  if (ic.type == "rest") {
+    flow.apply_boundary_conditions();
+    return;
+  }
+  if (ic.type == "laminar") {
+    // nu u'' = -dP/dx with u = 0 on the no-slip walls.
+    for (int k = 0; k < g.nz_local; ++k)
+      for (int j = 0; j < g.ny; ++j)
+        for (int i = 0; i < g.nx; ++i) {
+          const double y = g.yc(j);
+          s.u(i, j, k) = both_walls ? 0.5 * re_tau * y * (2.0 - y) : 0.5 * re_tau * y * (4.0 - y);
+        }
+    flow.apply_boundary_conditions();
+    return;
+  }
+  if (ic.type != "turbulent") throw InputError("flow.init.type: unknown '" + ic.type + "'");
+  set_turbulent_field(flow, ic);
 }
 
 } // namespace salto

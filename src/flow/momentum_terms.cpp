@@ -8,33 +8,46 @@
 
 namespace salto {
 
-void explicit_terms_row(const ChannelGrid& g, const FlowState& s, double nu,
-                        bool include_y_diffusion, int j, int k, MomentumRhs& out) {
-  const int nx = g.nx;
-  const std::ptrdiff_t sy = s.u.stride_y(), sz = s.u.stride_z();
-  const double idx = 1.0 / g.dx, idz = 1.0 / g.dz;
-  const double nu_dx2 = nu * idx * idx, nu_dz2 = nu * idz * idz;
-  const double ydiff = include_y_diffusion ? nu : 0.0;
-  const std::ptrdiff_t o = s.u.index(0, j, k);
-  const double* u = s.u.data() + o;
-  const double* v = s.v.data() + o;
-  const double* w = s.w.data() + o;
-  double* ru = out.u.data() + o;
-  double* rv = out.v.data() + o;
-  double* rw = out.w.data() + o;
-  const double idyc = 1.0 / g.dyc(j);
-  // u and w momentum at the cell-centre height y_c(j).
-  const double yn = ydiff / (g.dyf(j + 1) * g.dyc(j)), ys = ydiff / (g.dyf(j) * g.dyc(j));
+namespace {
+
+// The row (j, k) of the velocity and of the right-hand sides, with the
+// spacings every momentum row reads.
+struct MomentumRow {
+  std::ptrdiff_t sy, sz;
+  double idx, idz, nu_dx2, nu_dz2;
+  const double *u, *v, *w;
+  double *ru, *rv, *rw;
+
+  MomentumRow(const ChannelGrid& g, const FlowState& s, double nu, int j, int k, MomentumRhs& out) {
+    sy = s.u.stride_y(), sz = s.u.stride_z();
+    idx = 1.0 / g.dx, idz = 1.0 / g.dz;
+    nu_dx2 = nu * idx * idx, nu_dz2 = nu * idz * idz;
+    const std::ptrdiff_t o = s.u.index(0, j, k);
+    u = s.u.data() + o, v = s.v.data() + o, w = s.w.data() + o;
+    ru = out.u.data() + o, rv = out.v.data() + o, rw = out.w.data() + o;
+  }
   // nu times the Laplacian at node i of q, the wall-normal part with the
   // coefficients (nu or 0 over the spacings) towards the rows above and below.
-  const auto diffusion = [=](const double* q, int i, double north, double south) {
+  [[nodiscard]] double diffusion(const double* q, int i, double north, double south) const {
     return nu_dx2 * (q[i + 1] - 2.0 * q[i] + q[i - 1]) +
            nu_dz2 * (q[i + sz] - 2.0 * q[i] + q[i - sz]) + north * (q[i + sy] - q[i]) -
            south * (q[i] - q[i - sy]);
-  };
+  }
+};
+
+// u and w momentum at the cell-centre height y_c(j).
+void u_and_w_terms(const ChannelGrid& g, const MomentumRow& r, double ydiff, int j) {
+  const std::ptrdiff_t sy = r.sy, sz = r.sz;
+  const double idx = r.idx, idz = r.idz, idyc = 1.0 / g.dyc(j);
+  const double* u = r.u;
+  const double* v = r.v;
+  const double* w = r.w;
+  double* ru = r.ru;
+  double* rw = r.rw;
+  const double yn = ydiff / (g.dyf(j + 1) * g.dyc(j)), ys = ydiff / (g.dyf(j) * g.dyc(j));
   // The rows written are not the rows read: no dependence to check.
 #pragma GCC ivdep
-  for (int i = 0; i < nx; ++i) {
+  for (int i = 0; i < g.nx; ++i) {
     // u at (x face i, y_c j, z_c k)
     const double ue = 0.5 * (u[i + 1] + u[i]), uw = 0.5 * (u[i] + u[i - 1]);
     const double vn = 0.5 * (v[i + sy] + v[i - 1 + sy]), vs = 0.5 * (v[i] + v[i - 1]);
@@ -43,7 +56,7 @@ void explicit_terms_row(const ChannelGrid& g, const FlowState& s, double nu,
     const double ut = 0.5 * (u[i + sz] + u[i]), ub = 0.5 * (u[i] + u[i - sz]);
     const double conv_u =
         (ue * ue - uw * uw) * idx + (vn * un - vs * us) * idyc + (wt * ut - wb * ub) * idz;
-    ru[i] = diffusion(u, i, yn, ys) - conv_u;
+    ru[i] = r.diffusion(u, i, yn, ys) - conv_u;
     // w at (x_c i, y_c j, z face k)
     const double we = 0.5 * (w[i + 1] + w[i]), ww = 0.5 * (w[i] + w[i - 1]);
     const double ue2 = 0.5 * (u[i + 1] + u[i + 1 - sz]), uw2 = 0.5 * (u[i] + u[i - sz]);
@@ -52,27 +65,45 @@ void explicit_terms_row(const ChannelGrid& g, const FlowState& s, double nu,
     const double wt2 = 0.5 * (w[i + sz] + w[i]), wb2 = 0.5 * (w[i] + w[i - sz]);
     const double conv_w =
         (ue2 * we - uw2 * ww) * idx + (vn2 * wn - vs2 * ws) * idyc + (wt2 * wt2 - wb2 * wb2) * idz;
-    rw[i] = diffusion(w, i, yn, ys) - conv_w;
+    rw[i] = r.diffusion(w, i, yn, ys) - conv_w;
   }
-  if (j == 0) {
-    for (int i = 0; i < nx; ++i)
-      rv[i] = 0.0; // v on the bottom wall is not an unknown
-    return;
-  }
-  // v momentum at the face y_f(j), between cells j-1 and j.
-  const double idyf = 1.0 / g.dyf(j);
+}
+
+// v momentum at the face y_f(j), between cells j-1 and j (j > 0).
+void v_terms(const ChannelGrid& g, const MomentumRow& r, double ydiff, int j) {
+  const std::ptrdiff_t sy = r.sy, sz = r.sz;
+  const double idx = r.idx, idz = r.idz, idyf = 1.0 / g.dyf(j);
+  const double* u = r.u;
+  const double* v = r.v;
+  const double* w = r.w;
+  double* rv = r.rv;
   const double a_lo = g.dyc(j - 1) * 0.5 * idyf, a_hi = g.dyc(j) * 0.5 * idyf;
   const double vnorth = ydiff / (g.dyc(j) * g.dyf(j)), vsouth = ydiff / (g.dyc(j - 1) * g.dyf(j));
 #pragma GCC ivdep
-  for (int i = 0; i < nx; ++i) {
+  for (int i = 0; i < g.nx; ++i) {
     const double fe = (a_lo * u[i + 1 - sy] + a_hi * u[i + 1]) * 0.5 * (v[i + 1] + v[i]);
     const double fw = (a_lo * u[i - sy] + a_hi * u[i]) * 0.5 * (v[i] + v[i - 1]);
     const double vcn = 0.5 * (v[i + sy] + v[i]), vcs = 0.5 * (v[i] + v[i - sy]);
     const double ft = (a_lo * w[i + sz - sy] + a_hi * w[i + sz]) * 0.5 * (v[i + sz] + v[i]);
     const double fb = (a_lo * w[i - sy] + a_hi * w[i]) * 0.5 * (v[i] + v[i - sz]);
     const double conv_v = (fe - fw) * idx + (vcn * vcn - vcs * vcs) * idyf + (ft - fb) * idz;
-    rv[i] = diffusion(v, i, vnorth, vsouth) - conv_v;
+    rv[i] = r.diffusion(v, i, vnorth, vsouth) - conv_v;
   }
+}
+
+} // namespace
+
+void explicit_terms_row(const ChannelGrid& g, const FlowState& s, double nu,
+                        bool include_y_diffusion, int j, int k, MomentumRhs& out) {
+  const MomentumRow row(g, s, nu, j, k, out);
+  const double ydiff = include_y_diffusion ? nu : 0.0;
+  u_and_w_terms(g, row, ydiff, j);
+  if (j == 0) {
+    for (int i = 0; i < g.nx; ++i)
+      row.rv[i] = 0.0; // v on the bottom wall is not an unknown
+    return;
+  }
+  v_terms(g, row, ydiff, j);
 }
 
 void convection_and_diffusion(const ChannelGrid& g, const FlowState& s, double nu,

@@ -156,6 +156,36 @@ PetscPoissonSolver::PetscPoissonSolver(const ChannelGrid& grid, MPI_Comm comm,
   check(KSPSetType(ksp_.get(), KSPCG), "KSPSetType");
   set_up_multigrid(comm);
   check(KSPSetTolerances(ksp_.get(), 1e-12, 1e-50, PETSC_DEFAULT, 10000), "KSPSetTolerances");
+  configure_from_options(options);
+}
+
+namespace {
+
+// An option no solver object read is a typo (-ksp_rtoll) that would otherwise pass unseen.
+void refuse_unused_options(const std::string& sources) {
+  PetscInt left = 0;
+  char** names = nullptr;
+  char** values = nullptr;
+  if (PetscOptionsLeftGet(nullptr, &left, &names, &values) != 0 || left == 0) return;
+  std::string unused;
+  for (PetscInt n = 0; n < left; ++n) {
+    const std::string name = names[n][0] == '-' ? names[n] + 1 : names[n];
+    // Viewers and monitors are read during the solves, after this check.
+    const bool read_later = name.find("view") != std::string::npos ||
+                            name.find("monitor") != std::string::npos ||
+                            name.find("converged_reason") != std::string::npos ||
+                            name.rfind("log", 0) == 0 || name.rfind("options_", 0) == 0;
+    if (!read_later) unused += (unused.empty() ? "-" : ", -") + name;
+  }
+  PetscOptionsLeftRestore(nullptr, &left, &names, &values);
+  if (!unused.empty())
+    throw InputError("PETSc options not used by the pressure solver: " + unused +
+                     "; they come from " + sources);
+}
+
+} // namespace
+
+void PetscPoissonSolver::configure_from_options(const std::string& options) {
   // Precedence, lowest first: the case file, $PETSC_OPTIONS, the command line.
   const char* env = std::getenv("PETSC_OPTIONS");
   const std::string sources = "key 'flow.pressure.petsc_options' ('" + options +
@@ -190,26 +220,7 @@ PetscPoissonSolver::PetscPoissonSolver(const ChannelGrid& grid, MPI_Comm comm,
     check(KSPSetNormType(ksp_.get(), KSP_NORM_UNPRECONDITIONED), "KSPSetNormType");
   check(KSPSetInitialGuessNonzero(ksp_.get(), PETSC_TRUE), "KSPSetInitialGuessNonzero");
   check_option(KSPSetUp(ksp_.get()));
-  // An option no solver object read is a typo (-ksp_rtoll) that would otherwise pass unseen.
-  PetscInt left = 0;
-  char** names = nullptr;
-  char** values = nullptr;
-  if (PetscOptionsLeftGet(nullptr, &left, &names, &values) == 0 && left > 0) {
-    std::string unused;
-    for (PetscInt n = 0; n < left; ++n) {
-      const std::string name = names[n][0] == '-' ? names[n] + 1 : names[n];
-      // Viewers and monitors are read during the solves, after this check.
-      const bool read_later = name.find("view") != std::string::npos ||
-                              name.find("monitor") != std::string::npos ||
-                              name.find("converged_reason") != std::string::npos ||
-                              name.rfind("log", 0) == 0 || name.rfind("options_", 0) == 0;
-      if (!read_later) unused += (unused.empty() ? "-" : ", -") + name;
-    }
-    PetscOptionsLeftRestore(nullptr, &left, &names, &values);
-    if (!unused.empty())
-      throw InputError("PETSc options not used by the pressure solver: " + unused +
-                       "; they come from " + sources);
-  }
+  refuse_unused_options(sources);
 }
 
 void PetscPoissonSolver::set_up_multigrid(MPI_Comm comm) {
@@ -259,32 +270,36 @@ void PetscPoissonSolver::set_up_multigrid(MPI_Comm comm) {
       check(PCSetType(coarse_pc, grid_.nranks > 1 ? PCREDUNDANT : PCLU), "PCSetType");
       continue;
     }
-    // Going down the error starts at zero, so one application is the whole
-    // sweep; coming up, one Richardson sweep from the interpolated
-    // correction (the zebra's in place, without forming the residual). The
-    // zebra goes red first down and black first up, its transpose, so the
-    // V-cycle stays symmetric for CG.
-    KSP down = nullptr, up = nullptr;
-    check(PCMGGetSmootherDown(pc, level, &down), "PCMGGetSmootherDown");
-    check(PCMGGetSmootherUp(pc, level, &up), "PCMGGetSmootherUp");
-    for (KSP smoother : {down, up}) {
-      check(KSPSetOperators(smoother, a, pa), "KSPSetOperators");
-      check(KSPSetType(smoother, smoother == down ? KSPPREONLY : KSPRICHARDSON), "KSPSetType");
-      check(KSPSetTolerances(smoother, PETSC_DEFAULT, PETSC_DEFAULT, PETSC_DEFAULT, 1),
-            "KSPSetTolerances");
-      PC level_pc = nullptr;
-      check(KSPGetPC(smoother, &level_pc), "KSPGetPC");
-      if (zebra_level) {
-        check(PCSetType(level_pc, PCSHELL), "PCSetType");
-        check(PCShellSetContext(level_pc, &free->sweeps[smoother == down ? 0 : 1]),
-              "PCShellSetContext");
-        check(PCShellSetApply(level_pc, salto_apply_zebra_sweep), "PCShellSetApply");
-        check(PCShellSetApplyRichardson(level_pc, salto_zebra_richardson),
-              "PCShellSetApplyRichardson");
-        check(PCShellSetName(level_pc, "zebra y-line Gauss-Seidel"), "PCShellSetName");
-      } else {
-        check(PCSetType(level_pc, PCBJACOBI), "PCSetType");
-      }
+    set_up_smoothers(pc, level, a, pa, zebra_level ? free : nullptr);
+  }
+}
+
+void PetscPoissonSolver::set_up_smoothers(PC pc, int level, Mat a, Mat pa, MatrixFreeLevel* zebra) {
+  // Going down the error starts at zero, so one application is the whole
+  // sweep; coming up, one Richardson sweep from the interpolated
+  // correction (the zebra's in place, without forming the residual). The
+  // zebra goes red first down and black first up, its transpose, so the
+  // V-cycle stays symmetric for CG.
+  KSP down = nullptr, up = nullptr;
+  check(PCMGGetSmootherDown(pc, level, &down), "PCMGGetSmootherDown");
+  check(PCMGGetSmootherUp(pc, level, &up), "PCMGGetSmootherUp");
+  for (KSP smoother : {down, up}) {
+    check(KSPSetOperators(smoother, a, pa), "KSPSetOperators");
+    check(KSPSetType(smoother, smoother == down ? KSPPREONLY : KSPRICHARDSON), "KSPSetType");
+    check(KSPSetTolerances(smoother, PETSC_DEFAULT, PETSC_DEFAULT, PETSC_DEFAULT, 1),
+          "KSPSetTolerances");
+    PC level_pc = nullptr;
+    check(KSPGetPC(smoother, &level_pc), "KSPGetPC");
+    if (zebra) {
+      check(PCSetType(level_pc, PCSHELL), "PCSetType");
+      check(PCShellSetContext(level_pc, &zebra->sweeps[smoother == down ? 0 : 1]),
+            "PCShellSetContext");
+      check(PCShellSetApply(level_pc, salto_apply_zebra_sweep), "PCShellSetApply");
+      check(PCShellSetApplyRichardson(level_pc, salto_zebra_richardson),
+            "PCShellSetApplyRichardson");
+      check(PCShellSetName(level_pc, "zebra y-line Gauss-Seidel"), "PCShellSetName");
+    } else {
+      check(PCSetType(level_pc, PCBJACOBI), "PCSetType");
     }
   }
 }

@@ -52,9 +52,16 @@ public:
 
 private:
   void set_up_multigrid(MPI_Comm comm);
+  // The case's, $PETSC_OPTIONS' and the command line's options, applied and
+  // checked: a bad one, or one no solver object read, is an InputError.
+  void configure_from_options(const std::string& options);
   void warm_start();
   void remember_solution();
   struct MatrixFreeLevel;
+  // The down and up smoothers of multigrid level `level` (PETSc's numbering),
+  // operator a, preconditioning matrix pa: the zebra sweeps of `zebra`, or
+  // block Jacobi with ILU(0) where it is null.
+  void set_up_smoothers(PC pc, int level, Mat a, Mat pa, MatrixFreeLevel* zebra);
   std::unique_ptr<MatrixFreeLevel> matrix_free_level(const PressureLevel& level, MPI_Comm comm);
   PetscHandle<Mat, MatDestroy> transfer(const PressureLevel& fine, const PressureLevel& coarse,
                                         MPI_Comm comm);

@@ -11,11 +11,18 @@
 
 namespace salto {
 
-void interpolate_checkpoint(const std::string& path, ChannelFlow& flow) {
-  if (!std::filesystem::is_regular_file(path)) throw InputError(path + ": checkpoint not found");
+namespace {
+
+// A checkpoint's velocity as trilinear sources on its own grid, with wall rows
+// where the case's walls are no-slip.
+struct StoredVelocity {
+  SourceComponent u, v, w;
+};
+
+// Reads the checkpoint `path`'s velocity; refuses a file that is not one, or
+// whose grid does not span the case's box.
+StoredVelocity read_stored_velocity(const std::string& path, H5File& f, const ChannelFlow& flow) {
   const ChannelGrid& g = flow.grid();
-  FlowState& s = flow.state();
-  H5File f(path, H5File::Mode::Read, flow.comm());
   for (const char* name : {"grid_dims", "grid_y_face", "u", "v", "w", "time", "dpdx_drive"})
     if (!f.has(name))
       throw InputError(path + ": not a salto checkpoint (no '" + std::string(name) + "')");
@@ -45,23 +52,33 @@ void interpolate_checkpoint(const std::string& path, ChannelFlow& flow) {
   std::vector<double> y_centres(ny);
   for (int j = 0; j < ny; ++j)
     y_centres[j] = 0.5 * (y_face[j] + y_face[j + 1]);
-  SourceComponent u = with_wall_rows(read("u", ny), nx, nz, y_centres, y_face.front(),
-                                     y_face.back(), no_slip_bottom, no_slip_top);
-  SourceComponent w = with_wall_rows(read("w", ny), nx, nz, y_centres, y_face.front(),
-                                     y_face.back(), no_slip_bottom, no_slip_top);
-  u.z_offset = 0.5;
-  w.x_offset = 0.5;
-  SourceComponent v;
-  v.nx = nx;
-  v.nz = nz;
-  v.x_offset = v.z_offset = 0.5;
-  v.y = y_face;
-  v.values = read("v", ny + 1);
-  for (SourceComponent* c : {&u, &v, &w}) {
+  StoredVelocity s;
+  s.u = with_wall_rows(read("u", ny), nx, nz, y_centres, y_face.front(), y_face.back(),
+                       no_slip_bottom, no_slip_top);
+  s.w = with_wall_rows(read("w", ny), nx, nz, y_centres, y_face.front(), y_face.back(),
+                       no_slip_bottom, no_slip_top);
+  s.u.z_offset = 0.5;
+  s.w.x_offset = 0.5;
+  s.v.nx = nx;
+  s.v.nz = nz;
+  s.v.x_offset = s.v.z_offset = 0.5;
+  s.v.y = y_face;
+  s.v.values = read("v", ny + 1);
+  for (SourceComponent* c : {&s.u, &s.v, &s.w}) {
     c->dx = g.lx / nx;
     c->dz = g.lz / nz;
   }
+  return s;
+}
 
+} // namespace
+
+void interpolate_checkpoint(const std::string& path, ChannelFlow& flow) {
+  if (!std::filesystem::is_regular_file(path)) throw InputError(path + ": checkpoint not found");
+  const ChannelGrid& g = flow.grid();
+  FlowState& s = flow.state();
+  H5File f(path, H5File::Mode::Read, flow.comm());
+  const StoredVelocity stored = read_stored_velocity(path, f, flow);
   s.u.fill(0.0);
   s.v.fill(0.0);
   s.w.fill(0.0);
@@ -70,10 +87,10 @@ void interpolate_checkpoint(const std::string& path, ChannelFlow& flow) {
     for (int j = 0; j <= g.ny; ++j)
       for (int i = 0; i < g.nx; ++i) {
         if (j < g.ny) {
-          s.u(i, j, k) = u.sample(g.x_face(i), g.yc(j), g.z_centre(k));
-          s.w(i, j, k) = w.sample(g.x_centre(i), g.yc(j), g.z_face(k));
+          s.u(i, j, k) = stored.u.sample(g.x_face(i), g.yc(j), g.z_centre(k));
+          s.w(i, j, k) = stored.w.sample(g.x_centre(i), g.yc(j), g.z_face(k));
         }
-        s.v(i, j, k) = v.sample(g.x_centre(i), g.y_face[j], g.z_centre(k));
+        s.v(i, j, k) = stored.v.sample(g.x_centre(i), g.y_face[j], g.z_centre(k));
       }
   flow.project();
   // The projection's pressure and drive shift belong to no step. A held flow

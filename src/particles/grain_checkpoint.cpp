@@ -103,12 +103,10 @@ void ParticleSystem::write_state(H5File& file, const std::string& at) const {
   file.write_root_array(at + "/jumps", jumps, 7);
 }
 
-void ParticleSystem::read_state(H5File& file, const std::string& at) {
-  const std::string g = at + "/grains/";
+std::vector<std::size_t> ParticleSystem::rows_to_read(H5File& file, const std::string& g,
+                                                      std::size_t total) const {
   const std::vector<double> per_rank = file.read_array(g + "per_rank");
-  // The ids' column says how many grains the file holds (its size is checked
-  // against the file's); the counts per rank must add up to it.
-  const std::size_t total = file.read_array(g + "id").size();
+  // The counts per rank must add up to the grains the columns hold.
   double counted = 0.0;
   for (const double n : per_rank)
     counted += whole(g + "per_rank", n);
@@ -128,6 +126,15 @@ void ParticleSystem::read_state(H5File& file, const std::string& at) {
     for (std::size_t q = 0; q < total; ++q)
       if (exchange_.owns(z[q])) rows.push_back(q);
   }
+  return rows;
+}
+
+void ParticleSystem::read_state(H5File& file, const std::string& at) {
+  const std::string g = at + "/grains/";
+  // The ids' column says how many grains the file holds (its size is checked
+  // against the file's).
+  const std::size_t total = file.read_array(g + "id").size();
+  const std::vector<std::size_t> rows = rows_to_read(file, g, total);
   store_.resize(rows.size());
   basset_.resize(rows.size());
   visit_columns(
@@ -143,27 +150,35 @@ void ParticleSystem::read_state(H5File& file, const std::string& at) {
         for (std::size_t p = 0; p < rows.size(); ++p)
           c[p] = static_cast<Int>(whole(g + name, all[rows[p]]));
       });
+  read_basset_state(file, g, rows, total);
+  read_clock_and_tallies(file, at);
+}
+
+void ParticleSystem::read_basset_state(H5File& file, const std::string& g,
+                                       const std::vector<std::size_t>& rows, std::size_t total) {
   const std::size_t stride = basset_.doubles_per_particle();
   const std::vector<double> basset = read_sized(file, g + "basset", total * stride);
   for (std::size_t p = 0; p < rows.size(); ++p)
     basset_.unpack(p, basset.data() + rows[p] * stride);
-  if (basset_.method() == BassetMethod::Full) {
-    const std::vector<double> lengths = read_sized(file, g + "basset_full_lengths", total);
-    const std::vector<double> full = file.read_array(g + "basset_full");
-    std::vector<std::size_t> start(total + 1, 0);
-    for (std::size_t q = 0; q < total; ++q) {
-      const double length = whole(g + "basset_full_lengths", lengths[q]);
-      if (length > static_cast<double>(full.size() - start[q]))
-        throw InputError("checkpoint: '" + g + "basset_full' is shorter than its lengths");
-      start[q + 1] = start[q] + static_cast<std::size_t>(length);
-    }
-    if (start[total] != full.size())
-      throw InputError("checkpoint: '" + g + "basset_full' does not match its lengths");
-    for (std::size_t p = 0; p < rows.size(); ++p)
-      basset_.set_full_history(
-          p, std::vector<double>(full.begin() + static_cast<std::ptrdiff_t>(start[rows[p]]),
-                                 full.begin() + static_cast<std::ptrdiff_t>(start[rows[p] + 1])));
+  if (basset_.method() != BassetMethod::Full) return;
+  const std::vector<double> lengths = read_sized(file, g + "basset_full_lengths", total);
+  const std::vector<double> full = file.read_array(g + "basset_full");
+  std::vector<std::size_t> start(total + 1, 0);
+  for (std::size_t q = 0; q < total; ++q) {
+    const double length = whole(g + "basset_full_lengths", lengths[q]);
+    if (length > static_cast<double>(full.size() - start[q]))
+      throw InputError("checkpoint: '" + g + "basset_full' is shorter than its lengths");
+    start[q + 1] = start[q] + static_cast<std::size_t>(length);
   }
+  if (start[total] != full.size())
+    throw InputError("checkpoint: '" + g + "basset_full' does not match its lengths");
+  for (std::size_t p = 0; p < rows.size(); ++p)
+    basset_.set_full_history(
+        p, std::vector<double>(full.begin() + static_cast<std::ptrdiff_t>(start[rows[p]]),
+                               full.begin() + static_cast<std::ptrdiff_t>(start[rows[p] + 1])));
+}
+
+void ParticleSystem::read_clock_and_tallies(H5File& file, const std::string& at) {
   const std::vector<double> clock = read_sized(file, at + "/clock", 2);
   const std::vector<double> counts = read_sized(file, at + "/counters", 5);
   const std::vector<double> audit = read_sized(file, at + "/audit", 7);

@@ -57,6 +57,34 @@ std::vector<Vec3> ParticleSystem::start_positions(const std::vector<Candidate>& 
   return x0;
 }
 
+std::vector<ParticleSystem::CollisionEvent>
+ParticleSystem::contact_events(const std::vector<Candidate>& c,
+                               const std::vector<std::pair<int, int>>& pairs,
+                               const PeriodicBox& box, double h) {
+  std::vector<CollisionEvent> events;
+  for (const auto& [i0, j0] : pairs) {
+    const int i = c[i0].id < c[j0].id ? i0 : j0, j = c[i0].id < c[j0].id ? j0 : i0;
+    const Vec3 r = box.minimum_image(c[j].x0 - c[i].x0);
+    const Vec3 v = c[j].xbar_velocity - c[i].xbar_velocity;
+    const double a = v.squaredNorm(), b = r.dot(v), cc = r.squaredNorm() - 1.0;
+    double tau = -1.0;
+    if (cc < 0.0) {
+      tau = 0.0; // overlapping already: collide now if approaching, else separate below
+    } else if (b < 0.0 && a > 0.0) {
+      const double disc = b * b - a * cc;
+      if (disc >= 0.0) tau = (-b - std::sqrt(disc)) / a;
+    }
+    if (tau < 0.0 || tau > h) continue;
+    // Oriented by id (i has the smaller), so every rank computes it the same way round.
+    events.push_back({tau, c[i].id, c[j].id, i, j});
+  }
+  // Time order, ties broken by ids, so every rank takes the same decisions.
+  std::sort(events.begin(), events.end(), [](const CollisionEvent& l, const CollisionEvent& r) {
+    return std::tie(l.tau, l.id_a, l.id_b) < std::tie(r.tau, r.id_a, r.id_b);
+  });
+  return events;
+}
+
 void ParticleSystem::particle_collisions(const std::vector<Vec3>& start,
                                          const std::vector<Vec3>& end) {
   const ParticleParams& P = setup_.params;
@@ -75,38 +103,10 @@ void ParticleSystem::particle_collisions(const std::vector<Vec3>& start,
   // a chain of earlier events decides the same way on both sides.
   const std::vector<Candidate> ghosts = copies_near_faces(c, 3.0 * cutoff);
   c.insert(c.end(), ghosts.begin(), ghosts.end());
-  const std::vector<Vec3> x0 = start_positions(c);
   const PeriodicBox box{setup_.lx, setup_.lz};
-  const auto pairs = neighbour_pairs(x0, box, cutoff);
-  // Contact times of the straight-line paths over the step.
-  struct Event {
-    double tau;
-    std::uint64_t id_a, id_b;
-    int a, b;
-  };
-  std::vector<Event> events;
-  for (const auto& [i0, j0] : pairs) {
-    const int i = c[i0].id < c[j0].id ? i0 : j0, j = c[i0].id < c[j0].id ? j0 : i0;
-    const Vec3 r = box.minimum_image(c[j].x0 - c[i].x0);
-    const Vec3 v = c[j].xbar_velocity - c[i].xbar_velocity;
-    const double a = v.squaredNorm(), b = r.dot(v), cc = r.squaredNorm() - 1.0;
-    double tau = -1.0;
-    if (cc < 0.0) {
-      tau = 0.0; // overlapping already: collide now if approaching, else separate below
-    } else if (b < 0.0 && a > 0.0) {
-      const double disc = b * b - a * cc;
-      if (disc >= 0.0) tau = (-b - std::sqrt(disc)) / a;
-    }
-    if (tau < 0.0 || tau > h) continue;
-    // Oriented by id (i has the smaller), so every rank computes it the same way round.
-    events.push_back({tau, c[i].id, c[j].id, i, j});
-  }
-  // Time order, ties broken by ids, so every rank takes the same decisions.
-  std::sort(events.begin(), events.end(), [](const Event& l, const Event& r) {
-    return std::tie(l.tau, l.id_a, l.id_b) < std::tie(r.tau, r.id_a, r.id_b);
-  });
+  const auto events = contact_events(c, neighbour_pairs(start_positions(c), box, cutoff), box, h);
   std::vector<char> used(c.size(), 0);
-  for (const Event& ev : events) {
+  for (const CollisionEvent& ev : events) {
     if (used[ev.a] || used[ev.b]) continue; // one collision per grain per step
     used[ev.a] = used[ev.b] = 1;
     const Vec3 xa = c[ev.a].x0 + c[ev.a].xbar_velocity * ev.tau;
@@ -126,41 +126,57 @@ void ParticleSystem::particle_collisions(const std::vector<Vec3>& start,
       // The grain keeps the path it flew (bed rebounds included: the chord
       // from start to end is not it) and adds what the collision changed over
       // the rest of the step; at constant velocity this is xq + u' (h - tau).
-      Vec3 x_end = end[p] + (s.velocity - c[q].u) * (h - ev.tau) + sign * 0.5 * overlap * n;
-      store_.set_velocity(p, s.velocity);
-      store_.set_spin(p, s.spin);
-      if (approaching) {
-        ++store_.collisions[p];
-        ++counters_.particle_collisions;
-      }
-      Vec3 u = s.velocity, spin = s.spin;
-      if (x_end.y() < kContactLevel) {
-        // The collision drove it into the bed: it rebounds there instead.
-        x_end.y() = kContactLevel;
-        store_.set_position(p, x_end);
-        if (u.y() < 0.0) {
-          // A jump begun at a bed rebound inside this step is not resolved by
-          // the step: the collision was found on the step's chord, which does
-          // not tell whether it came before or after that rebound, and the
-          // end point carries the chord's displacement and the overlap push
-          // (in a dense group such a hop read up to 10^4 u* as L/T). It is
-          // one bed contact with this rebound, not a jump.
-          if (store_.jump_t0[p] > time_) {
-            store_.jump_steps[p] = 0;
-            ++counters_.sub_step_hops;
-          }
-          bed_impact(p, x_end, u, spin, time_ + h, 0.0);
-        }
-        store_.set_velocity(p, u);
-        store_.set_spin(p, spin);
-      }
-      store_.set_position(p, x_end);
-      store_.jump_max_y[p] = std::max(store_.jump_max_y[p], x_end.y());
-      if (approaching && P.forces.has(Force::Basset) && P.basset_reset == BassetReset::AtCollision)
-        basset_.reset(p, flow_.sample(x_end, time_ + h, kVelocityOnly).u - u);
+      const Vec3 x_end = end[p] + (s.velocity - c[q].u) * (h - ev.tau) + sign * 0.5 * overlap * n;
+      take_collision(p, s, x_end, approaching);
     }
   }
   resolve_overlaps();
+}
+
+void ParticleSystem::take_collision(std::size_t p, const SphereState& s, Vec3 x_end,
+                                    bool approaching) {
+  const ParticleParams& P = setup_.params;
+  const double h = setup_.dt;
+  store_.set_velocity(p, s.velocity);
+  store_.set_spin(p, s.spin);
+  if (approaching) {
+    ++store_.collisions[p];
+    ++counters_.particle_collisions;
+  }
+  Vec3 u = s.velocity, spin = s.spin;
+  if (x_end.y() < kContactLevel) {
+    // The collision drove it into the bed: it rebounds there instead.
+    x_end.y() = kContactLevel;
+    store_.set_position(p, x_end);
+    if (u.y() < 0.0) {
+      // A jump begun at a bed rebound inside this step is not resolved by
+      // the step: the collision was found on the step's chord, which does
+      // not tell whether it came before or after that rebound, and the
+      // end point carries the chord's displacement and the overlap push
+      // (in a dense group such a hop read up to 10^4 u* as L/T). It is
+      // one bed contact with this rebound, not a jump.
+      if (store_.jump_t0[p] > time_) {
+        store_.jump_steps[p] = 0;
+        ++counters_.sub_step_hops;
+      }
+      bed_impact(p, x_end, u, spin, time_ + h, 0.0);
+    }
+    store_.set_velocity(p, u);
+    store_.set_spin(p, spin);
+  }
+  store_.set_position(p, x_end);
+  store_.jump_max_y[p] = std::max(store_.jump_max_y[p], x_end.y());
+  if (approaching && P.forces.has(Force::Basset) && P.basset_reset == BassetReset::AtCollision)
+    basset_.reset(p, flow_.sample(x_end, time_ + h, kVelocityOnly).u - u);
+}
+
+double ParticleSystem::deepest_overlap() const {
+  const std::vector<Vec3> pos = start_positions(grains_with_copies(1.0));
+  const PeriodicBox box{setup_.lx, setup_.lz};
+  double overlap = 0.0;
+  for (const auto& [i, j] : neighbour_pairs(pos, box, 1.0))
+    overlap = std::max(overlap, 1.0 - box.minimum_image(pos[j] - pos[i]).norm());
+  return overlap;
 }
 
 void ParticleSystem::resolve_overlaps() {
@@ -173,7 +189,6 @@ void ParticleSystem::resolve_overlaps() {
   // first, a sweep looks only at pairs with a grain the last one changed: a
   // pair of unchanged grains would do again what it did (nothing, or it
   // would have changed one of them).
-  const ParticleParams& P = setup_.params;
   const PeriodicBox box{setup_.lx, setup_.lz};
   const std::size_t n_own = store_.size();
   std::vector<char> changed_own(n_own, 1);
@@ -185,59 +200,68 @@ void ParticleSystem::resolve_overlaps() {
       outside = std::max(outside, exchange_.outside_slab(store_.z[p]));
     const double band = 1.0 + (nranks_ > 1 ? Comm(comm_).max(outside) : 0.0);
     const std::vector<Candidate> c = grains_with_copies(band, &changed_own);
-    const std::vector<Vec3> pos = start_positions(c);
     std::vector<char> changed(c.size());
     for (std::size_t q = 0; q < c.size(); ++q)
       changed[q] = c[q].changed;
-    auto pairs = neighbour_pairs(pos, box, 1.0, &changed);
+    auto pairs = neighbour_pairs(start_positions(c), box, 1.0, &changed);
     const long long found = Comm(comm_).sum(static_cast<long long>(pairs.size()));
     if (found == 0) break;
     std::sort(pairs.begin(), pairs.end(), [&](const auto& a, const auto& b) {
       return std::minmax(c[a.first].id, c[a.second].id) <
              std::minmax(c[b.first].id, c[b.second].id);
     });
-    std::vector<Vec3> dx(n_own, Vec3::Zero()), du(n_own, Vec3::Zero()), dw(n_own, Vec3::Zero());
-    std::vector<int> hits(n_own, 0);
-    for (const auto& [i0, j0] : pairs) {
-      // Orient each pair by id so both ranks compute it the same way.
-      const bool swap = c[i0].id > c[j0].id;
-      const int i = swap ? j0 : i0, j = swap ? i0 : j0;
-      Vec3 r = box.minimum_image(c[j].x0 - c[i].x0);
-      const double dist = r.norm();
-      const Vec3 n = dist > 1e-12 ? Vec3(r / dist) : Vec3::UnitX();
-      const Vec3 push = (1.0 - dist + 1e-9) * n;
-      const bool i_blocked = c[i].x0.y() - 0.5 * push.y() < kContactLevel;
-      const bool j_blocked = c[j].x0.y() + 0.5 * push.y() < kContactLevel;
-      const double share_i = i_blocked ? 0.0 : (j_blocked ? 1.0 : 0.5);
-      const double share_j = j_blocked ? 0.0 : (i_blocked ? 1.0 : 0.5);
-      SphereState si{c[i].u, c[i].spin}, sj{c[j].u, c[j].spin};
-      const bool approaching = n.dot(si.velocity - sj.velocity) > 0.0;
-      if (approaching) binary_collision(si, sj, n, P.restitution, P.friction);
-      if (i < static_cast<int>(n_own)) {
-        dx[i] -= share_i * push;
-        du[i] += si.velocity - c[i].u;
-        dw[i] += si.spin - c[i].spin;
-        hits[i] += approaching;
-      }
-      if (j < static_cast<int>(n_own)) {
-        dx[j] += share_j * push;
-        du[j] += sj.velocity - c[j].u;
-        dw[j] += sj.spin - c[j].spin;
-        hits[j] += approaching;
-      }
+    apply_overlap_pushes(overlap_pushes(c, pairs, box), changed_own);
+  }
+}
+
+ParticleSystem::OverlapPushes
+ParticleSystem::overlap_pushes(const std::vector<Candidate>& c,
+                               const std::vector<std::pair<int, int>>& pairs,
+                               const PeriodicBox& box) const {
+  const ParticleParams& P = setup_.params;
+  const std::size_t n_own = store_.size();
+  OverlapPushes sums{std::vector<Vec3>(n_own, Vec3::Zero()), std::vector<Vec3>(n_own, Vec3::Zero()),
+                     std::vector<Vec3>(n_own, Vec3::Zero()), std::vector<int>(n_own, 0)};
+  for (const auto& [i0, j0] : pairs) {
+    // Orient each pair by id so both ranks compute it the same way.
+    const bool swap = c[i0].id > c[j0].id;
+    const int i = swap ? j0 : i0, j = swap ? i0 : j0;
+    Vec3 r = box.minimum_image(c[j].x0 - c[i].x0);
+    const double dist = r.norm();
+    const Vec3 n = dist > 1e-12 ? Vec3(r / dist) : Vec3::UnitX();
+    const Vec3 push = (1.0 - dist + 1e-9) * n;
+    const bool i_blocked = c[i].x0.y() - 0.5 * push.y() < kContactLevel;
+    const bool j_blocked = c[j].x0.y() + 0.5 * push.y() < kContactLevel;
+    const double share_i = i_blocked ? 0.0 : (j_blocked ? 1.0 : 0.5);
+    const double share_j = j_blocked ? 0.0 : (i_blocked ? 1.0 : 0.5);
+    SphereState si{c[i].u, c[i].spin}, sj{c[j].u, c[j].spin};
+    const bool approaching = n.dot(si.velocity - sj.velocity) > 0.0;
+    if (approaching) binary_collision(si, sj, n, P.restitution, P.friction);
+    for (auto [q, s, move] :
+         {std::tuple{i, si, Vec3(-share_i * push)}, std::tuple{j, sj, Vec3(share_j * push)}}) {
+      if (q >= static_cast<int>(n_own)) continue;
+      sums.dx[q] += move;
+      sums.du[q] += s.velocity - c[q].u;
+      sums.dw[q] += s.spin - c[q].spin;
+      sums.hits[q] += approaching;
     }
-    for (std::size_t p = 0; p < n_own; ++p) {
-      changed_own[p] = 0;
-      if (dx[p].isZero(0.0) && hits[p] == 0) continue;
-      Vec3 x = store_.position(p) + dx[p];
-      x.y() = std::max(x.y(), kContactLevel);
-      changed_own[p] = x != store_.position(p) || hits[p] != 0;
-      store_.set_position(p, x);
-      store_.set_velocity(p, store_.velocity(p) + du[p]);
-      store_.set_spin(p, store_.spin(p) + dw[p]);
-      store_.collisions[p] += hits[p];
-      counters_.particle_collisions += hits[p];
-    }
+  }
+  return sums;
+}
+
+void ParticleSystem::apply_overlap_pushes(const OverlapPushes& sums,
+                                          std::vector<char>& changed_own) {
+  for (std::size_t p = 0; p < store_.size(); ++p) {
+    changed_own[p] = 0;
+    if (sums.dx[p].isZero(0.0) && sums.hits[p] == 0) continue;
+    Vec3 x = store_.position(p) + sums.dx[p];
+    x.y() = std::max(x.y(), kContactLevel);
+    changed_own[p] = x != store_.position(p) || sums.hits[p] != 0;
+    store_.set_position(p, x);
+    store_.set_velocity(p, store_.velocity(p) + sums.du[p]);
+    store_.set_spin(p, store_.spin(p) + sums.dw[p]);
+    store_.collisions[p] += sums.hits[p];
+    counters_.particle_collisions += sums.hits[p];
   }
 }
 

@@ -138,6 +138,69 @@ double ParticleRecorder::fluid_u_at(double height) const {
          static_cast<double>(fluid_samples_);
 }
 
+namespace {
+
+// The jump statistics of summary.json's particles table.
+void add_jumps(toml::table& pt, const JumpSummary& js, std::size_t jumps_total) {
+  pt["jumps"] = js.jumps;
+  pt["jumps_total"] = static_cast<std::int64_t>(jumps_total);
+  pt["H_mean"] = js.height.mean;
+  pt["H_std"] = js.height.std;
+  pt["L_mean"] = js.length.mean;
+  pt["L_std"] = js.length.std;
+  pt["up_mean"] = js.mean_u.mean;
+  pt["up_std"] = js.mean_u.std;
+  pt["jump_duration_mean"] = js.duration.mean;
+}
+
+void add_counters(toml::table& pt, const ParticleSystem::Counters& counters, long long count) {
+  pt["bed_impacts"] = counters.bed_impacts;
+  pt["double_collisions"] = counters.double_collisions;
+  pt["rest_events"] = counters.rest_events;
+  pt["sub_step_hops"] = counters.sub_step_hops;
+  pt["particle_collisions"] = counters.particle_collisions;
+  pt["collisions_per_particle"] =
+      count > 0 ? static_cast<double>(counters.particle_collisions) / static_cast<double>(count)
+                : 0.0;
+}
+
+toml::table audit_table(const GrainAudit& a) {
+  toml::table audit;
+  audit["checks"] = a.checks;
+  audit["max_depth_below_bed"] = a.max_depth;
+  audit["max_overlap"] = a.max_overlap;
+  audit["worst_overlap_time"] = a.worst_overlap_time;
+  audit["max_speed"] = a.max_speed;
+  audit["collision_checks"] = a.collision_checks;
+  audit["max_collision_energy_gain"] = a.max_collision_gain;
+  return audit;
+}
+
+// The dispersion exponents of the local range (up to local_max of the mean
+// jump duration `hop`) and of the intermediate range (from intermediate_min).
+void add_dispersion_fits(toml::table& pt, const DispersionStats::Curve& curve, double local_max,
+                         double inter_min) {
+  const double t_end = curve.lag.empty() ? 0.0 : curve.lag.back();
+  pt["gamma_x_local"] = DispersionStats::fit(curve, false, 0.0, local_max).gamma;
+  pt["gamma_z_local"] = DispersionStats::fit(curve, true, 0.0, local_max).gamma;
+  pt["gamma_x_inter"] = DispersionStats::fit(curve, false, inter_min, t_end).gamma;
+  pt["gamma_z_inter"] = DispersionStats::fit(curve, true, inter_min, t_end).gamma;
+  pt["local_range"] = toml::array{0.0, local_max};
+  pt["intermediate_range"] = toml::array{inter_min, t_end};
+}
+
+// The key results again as flat TOML, for `salto sweep` to gather.
+void write_results_toml(const fs::path& output, const toml::table& pt, const toml::table& timing) {
+  toml::table flat;
+  for (const char* k : kResultColumns)
+    flat[k] = pt.contains(k) ? pt.at(k) : timing.at(k);
+  AtomicFile res(output / "results.toml");
+  res.stream() << toml::value(flat);
+  res.commit();
+}
+
+} // namespace
+
 ParticleRecorder::Result ParticleRecorder::finish(const ParticleSystem& system,
                                                   const fs::path& output, double step_s,
                                                   long long particle_steps) {
@@ -155,14 +218,6 @@ ParticleRecorder::Result ParticleRecorder::finish(const ParticleSystem& system,
   r.jumps = js;
   r.jumps_total = jumps.size();
   const DispersionStats::Curve curve = dispersion_.curve();
-  const double hop = js.duration.mean > 0 ? js.duration.mean : 1.0;
-  const double t_end = curve.lag.empty() ? 0.0 : curve.lag.back();
-  const double local_max = params_.local_max * hop;
-  const double inter_min = params_.intermediate_min * hop;
-  const auto fx_l = DispersionStats::fit(curve, false, 0.0, local_max);
-  const auto fz_l = DispersionStats::fit(curve, true, 0.0, local_max);
-  const auto fx_i = DispersionStats::fit(curve, false, inter_min, t_end);
-  const auto fz_i = DispersionStats::fit(curve, true, inter_min, t_end);
   write_jumps_csv((output / "jumps.csv").string(), jumps);
   if (trace_.is_open()) trace_.close();
   write_particle_snapshot(output, final_states, channel_scale_, setup_.lx, setup_.lz,
@@ -170,6 +225,33 @@ ParticleRecorder::Result ParticleRecorder::finish(const ParticleSystem& system,
   write_dispersion_csv((output / "dispersion.csv").string(), curve);
 
   toml::table& pt = r.particles;
+  add_scene(pt, system, count);
+  add_jumps(pt, js, jumps.size());
+  // The flow the grains saw, separated from what they did with it: the mean
+  // fluid velocity 1 d and 2 d above the crests, and the grains' speed over
+  // the fluid's at the apex of the mean hop (centre 0.5 d + H_mean up).
+  pt["u_fluid_1d"] = fluid_u_at(1.0);
+  pt["u_fluid_2d"] = fluid_u_at(2.0);
+  const double u_hop = js.jumps > 0 ? fluid_u_at(kContactLevel + js.height.mean) : 0.0;
+  pt["up_over_u_hop"] =
+      u_hop > 0.0 ? js.mean_u.mean / u_hop : std::numeric_limits<double>::quiet_NaN();
+  layer_.write(pt);
+  add_counters(pt, counters, count);
+  if (setup_.audit_interval > 0) pt["audit"] = audit_table(system.audit());
+  const double hop = js.duration.mean > 0 ? js.duration.mean : 1.0;
+  add_dispersion_fits(pt, curve, params_.local_max * hop, params_.intermediate_min * hop);
+  r.timing["particle_step_s"] = step_s;
+  r.timing["particle_ns_per_particle_step"] = r.ns_per_particle_step;
+  toml::table phases;
+  for (const auto& [name, t] : system.timers().phases())
+    phases[name] = t;
+  r.timing["particle_phases_s"] = phases;
+  write_results_toml(output, pt, r.timing);
+  return r;
+}
+
+void ParticleRecorder::add_scene(toml::table& pt, const ParticleSystem& system,
+                                 long long count) const {
   pt["count"] = count;
   // The concentration as the bed sees it: grains per d^2 of the footprint.
   pt["bed_area"] = setup_.lx * setup_.lz;
@@ -183,65 +265,6 @@ ParticleRecorder::Result ParticleRecorder::finish(const ParticleSystem& system,
   for (const auto& f : setup_.params.forces.names())
     forces.push_back(f);
   pt["forces"] = forces;
-  pt["jumps"] = js.jumps;
-  pt["jumps_total"] = static_cast<std::int64_t>(jumps.size());
-  pt["H_mean"] = js.height.mean;
-  pt["H_std"] = js.height.std;
-  pt["L_mean"] = js.length.mean;
-  pt["L_std"] = js.length.std;
-  pt["up_mean"] = js.mean_u.mean;
-  pt["up_std"] = js.mean_u.std;
-  pt["jump_duration_mean"] = js.duration.mean;
-  // The flow the grains saw, separated from what they did with it: the mean
-  // fluid velocity 1 d and 2 d above the crests, and the grains' speed over
-  // the fluid's at the apex of the mean hop (centre 0.5 d + H_mean up).
-  pt["u_fluid_1d"] = fluid_u_at(1.0);
-  pt["u_fluid_2d"] = fluid_u_at(2.0);
-  const double u_hop = js.jumps > 0 ? fluid_u_at(kContactLevel + js.height.mean) : 0.0;
-  pt["up_over_u_hop"] =
-      u_hop > 0.0 ? js.mean_u.mean / u_hop : std::numeric_limits<double>::quiet_NaN();
-  layer_.write(pt);
-  pt["bed_impacts"] = counters.bed_impacts;
-  pt["double_collisions"] = counters.double_collisions;
-  pt["rest_events"] = counters.rest_events;
-  pt["sub_step_hops"] = counters.sub_step_hops;
-  pt["particle_collisions"] = counters.particle_collisions;
-  pt["collisions_per_particle"] =
-      count > 0 ? static_cast<double>(counters.particle_collisions) / static_cast<double>(count)
-                : 0.0;
-  if (setup_.audit_interval > 0) {
-    const GrainAudit& a = system.audit();
-    toml::table audit;
-    audit["checks"] = a.checks;
-    audit["max_depth_below_bed"] = a.max_depth;
-    audit["max_overlap"] = a.max_overlap;
-    audit["worst_overlap_time"] = a.worst_overlap_time;
-    audit["max_speed"] = a.max_speed;
-    audit["collision_checks"] = a.collision_checks;
-    audit["max_collision_energy_gain"] = a.max_collision_gain;
-    pt["audit"] = audit;
-  }
-  pt["gamma_x_local"] = fx_l.gamma;
-  pt["gamma_z_local"] = fz_l.gamma;
-  pt["gamma_x_inter"] = fx_i.gamma;
-  pt["gamma_z_inter"] = fz_i.gamma;
-  pt["local_range"] = toml::array{0.0, local_max};
-  pt["intermediate_range"] = toml::array{inter_min, t_end};
-  r.timing["particle_step_s"] = step_s;
-  r.timing["particle_ns_per_particle_step"] = r.ns_per_particle_step;
-  toml::table phases;
-  for (const auto& [name, t] : system.timers().phases())
-    phases[name] = t;
-  r.timing["particle_phases_s"] = phases;
-
-  // The key results again as flat TOML, for `salto sweep` to gather.
-  toml::table flat;
-  for (const char* k : kResultColumns)
-    flat[k] = pt.contains(k) ? pt.at(k) : r.timing.at(k);
-  AtomicFile res(output / "results.toml");
-  res.stream() << toml::value(flat);
-  res.commit();
-  return r;
 }
 
 } // namespace salto

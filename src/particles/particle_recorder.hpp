@@ -90,6 +90,9 @@ private:
   long long fluid_samples_ = 0, samples_seen_ = 0;
   LayerStatistics layer_; // spin and the layer profile, sampled with the fluid profile
   [[nodiscard]] double fluid_u_at(double height) const; // interpolated mean profile
+  // The scene's part of summary.json's particles table: count, concentration,
+  // grain numbers, clock and forces.
+  void add_scene(toml::table& pt, const ParticleSystem& system, long long count) const;
   double channel_scale_;
   long long trace_count_;
   std::ofstream trace_;

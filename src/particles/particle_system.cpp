@@ -113,25 +113,28 @@ void ParticleSystem::bed_impact(std::size_t p, Vec3& x, Vec3& u, Vec3& spin, dou
                   rest_of_step > kEndOfStep ? rest_of_step / setup_.dt : 1.0);
 }
 
+bool ParticleSystem::wakes(std::size_t p, const Vec3& x, Vec3& u, Vec3& spin) {
+  // A resting grain moves again when its rest is over (launched from the
+  // bed) or when another grain struck it (it flies off with that velocity).
+  const bool struck = !u.isZero(0.0) || !spin.isZero(0.0);
+  if (!struck && time_ + 1e-12 < store_.rest_until[p]) return false;
+  store_.resting[p] = 0;
+  if (!struck) {
+    u = setup_.launch_velocity;
+    spin.setZero();
+  }
+  store_.jump_t0[p] = time_;
+  store_.jump_x0[p] = x.x();
+  store_.jump_max_y[p] = x.y();
+  store_.jump_steps[p] = 0;
+  if (setup_.params.forces.has(Force::Basset))
+    basset_.reset(p, flow_.sample(x, time_, kVelocityOnly).u - u);
+  return true;
+}
+
 void ParticleSystem::advance_particle(std::size_t p) {
   Vec3 x = store_.position(p), u = store_.velocity(p), spin = store_.spin(p);
-  if (store_.resting[p]) {
-    // A resting grain moves again when its rest is over (launched from the
-    // bed) or when another grain struck it (it flies off with that velocity).
-    const bool struck = !u.isZero(0.0) || !spin.isZero(0.0);
-    if (!struck && time_ + 1e-12 < store_.rest_until[p]) return;
-    store_.resting[p] = 0;
-    if (!struck) {
-      u = setup_.launch_velocity;
-      spin.setZero();
-    }
-    store_.jump_t0[p] = time_;
-    store_.jump_x0[p] = x.x();
-    store_.jump_max_y[p] = x.y();
-    store_.jump_steps[p] = 0;
-    if (setup_.params.forces.has(Force::Basset))
-      basset_.reset(p, flow_.sample(x, time_, kVelocityOnly).u - u);
-  }
+  if (store_.resting[p] && !wakes(p, x, u, spin)) return;
   double t = time_, h_left = setup_.dt;
   Vec3 slip_end = Vec3::Zero();
   // Fluid impulse over the free-flight parts of the step (two-way coupling).
@@ -229,7 +232,7 @@ void ParticleSystem::step() {
   stop_on_nonfinite_grains();
   const bool audit_due = setup_.audit_interval > 0 && (step_ + 1) % setup_.audit_interval == 0;
   if (setup_.collisions) {
-    const double energy_before = audit_due ? kinetic_energy() : 0.0;
+    const double energy_before = audit_due ? GrainAudit::kinetic_energy(store_, comm_) : 0.0;
     {
       ScopedTimer timer(timers_.slot("particle_collision"));
       end.resize(n);
@@ -237,7 +240,8 @@ void ParticleSystem::step() {
         end[p] = store_.position(p);
       particle_collisions(start, end);
     }
-    if (audit_due) audit_collision_energy(energy_before);
+    if (audit_due)
+      audit_.record_collisions(energy_before, GrainAudit::kinetic_energy(store_, comm_));
   }
   time_ += setup_.dt;
   ++step_;
@@ -245,7 +249,9 @@ void ParticleSystem::step() {
     ScopedTimer timer(timers_.slot("migration"));
     exchange_.migrate(store_, basset_);
   }
-  if (audit_due) audit_step();
+  // Without grain collisions grains pass through each other by design.
+  if (audit_due)
+    audit_.record_step(store_, setup_.collisions ? deepest_overlap() : 0.0, time_, comm_);
 }
 
 void ParticleSystem::stop_on_nonfinite_grains() const {
