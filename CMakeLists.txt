@@ -51,19 +51,35 @@ if(SALTO_WERROR)
   list(APPEND SALTO_WARNINGS -Werror)
 endif()
 
-file(GLOB SALTO_LIB_SOURCES CONFIGURE_DEPENDS
-  src/core/*.cpp src/flow/*.cpp src/particles/*.cpp src/coupling/*.cpp)
-add_library(salto_lib STATIC ${SALTO_LIB_SOURCES})
-target_include_directories(salto_lib PUBLIC src)
+# One static library per module, whose link lines are the layering
+#   core <- flow, particles <- coupling <- app
+# (tools/check_layers.py, in make lint, holds every #include to it).
+function(salto_module name)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/${name}/*.cpp)
+  list(FILTER sources EXCLUDE REGEX "/src/app/main\\.cpp$")
+  add_library(salto_${name} STATIC ${sources})
+  target_include_directories(salto_${name} PUBLIC ${CMAKE_SOURCE_DIR}/src)
+  target_compile_options(salto_${name} PRIVATE ${SALTO_WARNINGS})
+endfunction()
+salto_module(core)
 # Third-party headers are system includes so our warning flags stay on our code only.
-target_include_directories(salto_lib SYSTEM PUBLIC /usr/include/eigen3)
-target_link_libraries(salto_lib PUBLIC MPI::MPI_C MPI::MPI_CXX PkgConfig::PETSC PkgConfig::FFTW
-  PkgConfig::HDF5 nlohmann_json::nlohmann_json)
-target_compile_options(salto_lib PRIVATE ${SALTO_WARNINGS})
+target_include_directories(salto_core SYSTEM PUBLIC /usr/include/eigen3)
+target_link_libraries(salto_core PUBLIC MPI::MPI_C MPI::MPI_CXX PkgConfig::HDF5
+  nlohmann_json::nlohmann_json)
+salto_module(flow)
+target_link_libraries(salto_flow PUBLIC salto_core PkgConfig::PETSC PkgConfig::FFTW)
+salto_module(particles)
+target_link_libraries(salto_particles PUBLIC salto_core)
+salto_module(coupling)
+target_link_libraries(salto_coupling PUBLIC salto_flow salto_particles)
+salto_module(app)
+target_link_libraries(salto_app PUBLIC salto_coupling)
+# Every module below the command line: what the tests, benchmarks and fuzz targets link.
+add_library(salto_lib INTERFACE)
+target_link_libraries(salto_lib INTERFACE salto_coupling)
 
-file(GLOB SALTO_APP_SOURCES CONFIGURE_DEPENDS src/app/*.cpp)
-add_executable(salto ${SALTO_APP_SOURCES})
-target_link_libraries(salto PRIVATE salto_lib)
+add_executable(salto src/app/main.cpp)
+target_link_libraries(salto PRIVATE salto_app)
 target_compile_options(salto PRIVATE ${SALTO_WARNINGS})
 
 # What made the binary (`salto --version`, summary.json's `build`): the commit
@@ -73,8 +89,8 @@ add_custom_target(salto_git_commit
           -DOUT=${CMAKE_BINARY_DIR}/generated/salto_git_commit.hpp
           -P ${CMAKE_SOURCE_DIR}/tools/git_commit.cmake
   BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/salto_git_commit.hpp)
-add_dependencies(salto salto_git_commit)
-target_include_directories(salto PRIVATE ${CMAKE_BINARY_DIR}/generated)
+add_dependencies(salto_app salto_git_commit)
+target_include_directories(salto_app PRIVATE ${CMAKE_BINARY_DIR}/generated)
 string(TOUPPER "${CMAKE_BUILD_TYPE}" SALTO_BUILD_TYPE_UPPER)
 string(STRIP "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${SALTO_BUILD_TYPE_UPPER}}" SALTO_CXX_FLAGS)
 set_source_files_properties(src/app/build_info.cpp PROPERTIES COMPILE_DEFINITIONS

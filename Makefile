@@ -57,8 +57,8 @@ thesis: build
 # memory error or undefined behaviour fails the test it occurs in. Leak checks
 # are off: Open MPI and PETSc keep allocations to exit by design; a huge
 # allocation returns NULL as it does outside ASan (see fuzz below).
-# SANITIZE_LABELS: a ctest label regex (CI: "unit|verification"); empty: all.
-# SANITIZE_TARGETS: what to build (CI: the unit tests and the corpus replays).
+# SANITIZE_LABELS: a ctest label regex (CI: the modules' labels, "core|flow|..."); empty: all.
+# SANITIZE_TARGETS: what to build (CI: the module tests and the corpus replays).
 SANITIZE_LABELS ?=
 SANITIZE_TARGETS ?= all
 sanitize: setup
@@ -104,10 +104,12 @@ format-check: setup
 	clang-format --dry-run --Werror $$(git ls-files '*.cpp' '*.hpp')
 
 # The habits CI holds the tree to besides formatting (docs/developer-guide.md):
-# short run-loop functions, spelling, a manual whose links all resolve, and
-# commit subjects of at most 72 characters.
+# no function in src/ over 60 lines, includes that keep the modules' layering,
+# spelling, a manual whose links resolve and that states what is, and commit
+# subjects of at most 72 characters.
 lint: spell
-	/usr/bin/python3 tools/function_lengths.py --max 60 src/app/*.cpp
+	/usr/bin/python3 tools/function_lengths.py --max 60 $$(git ls-files 'src/*.cpp' 'src/*.hpp')
+	/usr/bin/python3 tools/check_layers.py
 	/usr/bin/python3 tools/check_docs.py
 	bash tools/check_commit_subjects.sh
 
@@ -117,11 +119,12 @@ spell: setup
 	codespell --ignore-words=.codespell-ignore --skip='*.png,*.h5,*.csv,*.json,corpus' \
 	  README.md CONTRIBUTING.md CHANGELOG.md docs src tests tools bench studies cases Makefile CMakeLists.txt
 
-# clang-tidy with .clang-tidy over the library and the app (compile_commands.json of build/).
+# clang-tidy with .clang-tidy over src/ (compile_commands.json of build/); in CI.
+# A function over 60 lines is an error; the other checks warn.
 tidy: build
 	@command -v clang-tidy > /dev/null || { SUDO=""; [ "$$(id -u)" -ne 0 ] && SUDO=sudo; \
 	  $$SUDO apt-get install -y -qq --no-install-recommends clang-tidy; }
-	clang-tidy -p $(BUILD_DIR) --quiet $$(git ls-files 'src/*.cpp')
+	git ls-files 'src/*.cpp' | xargs -P $(JOBS) -n 6 clang-tidy -p $(BUILD_DIR) --quiet
 
 # docs/case-keys.md's table again from the schema (test_docs fails when they differ).
 keys-page: build

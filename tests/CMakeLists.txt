@@ -1,38 +1,35 @@
-# Unit tests run under mpirun with 1 and 2 ranks; integration tests drive the
-# salto executable through tests/integration/*.sh.
+# The tests mirror src/: one GoogleTest program per module (tests/core,
+# tests/flow, tests/particles, tests/coupling, tests/app), each run under
+# mpirun on 1 and 2 ranks and labelled by its folder (`ctest -L flow`);
+# integration scripts drive the salto executable (tests/integration), the
+# hard cases are tests/stability, the fuzz targets tests/fuzz. What the tests
+# share, and the oracles they check against, are in tests/support.
 find_program(MPIEXEC_BIN NAMES mpirun mpiexec REQUIRED)
 set(MPI_FLAGS --oversubscribe --allow-run-as-root)
 
-add_executable(salto_tests
-  test_main.cpp test_case_file.cpp test_poisson.cpp test_laminar.cpp test_orders.cpp
-  test_channel.cpp test_particle_forces.cpp test_collisions.cpp test_interpolation.cpp
-  test_two_way.cpp test_grain_flight.cpp test_state_interpolation.cpp
-  test_openfoam_channel.cpp test_orr_sommerfeld.cpp test_xz_scheme.cpp test_hdf5_file.cpp
-  test_grain_checkpoint.cpp)
-target_link_libraries(salto_tests PRIVATE salto_lib GTest::gtest)
-target_compile_options(salto_tests PRIVATE ${SALTO_WARNINGS})
+add_library(salto_test_support STATIC support/test_main.cpp support/orr_sommerfeld.cpp)
+target_include_directories(salto_test_support PUBLIC support)
+target_link_libraries(salto_test_support PUBLIC salto_lib GTest::gtest)
+target_compile_options(salto_test_support PRIVATE ${SALTO_WARNINGS})
 
-add_executable(compare_checkpoints compare_checkpoints.cpp)
-target_link_libraries(compare_checkpoints PRIVATE salto_lib)
-add_executable(hold_file_semaphore hold_file_semaphore.cpp)
-target_link_libraries(hold_file_semaphore PRIVATE pthread)
-
-# Labels: `ctest -L unit` (seconds: single models, by hand or exact values),
-# `-L verification` (convergence orders, solver agreement, conservation),
-# `-L integration` (the salto executable on whole scenes).
-set(VERIFICATION_SUITES
-  "Poisson*:*Poiseuille*:Orders*:Channel*:*Projection*:Interpolation*:TwoWay*:XzScheme*:Schemes/*")
-foreach(np 1 2)
-  add_test(NAME unit_np${np}
-           COMMAND ${MPIEXEC_BIN} ${MPI_FLAGS} -np ${np} $<TARGET_FILE:salto_tests>
-                   --gtest_filter=-${VERIFICATION_SUITES})
-  set_tests_properties(unit_np${np} PROPERTIES PROCESSORS ${np} TIMEOUT 600 LABELS unit)
-  add_test(NAME verification_np${np}
-           COMMAND ${MPIEXEC_BIN} ${MPI_FLAGS} -np ${np} $<TARGET_FILE:salto_tests>
-                   --gtest_filter=${VERIFICATION_SUITES})
-  set_tests_properties(verification_np${np} PROPERTIES PROCESSORS ${np} TIMEOUT 600
-                       LABELS verification)
+set(SALTO_TEST_MODULES core flow particles coupling app)
+foreach(module ${SALTO_TEST_MODULES})
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/test_*.cpp)
+  add_executable(salto_${module}_tests ${sources})
+  target_link_libraries(salto_${module}_tests PRIVATE salto_test_support)
+  target_compile_options(salto_${module}_tests PRIVATE ${SALTO_WARNINGS})
+  foreach(np 1 2)
+    add_test(NAME ${module}_np${np}
+             COMMAND ${MPIEXEC_BIN} ${MPI_FLAGS} -np ${np} $<TARGET_FILE:salto_${module}_tests>)
+    set_tests_properties(${module}_np${np} PROPERTIES PROCESSORS ${np} TIMEOUT 600 LABELS ${module})
+  endforeach()
 endforeach()
+target_link_libraries(salto_app_tests PRIVATE salto_app)
+
+add_executable(compare_checkpoints support/compare_checkpoints.cpp)
+target_link_libraries(compare_checkpoints PRIVATE salto_lib)
+add_executable(hold_file_semaphore support/hold_file_semaphore.cpp)
+target_link_libraries(hold_file_semaphore PRIVATE pthread)
 
 file(GLOB INTEGRATION_SCRIPTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/integration/test_*.sh)
 foreach(script ${INTEGRATION_SCRIPTS})
@@ -46,8 +43,8 @@ endforeach()
 # Hard cases (`ctest -L stability`): stiff, dense, long and fast scenes that
 # must stay bounded and clean (tests/stability/README.md), at reduced length.
 file(GLOB STABILITY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/stability/test_*.cpp)
-add_executable(salto_stability_tests test_main.cpp ${STABILITY_SOURCES})
-target_link_libraries(salto_stability_tests PRIVATE salto_lib GTest::gtest)
+add_executable(salto_stability_tests ${STABILITY_SOURCES})
+target_link_libraries(salto_stability_tests PRIVATE salto_test_support)
 target_compile_options(salto_stability_tests PRIVATE ${SALTO_WARNINGS})
 add_test(NAME stability_models COMMAND ${MPIEXEC_BIN} ${MPI_FLAGS} -np 1
                                        $<TARGET_FILE:salto_stability_tests>)

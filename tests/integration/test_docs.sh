@@ -41,4 +41,15 @@ for why in 'README.md:3: a tracker issue number' 'docs/page.md:3: a date' \
 done
 [ $pages_rc -eq 1 ] && grep -qF 'a before/after narrative' <<< "$pages" ||
   fail "check_docs --pages passed a generated report that tells history: $pages"
-echo "docs: case-keys page equals the schema; links, orphans and history checked"
+# The modules' layering (tools/check_layers.py): the tree holds to it, and an
+# include against it is caught.
+/usr/bin/python3 "$SRC/tools/check_layers.py" "$SRC" || fail "an include crosses the layering"
+mkdir -p "$WORK/layers/src/core"
+printf '#include "flow/channel_flow.hpp"\n' > "$WORK/layers/src/core/grid.cpp"
+set +e
+layers=$(/usr/bin/python3 "$SRC/tools/check_layers.py" "$WORK/layers")
+layers_rc=$?
+set -e
+[ $layers_rc -eq 1 ] && grep -qF 'src/core/grid.cpp:1: core includes flow' <<< "$layers" ||
+  fail "check_layers passed core including flow: $layers"
+echo "docs: case-keys page equals the schema; links, orphans and history checked; layering held"

@@ -1,4 +1,4 @@
-#include "flow/orr_sommerfeld.hpp"
+#include "orr_sommerfeld.hpp"
 
 #include <Eigen/Dense>
 #include <cmath>

@@ -11,7 +11,7 @@
 #include <numbers>
 
 #include "flow/initial_condition.hpp"
-#include "flow/orr_sommerfeld.hpp"
+#include "orr_sommerfeld.hpp"
 #include "flow_test_utils.hpp"
 
 using namespace salto;
