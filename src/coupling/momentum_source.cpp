@@ -1,6 +1,8 @@
 #include "coupling/momentum_source.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <map>
 
 #include "core/halo.hpp"
 #include "core/mpi_comm.hpp"
@@ -11,7 +13,46 @@ MomentumSource::MomentumSource(const ChannelGrid& g, double d_over_h, MPI_Comm c
                                double crest_height)
     : g_(g), interp_(g), scale_(d_over_h), grain_volume_(M_PI / 6.0 * std::pow(d_over_h, 3)),
       crest_(crest_height), comm_(comm), mx_(g.nx, g.ny, g.nz_local, kGhosts),
-      my_(g.nx, g.ny, g.nz_local, kGhosts), mz_(g.nx, g.ny, g.nz_local, kGhosts) {}
+      my_(g.nx, g.ny, g.nz_local, kGhosts), mz_(g.nx, g.ny, g.nz_local, kGhosts) {
+  for (int j = -1; j <= g.ny; ++j)
+    y_centres_.push_back(g.yc(j));
+  y_faces_ = g.y_face;
+}
+
+std::vector<std::pair<int, double>> averaged_linear_weights(const std::vector<double>& nodes,
+                                                            double lo, double hi) {
+  const int n = static_cast<int>(nodes.size());
+  // The node below y (clamped at the ends) and y's place between it and the next.
+  auto below = [&](double y) {
+    const auto a =
+        static_cast<int>(std::upper_bound(nodes.begin(), nodes.end(), y) - nodes.begin());
+    return std::clamp(a - 1, 0, n - 2);
+  };
+  auto place = [&](int a, double y) {
+    return std::clamp((y - nodes[a]) / (nodes[a + 1] - nodes[a]), 0.0, 1.0);
+  };
+  std::map<int, double> w;
+  if (!(hi > lo)) {
+    const int a = below(lo);
+    w[a] += 1.0 - place(a, lo);
+    w[a + 1] += place(a, lo);
+    return {w.begin(), w.end()};
+  }
+  // The weights are linear between nodes: the trapezoid rule over the pieces
+  // of [lo, hi] that the nodes cut is exact.
+  std::vector<double> cuts{lo};
+  for (double y : nodes)
+    if (y > lo && y < hi) cuts.push_back(y);
+  cuts.push_back(hi);
+  for (std::size_t q = 0; q + 1 < cuts.size(); ++q) {
+    const double share = 0.5 * (cuts[q + 1] - cuts[q]) / (hi - lo);
+    const int a = below(0.5 * (cuts[q] + cuts[q + 1])); // the piece lies between a and a + 1
+    const double f_lo = place(a, cuts[q]), f_hi = place(a, cuts[q + 1]);
+    w[a] += share * ((1.0 - f_lo) + (1.0 - f_hi));
+    w[a + 1] += share * (f_lo + f_hi);
+  }
+  return {w.begin(), w.end()};
+}
 
 void MomentumSource::deposit(const Vec3& x, const Vec3& impulse) {
   const Vec3 r(x.x() * scale_, crest_ + x.y() * scale_, x.z() * scale_);
@@ -23,12 +64,18 @@ void MomentumSource::deposit(const Vec3& x, const Vec3& impulse) {
     if (m[c] == 0.0) continue;
     Field3& f = *parts[c].first;
     const auto s = interp_.locate(parts[c].second, r, kGhosts);
-    for (int dk = 0; dk < 2; ++dk)
-      for (int dj = 0; dj < 2; ++dj)
+    // y: over the grain's height; the nodes' first index is -1 for centres, 0 for faces.
+    const bool face = parts[c].second == Staggering::VFace;
+    const auto rows = averaged_linear_weights(face ? y_faces_ : y_centres_, r.y() - 0.5 * scale_,
+                                              r.y() + 0.5 * scale_);
+    for (const auto& [row, wy] : rows) {
+      const int j = row - (face ? 0 : 1);
+      for (int dk = 0; dk < 2; ++dk)
         for (int di = 0; di < 2; ++di) {
-          const double w = (di ? s.fx : 1 - s.fx) * (dj ? s.fy : 1 - s.fy) * (dk ? s.fz : 1 - s.fz);
-          f(s.i + di, s.j + dj, s.k + dk) += w * m[c];
+          const double w = (di ? s.fx : 1 - s.fx) * wy * (dk ? s.fz : 1 - s.fz);
+          f(s.i + di, j, s.k + dk) += w * m[c];
         }
+    }
   }
 }
 

@@ -68,3 +68,33 @@ launch_v = 0.5
   EXPECT_LT(std::abs(total.x() - total0.x()) / scale, 1e-12);
   EXPECT_LT(std::abs(total.z() - total0.z()) / scale, 1e-12);
 }
+
+TEST(TwoWay, AGrainTallerThanTheRowsSpreadsOverTheRowsItSpans) {
+  const std::vector<double> rows = {-0.5, 0.5, 1.0, 1.5, 3.0, 6.0};
+  auto sum = [](const std::vector<std::pair<int, double>>& w) {
+    double t = 0.0;
+    for (const auto& [j, x] : w)
+      t += x;
+    return t;
+  };
+  // A point: the linear interpolation weights.
+  const auto point = averaged_linear_weights(rows, 1.2, 1.2);
+  ASSERT_EQ(point.size(), 2U);
+  EXPECT_EQ(point[0].first, 2);
+  EXPECT_NEAR(point[0].second, 0.6, 1e-15);
+  EXPECT_NEAR(point[1].second, 0.4, 1e-15);
+  // A grain over [0.5, 1.5]: the hats of nodes 1, 2, 3 averaged over it,
+  // by hand: half of node 1's hat, all of node 2's, half of node 3's, over a width of 1.
+  const auto tall = averaged_linear_weights(rows, 0.5, 1.5);
+  ASSERT_EQ(tall.size(), 3U);
+  EXPECT_NEAR(tall[0].second, 0.25, 1e-15); // node 1: its half-hat on [0.5, 1]
+  EXPECT_NEAR(tall[1].second, 0.5, 1e-15);  // node 2: its whole hat
+  EXPECT_NEAR(tall[2].second, 0.25, 1e-15); // node 3: its half-hat on [1, 1.5]
+  EXPECT_NEAR(sum(tall), 1.0, 1e-15);
+  // Any span sums to one, also past the end nodes.
+  for (const auto& [lo, hi] : {std::pair{-1.0, 0.7}, std::pair{0.9, 5.0}, std::pair{2.0, 9.0}})
+    EXPECT_NEAR(sum(averaged_linear_weights(rows, lo, hi)), 1.0, 1e-14) << lo << " " << hi;
+  // A short span reduces to the point's weights.
+  const auto thin = averaged_linear_weights(rows, 1.2 - 1e-9, 1.2 + 1e-9);
+  EXPECT_NEAR(thin[0].second, 0.6, 1e-9);
+}
