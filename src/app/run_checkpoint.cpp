@@ -77,8 +77,8 @@ RunRecord read_run_record(const std::string& path, const PreparedRun& run) {
                                     path + "\"";
   if (!file.has("run/case"))
     throw InputError(run.scene.where("run.restart") + ": key 'run.restart': '" + path +
-                     "' holds no record of its run (a checkpoint written before salto kept the "
-                     "whole run's state, 2026-12-21), so it cannot be continued" +
+                     "' holds no record of its run (a checkpoint of a salto before 0.1.0, which "
+                     "kept the flow alone), so it cannot be continued" +
                      state_instead);
   toml::value stored;
   try {

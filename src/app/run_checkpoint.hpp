@@ -29,7 +29,7 @@ bool may_change_on_restart(const std::string& key);
 void write_run_record(H5File& file, const PreparedRun& run, const RunRecord& record);
 // Throws InputError naming `path` and the first key whose value differs from
 // the checkpoint's (but those above), or when the file holds no run record
-// (a checkpoint older than 2026-12-21, or not salto's).
+// (a checkpoint of a salto before whole-run checkpoints, or not salto's).
 RunRecord read_run_record(const std::string& path, const PreparedRun& run);
 
 } // namespace salto

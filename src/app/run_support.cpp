@@ -101,7 +101,7 @@ const char* flow_mode_name(FlowMode mode) {
 
 namespace {
 
-// Measured footprints (bench machine, 2026-12): about 180 B per LES cell,
+// Measured footprints (2-core AMD EPYC VM): about 180 B per LES cell,
 // 2.7 kB per grain (its Basset history), 50 MB per process (MPI, PETSc, HDF5).
 constexpr double kBytesPerLesCell = 200.0, kBytesPerGrain = 3000.0, kBytesPerProcess = 50e6;
 

@@ -76,7 +76,7 @@ std::vector<double> snapshot_times(const std::string& path, const ChannelGrid& g
   if (!same)
     throw InputError("flow.replay.file: '" + path +
                      "' was written on another grid than the case's flow.grid keys");
-  if (f.has("roughness_height")) { // files before 2026-12-15 lack it
+  if (f.has("roughness_height")) { // the first snapshot files lack it
     const double stored = f.read_scalar("roughness_height");
     if (!(std::abs(stored - roughness_height) <= 1e-12))
       throw InputError("flow.replay.file: '" + path +

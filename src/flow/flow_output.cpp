@@ -48,7 +48,7 @@ void read_checkpoint(const std::string& path, ChannelFlow& flow, FlowStatistics&
   const ChannelGrid& g = flow.grid();
   FlowState& s = flow.state();
   H5File f(path, H5File::Mode::Read, flow.comm());
-  if (f.has("grid_dims")) { // checkpoints before 2026-12 lack it
+  if (f.has("grid_dims")) { // the first checkpoints lack it
     const auto dims = f.read_array("grid_dims");
     const double have[5] = {double(g.nx), double(g.ny), double(g.nz), g.lx, g.lz};
     const char* keys[5] = {"nx", "ny", "nz", "lx", "lz"};
