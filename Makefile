@@ -119,12 +119,15 @@ spell: setup
 	codespell --ignore-words=.codespell-ignore --skip='*.png,*.h5,*.csv,*.json,corpus' \
 	  README.md CONTRIBUTING.md CHANGELOG.md docs src tests tools bench studies cases Makefile CMakeLists.txt
 
-# clang-tidy with .clang-tidy over src/ (compile_commands.json of build/); in CI.
-# A function over 60 lines is an error; the other checks warn.
+# clang-tidy with .clang-tidy over src/ (compile_commands.json of build/); in CI,
+# about 3 minutes on 2 cores. A function over 60 lines is an error; the other
+# checks and the compiler's own warnings (GCC's ivdep pragmas are unknown to
+# clang) only warn.
 tidy: build
 	@command -v clang-tidy > /dev/null || { SUDO=""; [ "$$(id -u)" -ne 0 ] && SUDO=sudo; \
-	  $$SUDO apt-get install -y -qq --no-install-recommends clang-tidy; }
-	git ls-files 'src/*.cpp' | xargs -P $(JOBS) -n 6 clang-tidy -p $(BUILD_DIR) --quiet
+	  $$SUDO apt-get update -qq && $$SUDO apt-get install -y -qq --no-install-recommends clang-tidy; }
+	git ls-files 'src/*.cpp' | xargs -P $(JOBS) -n 6 clang-tidy -p $(BUILD_DIR) --quiet \
+	  --extra-arg=-Wno-error --extra-arg=-Wno-unknown-pragmas
 
 # docs/case-keys.md's table again from the schema (test_docs fails when they differ).
 keys-page: build

@@ -76,5 +76,5 @@ if(NOT SALTO_FUZZ)
   add_test(NAME fuzz_corpus_hdf5_inputs
            COMMAND ${MPIEXEC_BIN} ${MPI_FLAGS} -np 1 $<TARGET_FILE:fuzz_hdf5_inputs>
                    ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/hdf5_inputs)
-  set_tests_properties(fuzz_corpus_case_file fuzz_corpus_hdf5_inputs PROPERTIES TIMEOUT 120 LABELS unit)
+  set_tests_properties(fuzz_corpus_case_file fuzz_corpus_hdf5_inputs PROPERTIES TIMEOUT 120 LABELS fuzz)
 endif()

@@ -10,9 +10,6 @@ namespace salto {
 
 namespace {
 using Stop = StaggeredInterpolator::Stop;
-inline double lerp(double lo, double hi, double t) {
-  return lo + t * (hi - lo);
-}
 
 // Trilinear values of L adjacent doubles per node (a value's two levels, or
 // all twelve derived values) at the stencil (x, y, z) from p (node of the
