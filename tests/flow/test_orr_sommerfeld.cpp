@@ -11,8 +11,8 @@
 #include <numbers>
 
 #include "flow/initial_condition.hpp"
-#include "orr_sommerfeld.hpp"
 #include "flow_test_utils.hpp"
+#include "orr_sommerfeld.hpp"
 
 using namespace salto;
 
