@@ -10,7 +10,8 @@ set -euo pipefail
 steps=${1:-15}
 repeats=${2:-2}
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-make -s build > /dev/null
+# An existing build/ is built as it is configured (its warning flags kept).
+if [ -f build/CMakeCache.txt ]; then cmake --build build -j 2 > /dev/null; else make -s build > /dev/null; fi
 make -s build BUILD_DIR=build-native SALTO_NATIVE=ON > /dev/null
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
@@ -35,7 +36,7 @@ for r in $(seq 1 "$repeats"); do
     /usr/bin/python3 - "$out/bench.json" "$name" "$r" <<'PY'
 import json, sys
 for b in json.load(open(sys.argv[1]))["benchmarks"]:
-    ns = b.get("ns_per_grain_step")
+    ns = b["ns_per_grain_step"] * 1e9  # an inverted rate: seconds per grain step
     print(f"| {sys.argv[2]} | {b['name']} | {sys.argv[3]} | {ns:.0f} ns/grain/step |")
 PY
   done
