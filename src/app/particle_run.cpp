@@ -20,6 +20,7 @@
 #include "core/stop_request.hpp"
 #include "coupling/analytic_samplers.hpp"
 #include "particles/dispersion.hpp"
+#include "particles/grain_checkpoint.hpp"
 #include "particles/particle_recorder.hpp"
 #include "particles/particle_setup.hpp"
 
@@ -106,7 +107,7 @@ void write_particle_checkpoint(const PreparedRun& run, ParticleSystem& system,
   write_hdf5_atomically((run.output / "checkpoint.h5").string(), Comm().get(), [&](H5File& f) {
     write_run_record(f, run, {});
     f.write_array("grains/0/group", {1.0, 0.0, step_s, 0.0, 0.0, 0.0, 0.0});
-    system.write_state(f, "grains/0/system");
+    GrainCheckpoint::write(system, f, "grains/0/system");
     recorder.write_state(f, "grains/0/record");
   });
 }
@@ -172,7 +173,7 @@ int run_particle_case(const PreparedRun& run, const RunOptions& options) {
   double step_s = 0.0; // wall time of the particle steps, those before a restart included
   if (continued) {
     H5File file(rs.restart, H5File::Mode::Read, world.get());
-    system.read_state(file, "grains/0/system");
+    GrainCheckpoint::read(system, file, "grains/0/system");
     recorder.read_state(file, "grains/0/record");
     step_s = file.read_array("grains/0/group").at(2);
   }

@@ -9,6 +9,7 @@
 #include "core/mpi_comm.hpp"
 #include "core/phase_timers.hpp"
 #include "core/run_clock.hpp"
+#include "particles/grain_checkpoint.hpp"
 #include "particles/particle_setup.hpp"
 
 namespace salto {
@@ -83,7 +84,7 @@ void GrainGroup::write_state(H5File& file, const std::string& at) {
                    {released() ? 1.0 : 0.0, released() ? sampler_->time_origin() : 0.0, step_s_,
                     static_cast<double>(particle_steps_), to_fluid_.x(), to_fluid_.y(),
                     to_fluid_.z()});
-  if (released()) system_->write_state(file, at + "/system");
+  if (released()) GrainCheckpoint::write(*system_, file, at + "/system");
   recorder_.write_state(file, at + "/record");
 }
 
@@ -93,7 +94,7 @@ void GrainGroup::read_state(H5File& file, const std::string& at, const FlowLevel
   if (g.size() != 7) throw InputError("checkpoint: '" + at + "/group' is not a group's record");
   if (g[0] != 0.0) {
     make_system(levels, g[1], crest_height);
-    system_->read_state(file, at + "/system");
+    GrainCheckpoint::read(*system_, file, at + "/system");
   }
   step_s_ = g[2];
   particle_steps_ = static_cast<long long>(g[3]);

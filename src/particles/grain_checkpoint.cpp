@@ -1,7 +1,8 @@
-// The grains' part of a checkpoint: ParticleSystem's state and what
+// The grains' part of a checkpoint (grain_checkpoint.hpp), and what
 // ParticleRecorder has sampled, so that a stopped run continues as if it had
-// not stopped. Every grain column is one dataset (rows in rank order, each
-// rank's grains in their memory order), readable with h5py.
+// not stopped.
+#include "particles/grain_checkpoint.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -58,12 +59,13 @@ void refuse_on_all(const Comm& comm, const std::string& why) {
 
 } // namespace
 
-void ParticleSystem::write_state(H5File& file, const std::string& at) const {
-  const Comm comm(comm_);
+void GrainCheckpoint::write(const ParticleSystem& grains, H5File& file, const std::string& at) {
+  const Comm comm(grains.comm_);
   const std::string g = at + "/grains/";
-  file.write_root_array(g + "per_rank", comm.gather_to_root({static_cast<double>(store_.size())}));
+  file.write_root_array(g + "per_rank",
+                        comm.gather_to_root({static_cast<double>(grains.store_.size())}));
   visit_columns(
-      store_,
+      grains.store_,
       [&](const char* name, const std::vector<double>& c) {
         file.write_root_array(g + name, comm.gather_to_root(c));
       },
@@ -72,29 +74,31 @@ void ParticleSystem::write_state(H5File& file, const std::string& at) const {
         file.write_root_array(g + name, comm.gather_to_root(as_real));
       });
   std::vector<double> basset, full_lengths, full;
-  for (std::size_t p = 0; p < store_.size(); ++p) {
-    basset_.pack(p, basset);
-    const std::vector<double>& h = basset_.full_history(p);
+  for (std::size_t p = 0; p < grains.store_.size(); ++p) {
+    grains.basset_.pack(p, basset);
+    const std::vector<double>& h = grains.basset_.full_history(p);
     full_lengths.push_back(static_cast<double>(h.size()));
     full.insert(full.end(), h.begin(), h.end());
   }
-  file.write_root_array(g + "basset", comm.gather_to_root(basset), basset_.doubles_per_particle());
-  if (basset_.method() == BassetMethod::Full) {
+  file.write_root_array(g + "basset", comm.gather_to_root(basset),
+                        grains.basset_.doubles_per_particle());
+  if (grains.basset_.method() == BassetMethod::Full) {
     file.write_root_array(g + "basset_full_lengths", comm.gather_to_root(full_lengths));
     file.write_root_array(g + "basset_full", comm.gather_to_root(full));
   }
-  const Counters c = counters();
-  file.write_array(at + "/clock", {time_, static_cast<double>(step_)});
+  const ParticleSystem::Counters c = grains.counters();
+  file.write_array(at + "/clock", {grains.time_, static_cast<double>(grains.step_)});
   file.write_array(at + "/counters",
                    {static_cast<double>(c.bed_impacts), static_cast<double>(c.particle_collisions),
                     static_cast<double>(c.rest_events), static_cast<double>(c.double_collisions),
                     static_cast<double>(c.sub_step_hops)});
-  file.write_array(at + "/audit",
-                   {static_cast<double>(audit_.checks), audit_.max_depth, audit_.max_overlap,
-                    audit_.max_speed, audit_.max_collision_gain,
-                    static_cast<double>(audit_.collision_checks), audit_.worst_overlap_time});
+  file.write_array(at + "/audit", {static_cast<double>(grains.audit_.checks),
+                                   grains.audit_.max_depth, grains.audit_.max_overlap,
+                                   grains.audit_.max_speed, grains.audit_.max_collision_gain,
+                                   static_cast<double>(grains.audit_.collision_checks),
+                                   grains.audit_.worst_overlap_time});
   std::vector<double> jumps;
-  for (const Jump& j : gather_jumps()) {
+  for (const Jump& j : grains.gather_jumps()) {
     const double row[7] = {
         static_cast<double>(j.id),   j.start_time, j.height, j.length, j.mean_u, j.duration,
         static_cast<double>(j.index)};
@@ -103,8 +107,8 @@ void ParticleSystem::write_state(H5File& file, const std::string& at) const {
   file.write_root_array(at + "/jumps", jumps, 7);
 }
 
-std::vector<std::size_t> ParticleSystem::rows_to_read(H5File& file, const std::string& g,
-                                                      std::size_t total) const {
+std::vector<std::size_t> GrainCheckpoint::rows_to_read(const ParticleSystem& grains, H5File& file,
+                                                       const std::string& g, std::size_t total) {
   const std::vector<double> per_rank = file.read_array(g + "per_rank");
   // The counts per rank must add up to the grains the columns hold.
   double counted = 0.0;
@@ -115,30 +119,30 @@ std::vector<std::size_t> ParticleSystem::rows_to_read(H5File& file, const std::s
                      " grains, its columns hold " + std::to_string(total) + " (a corrupt file)");
   // The rows this rank takes back: its own in their order, or those in its slab.
   std::vector<std::size_t> rows;
-  if (per_rank.size() == static_cast<std::size_t>(nranks_)) {
+  if (per_rank.size() == static_cast<std::size_t>(grains.nranks_)) {
     std::size_t first = 0;
-    for (int r = 0; r < rank_; ++r)
+    for (int r = 0; r < grains.rank_; ++r)
       first += static_cast<std::size_t>(per_rank[static_cast<std::size_t>(r)]);
-    rows.resize(static_cast<std::size_t>(per_rank[static_cast<std::size_t>(rank_)]));
+    rows.resize(static_cast<std::size_t>(per_rank[static_cast<std::size_t>(grains.rank_)]));
     std::iota(rows.begin(), rows.end(), first);
   } else {
     const std::vector<double> z = read_sized(file, g + "z", total);
     for (std::size_t q = 0; q < total; ++q)
-      if (exchange_.owns(z[q])) rows.push_back(q);
+      if (grains.exchange_.owns(z[q])) rows.push_back(q);
   }
   return rows;
 }
 
-void ParticleSystem::read_state(H5File& file, const std::string& at) {
+void GrainCheckpoint::read(ParticleSystem& grains, H5File& file, const std::string& at) {
   const std::string g = at + "/grains/";
   // The ids' column says how many grains the file holds (its size is checked
   // against the file's).
   const std::size_t total = file.read_array(g + "id").size();
-  const std::vector<std::size_t> rows = rows_to_read(file, g, total);
-  store_.resize(rows.size());
-  basset_.resize(rows.size());
+  const std::vector<std::size_t> rows = rows_to_read(grains, file, g, total);
+  grains.store_.resize(rows.size());
+  grains.basset_.resize(rows.size());
   visit_columns(
-      store_,
+      grains.store_,
       [&](const char* name, std::vector<double>& c) {
         const std::vector<double> all = read_sized(file, g + name, total);
         for (std::size_t p = 0; p < rows.size(); ++p)
@@ -150,17 +154,17 @@ void ParticleSystem::read_state(H5File& file, const std::string& at) {
         for (std::size_t p = 0; p < rows.size(); ++p)
           c[p] = static_cast<Int>(whole(g + name, all[rows[p]]));
       });
-  read_basset_state(file, g, rows, total);
-  read_clock_and_tallies(file, at);
+  read_basset(grains, file, g, rows, total);
+  read_clock_and_tallies(grains, file, at);
 }
 
-void ParticleSystem::read_basset_state(H5File& file, const std::string& g,
-                                       const std::vector<std::size_t>& rows, std::size_t total) {
-  const std::size_t stride = basset_.doubles_per_particle();
+void GrainCheckpoint::read_basset(ParticleSystem& grains, H5File& file, const std::string& g,
+                                  const std::vector<std::size_t>& rows, std::size_t total) {
+  const std::size_t stride = grains.basset_.doubles_per_particle();
   const std::vector<double> basset = read_sized(file, g + "basset", total * stride);
   for (std::size_t p = 0; p < rows.size(); ++p)
-    basset_.unpack(p, basset.data() + rows[p] * stride);
-  if (basset_.method() != BassetMethod::Full) return;
+    grains.basset_.unpack(p, basset.data() + rows[p] * stride);
+  if (grains.basset_.method() != BassetMethod::Full) return;
   const std::vector<double> lengths = read_sized(file, g + "basset_full_lengths", total);
   const std::vector<double> full = file.read_array(g + "basset_full");
   std::vector<std::size_t> start(total + 1, 0);
@@ -173,36 +177,37 @@ void ParticleSystem::read_basset_state(H5File& file, const std::string& g,
   if (start[total] != full.size())
     throw InputError("checkpoint: '" + g + "basset_full' does not match its lengths");
   for (std::size_t p = 0; p < rows.size(); ++p)
-    basset_.set_full_history(
+    grains.basset_.set_full_history(
         p, std::vector<double>(full.begin() + static_cast<std::ptrdiff_t>(start[rows[p]]),
                                full.begin() + static_cast<std::ptrdiff_t>(start[rows[p] + 1])));
 }
 
-void ParticleSystem::read_clock_and_tallies(H5File& file, const std::string& at) {
+void GrainCheckpoint::read_clock_and_tallies(ParticleSystem& grains, H5File& file,
+                                             const std::string& at) {
   const std::vector<double> clock = read_sized(file, at + "/clock", 2);
   const std::vector<double> counts = read_sized(file, at + "/counters", 5);
   const std::vector<double> audit = read_sized(file, at + "/audit", 7);
   const std::vector<double> jumps = file.read_array(at + "/jumps");
   if (jumps.size() % 7 != 0) throw InputError("checkpoint: '" + at + "/jumps' is not 7 columns");
-  time_ = clock[0];
-  step_ = static_cast<long long>(whole(at + "/clock", clock[1]));
+  grains.time_ = clock[0];
+  grains.step_ = static_cast<long long>(whole(at + "/clock", clock[1]));
   // The counters are summed over ranks when read: the root holds them all.
-  const bool root = rank_ == 0;
+  const bool root = grains.rank_ == 0;
   auto count = [&](int n) { return root ? static_cast<long long>(whole(at, counts[n])) : 0; };
-  counters_ = {count(0), count(1), count(2), count(3), count(4)};
-  audit_ = {static_cast<long long>(whole(at + "/audit", audit[0])),
-            audit[1],
-            audit[2],
-            audit[3],
-            audit[4],
-            static_cast<long long>(whole(at + "/audit", audit[5])),
-            audit[6]};
-  jumps_.clear();
+  grains.counters_ = {count(0), count(1), count(2), count(3), count(4)};
+  grains.audit_ = {static_cast<long long>(whole(at + "/audit", audit[0])),
+                   audit[1],
+                   audit[2],
+                   audit[3],
+                   audit[4],
+                   static_cast<long long>(whole(at + "/audit", audit[5])),
+                   audit[6]};
+  grains.jumps_.clear();
   if (root)
     for (std::size_t q = 0; q < jumps.size(); q += 7)
-      jumps_.push_back({static_cast<std::uint64_t>(whole(at + "/jumps", jumps[q])), jumps[q + 1],
-                        jumps[q + 2], jumps[q + 3], jumps[q + 4], jumps[q + 5],
-                        static_cast<std::int64_t>(whole(at + "/jumps", jumps[q + 6]))});
+      grains.jumps_.push_back({static_cast<std::uint64_t>(whole(at + "/jumps", jumps[q])),
+                               jumps[q + 1], jumps[q + 2], jumps[q + 3], jumps[q + 4], jumps[q + 5],
+                               static_cast<std::int64_t>(whole(at + "/jumps", jumps[q + 6]))});
 }
 
 void ParticleRecorder::write_state(H5File& file, const std::string& at) {

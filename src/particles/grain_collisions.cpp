@@ -1,8 +1,5 @@
-// Grain-grain collisions of one step (physics-reference.md 4.2): contacts
-// found on the straight paths of the step, taken in time order with one
-// collision per grain, then overlaps left at the end of the step pushed apart.
-// Every decision is ordered by grain ids, so 1 and N ranks agree bit for bit;
-// grains near the slab faces take part through copies from the neighbours.
+#include "particles/grain_collisions.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <tuple>
@@ -19,10 +16,10 @@ namespace {
 constexpr std::size_t kCandidateRecord = 14;
 } // namespace
 
-std::vector<ParticleSystem::Candidate>
-ParticleSystem::copies_near_faces(const std::vector<Candidate>& own, double band) const {
+std::vector<GrainCollisions::Candidate>
+GrainCollisions::copies_near_faces(const std::vector<Candidate>& own, double band) const {
   std::vector<Candidate> copies;
-  if (nranks_ == 1) return copies;
+  if (g_.nranks_ == 1) return copies;
   std::vector<double> records;
   records.reserve(own.size() * kCandidateRecord);
   for (const Candidate& q : own)
@@ -30,7 +27,7 @@ ParticleSystem::copies_near_faces(const std::vector<Candidate>& own, double band
                    {q.x0.x(), q.x0.y(), q.x0.z(), q.xbar_velocity.x(), q.xbar_velocity.y(),
                     q.xbar_velocity.z(), q.u.x(), q.u.y(), q.u.z(), q.spin.x(), q.spin.y(),
                     q.spin.z(), q.changed ? 1.0 : 0.0, static_cast<double>(q.id)});
-  const std::vector<double> in = exchange_.band_copies(records, kCandidateRecord, band);
+  const std::vector<double> in = g_.exchange_.band_copies(records, kCandidateRecord, band);
   for (std::size_t q = 0; q + kCandidateRecord <= in.size(); q += kCandidateRecord) {
     const double* r = in.data() + q;
     copies.push_back({Vec3(r[0], r[1], r[2]), Vec3(r[3], r[4], r[5]), Vec3(r[6], r[7], r[8]),
@@ -39,28 +36,28 @@ ParticleSystem::copies_near_faces(const std::vector<Candidate>& own, double band
   return copies;
 }
 
-std::vector<ParticleSystem::Candidate>
-ParticleSystem::grains_with_copies(double band, const std::vector<char>* changed) const {
-  std::vector<Candidate> c(store_.size());
+std::vector<GrainCollisions::Candidate>
+GrainCollisions::grains_with_copies(double band, const std::vector<char>* changed) const {
+  std::vector<Candidate> c(g_.store_.size());
   for (std::size_t p = 0; p < c.size(); ++p)
-    c[p] = {store_.position(p), Vec3::Zero(), store_.velocity(p),
-            store_.spin(p),     store_.id[p], changed == nullptr || (*changed)[p] != 0};
+    c[p] = {g_.store_.position(p), Vec3::Zero(),    g_.store_.velocity(p),
+            g_.store_.spin(p),     g_.store_.id[p], changed == nullptr || (*changed)[p] != 0};
   const std::vector<Candidate> ghosts = copies_near_faces(c, band);
   c.insert(c.end(), ghosts.begin(), ghosts.end());
   return c;
 }
 
-std::vector<Vec3> ParticleSystem::start_positions(const std::vector<Candidate>& c) {
+std::vector<Vec3> GrainCollisions::start_positions(const std::vector<Candidate>& c) {
   std::vector<Vec3> x0(c.size());
   for (std::size_t q = 0; q < c.size(); ++q)
     x0[q] = c[q].x0;
   return x0;
 }
 
-std::vector<ParticleSystem::CollisionEvent>
-ParticleSystem::contact_events(const std::vector<Candidate>& c,
-                               const std::vector<std::pair<int, int>>& pairs,
-                               const PeriodicBox& box, double h) {
+std::vector<GrainCollisions::CollisionEvent>
+GrainCollisions::contact_events(const std::vector<Candidate>& c,
+                                const std::vector<std::pair<int, int>>& pairs,
+                                const PeriodicBox& box, double h) {
   std::vector<CollisionEvent> events;
   for (const auto& [i0, j0] : pairs) {
     const int i = c[i0].id < c[j0].id ? i0 : j0, j = c[i0].id < c[j0].id ? j0 : i0;
@@ -85,25 +82,25 @@ ParticleSystem::contact_events(const std::vector<Candidate>& c,
   return events;
 }
 
-void ParticleSystem::particle_collisions(const std::vector<Vec3>& start,
-                                         const std::vector<Vec3>& end) {
-  const ParticleParams& P = setup_.params;
-  const double h = setup_.dt;
-  const std::size_t n_own = store_.size();
+void GrainCollisions::collide(const std::vector<Vec3>& start, const std::vector<Vec3>& end) {
+  const ParticleParams& P = g_.setup_.params;
+  const double h = g_.setup_.dt;
+  const std::size_t n_own = g_.store_.size();
   // Candidates: own grains, then copies of the neighbours' grains near the slab faces.
   std::vector<Candidate> c(n_own);
   double max_disp = 0.0;
   for (std::size_t p = 0; p < n_own; ++p) {
-    c[p] = {start[p], (end[p] - start[p]) / h, store_.velocity(p), store_.spin(p), store_.id[p]};
+    c[p] = {start[p], (end[p] - start[p]) / h, g_.store_.velocity(p), g_.store_.spin(p),
+            g_.store_.id[p]};
     max_disp = std::max(max_disp, (end[p] - start[p]).norm());
   }
-  max_disp = Comm(comm_).max(max_disp);
+  max_disp = Comm(g_.comm_).max(max_disp);
   const double cutoff = 1.0 + 2.0 * max_disp;
   // Copies of the neighbours' grains near the slab faces; three cut-offs deep so
   // a chain of earlier events decides the same way on both sides.
   const std::vector<Candidate> ghosts = copies_near_faces(c, 3.0 * cutoff);
   c.insert(c.end(), ghosts.begin(), ghosts.end());
-  const PeriodicBox box{setup_.lx, setup_.lz};
+  const PeriodicBox box{g_.setup_.lx, g_.setup_.lz};
   const auto events = contact_events(c, neighbour_pairs(start_positions(c), box, cutoff), box, h);
   std::vector<char> used(c.size(), 0);
   for (const CollisionEvent& ev : events) {
@@ -133,21 +130,21 @@ void ParticleSystem::particle_collisions(const std::vector<Vec3>& start,
   resolve_overlaps();
 }
 
-void ParticleSystem::take_collision(std::size_t p, const SphereState& s, Vec3 x_end,
-                                    bool approaching) {
-  const ParticleParams& P = setup_.params;
-  const double h = setup_.dt;
-  store_.set_velocity(p, s.velocity);
-  store_.set_spin(p, s.spin);
+void GrainCollisions::take_collision(std::size_t p, const SphereState& s, Vec3 x_end,
+                                     bool approaching) {
+  const ParticleParams& P = g_.setup_.params;
+  const double h = g_.setup_.dt;
+  g_.store_.set_velocity(p, s.velocity);
+  g_.store_.set_spin(p, s.spin);
   if (approaching) {
-    ++store_.collisions[p];
-    ++counters_.particle_collisions;
+    ++g_.store_.collisions[p];
+    ++g_.counters_.particle_collisions;
   }
   Vec3 u = s.velocity, spin = s.spin;
   if (x_end.y() < kContactLevel) {
     // The collision drove it into the bed: it rebounds there instead.
     x_end.y() = kContactLevel;
-    store_.set_position(p, x_end);
+    g_.store_.set_position(p, x_end);
     if (u.y() < 0.0) {
       // A jump begun at a bed rebound inside this step is not resolved by
       // the step: the collision was found on the step's chord, which does
@@ -155,31 +152,31 @@ void ParticleSystem::take_collision(std::size_t p, const SphereState& s, Vec3 x_
       // end point carries the chord's displacement and the overlap push
       // (in a dense group such a hop read up to 10^4 u* as L/T). It is
       // one bed contact with this rebound, not a jump.
-      if (store_.jump_t0[p] > time_) {
-        store_.jump_steps[p] = 0;
-        ++counters_.sub_step_hops;
+      if (g_.store_.jump_t0[p] > g_.time_) {
+        g_.store_.jump_steps[p] = 0;
+        ++g_.counters_.sub_step_hops;
       }
-      bed_impact(p, x_end, u, spin, time_ + h, 0.0);
+      g_.bed_impact(p, x_end, u, spin, g_.time_ + h, 0.0);
     }
-    store_.set_velocity(p, u);
-    store_.set_spin(p, spin);
+    g_.store_.set_velocity(p, u);
+    g_.store_.set_spin(p, spin);
   }
-  store_.set_position(p, x_end);
-  store_.jump_max_y[p] = std::max(store_.jump_max_y[p], x_end.y());
+  g_.store_.set_position(p, x_end);
+  g_.store_.jump_max_y[p] = std::max(g_.store_.jump_max_y[p], x_end.y());
   if (approaching && P.forces.has(Force::Basset) && P.basset_reset == BassetReset::AtCollision)
-    basset_.reset(p, flow_.sample(x_end, time_ + h, kVelocityOnly).u - u);
+    g_.basset_.reset(p, g_.flow_.sample(x_end, g_.time_ + h, kVelocityOnly).u - u);
 }
 
-double ParticleSystem::deepest_overlap() const {
+double GrainCollisions::deepest_overlap() const {
   const std::vector<Vec3> pos = start_positions(grains_with_copies(1.0));
-  const PeriodicBox box{setup_.lx, setup_.lz};
+  const PeriodicBox box{g_.setup_.lx, g_.setup_.lz};
   double overlap = 0.0;
   for (const auto& [i, j] : neighbour_pairs(pos, box, 1.0))
     overlap = std::max(overlap, 1.0 - box.minimum_image(pos[j] - pos[i]).norm());
   return overlap;
 }
 
-void ParticleSystem::resolve_overlaps() {
+void GrainCollisions::resolve_overlaps() {
   // A grain touching several others takes one collision per step; what is left
   // overlapping at the end of the step is pushed apart here: each grain of a
   // pair moves half the overlap along the line of centres (all of it when the
@@ -189,22 +186,22 @@ void ParticleSystem::resolve_overlaps() {
   // first, a sweep looks only at pairs with a grain the last one changed: a
   // pair of unchanged grains would do again what it did (nothing, or it
   // would have changed one of them).
-  const PeriodicBox box{setup_.lx, setup_.lz};
-  const std::size_t n_own = store_.size();
+  const PeriodicBox box{g_.setup_.lx, g_.setup_.lz};
+  const std::size_t n_own = g_.store_.size();
   std::vector<char> changed_own(n_own, 1);
   for (int sweep = 0; sweep < 16; ++sweep) {
     // Grains migrate after the step: one that flew out of its owner's slab is
     // met there by grains deeper inside their own slabs than one diameter.
     double outside = 0.0;
     for (std::size_t p = 0; p < n_own; ++p)
-      outside = std::max(outside, exchange_.outside_slab(store_.z[p]));
-    const double band = 1.0 + (nranks_ > 1 ? Comm(comm_).max(outside) : 0.0);
+      outside = std::max(outside, g_.exchange_.outside_slab(g_.store_.z[p]));
+    const double band = 1.0 + (g_.nranks_ > 1 ? Comm(g_.comm_).max(outside) : 0.0);
     const std::vector<Candidate> c = grains_with_copies(band, &changed_own);
     std::vector<char> changed(c.size());
     for (std::size_t q = 0; q < c.size(); ++q)
       changed[q] = c[q].changed;
     auto pairs = neighbour_pairs(start_positions(c), box, 1.0, &changed);
-    const long long found = Comm(comm_).sum(static_cast<long long>(pairs.size()));
+    const long long found = Comm(g_.comm_).sum(static_cast<long long>(pairs.size()));
     if (found == 0) break;
     std::sort(pairs.begin(), pairs.end(), [&](const auto& a, const auto& b) {
       return std::minmax(c[a.first].id, c[a.second].id) <
@@ -214,12 +211,12 @@ void ParticleSystem::resolve_overlaps() {
   }
 }
 
-ParticleSystem::OverlapPushes
-ParticleSystem::overlap_pushes(const std::vector<Candidate>& c,
-                               const std::vector<std::pair<int, int>>& pairs,
-                               const PeriodicBox& box) const {
-  const ParticleParams& P = setup_.params;
-  const std::size_t n_own = store_.size();
+GrainCollisions::OverlapPushes
+GrainCollisions::overlap_pushes(const std::vector<Candidate>& c,
+                                const std::vector<std::pair<int, int>>& pairs,
+                                const PeriodicBox& box) const {
+  const ParticleParams& P = g_.setup_.params;
+  const std::size_t n_own = g_.store_.size();
   OverlapPushes sums{std::vector<Vec3>(n_own, Vec3::Zero()), std::vector<Vec3>(n_own, Vec3::Zero()),
                      std::vector<Vec3>(n_own, Vec3::Zero()), std::vector<int>(n_own, 0)};
   for (const auto& [i0, j0] : pairs) {
@@ -249,19 +246,19 @@ ParticleSystem::overlap_pushes(const std::vector<Candidate>& c,
   return sums;
 }
 
-void ParticleSystem::apply_overlap_pushes(const OverlapPushes& sums,
-                                          std::vector<char>& changed_own) {
-  for (std::size_t p = 0; p < store_.size(); ++p) {
+void GrainCollisions::apply_overlap_pushes(const OverlapPushes& sums,
+                                           std::vector<char>& changed_own) {
+  for (std::size_t p = 0; p < g_.store_.size(); ++p) {
     changed_own[p] = 0;
     if (sums.dx[p].isZero(0.0) && sums.hits[p] == 0) continue;
-    Vec3 x = store_.position(p) + sums.dx[p];
+    Vec3 x = g_.store_.position(p) + sums.dx[p];
     x.y() = std::max(x.y(), kContactLevel);
-    changed_own[p] = x != store_.position(p) || sums.hits[p] != 0;
-    store_.set_position(p, x);
-    store_.set_velocity(p, store_.velocity(p) + sums.du[p]);
-    store_.set_spin(p, store_.spin(p) + sums.dw[p]);
-    store_.collisions[p] += sums.hits[p];
-    counters_.particle_collisions += sums.hits[p];
+    changed_own[p] = x != g_.store_.position(p) || sums.hits[p] != 0;
+    g_.store_.set_position(p, x);
+    g_.store_.set_velocity(p, g_.store_.velocity(p) + sums.du[p]);
+    g_.store_.set_spin(p, g_.store_.spin(p) + sums.dw[p]);
+    g_.store_.collisions[p] += sums.hits[p];
+    g_.counters_.particle_collisions += sums.hits[p];
   }
 }
 

@@ -9,6 +9,7 @@
 #include "core/errors.hpp"
 #include "core/mpi_comm.hpp"
 #include "particles/drag.hpp"
+#include "particles/grain_collisions.hpp"
 #include "particles/hydrodynamic_forces.hpp"
 #include "particles/rough_bed.hpp"
 
@@ -238,7 +239,7 @@ void ParticleSystem::step() {
       end.resize(n);
       for (std::size_t p = 0; p < n; ++p)
         end[p] = store_.position(p);
-      particle_collisions(start, end);
+      GrainCollisions(*this).collide(start, end);
     }
     if (audit_due)
       audit_.record_collisions(energy_before, GrainAudit::kinetic_energy(store_, comm_));
@@ -251,7 +252,8 @@ void ParticleSystem::step() {
   }
   // Without grain collisions grains pass through each other by design.
   if (audit_due)
-    audit_.record_step(store_, setup_.collisions ? deepest_overlap() : 0.0, time_, comm_);
+    audit_.record_step(store_, setup_.collisions ? GrainCollisions(*this).deepest_overlap() : 0.0,
+                       time_, comm_);
 }
 
 void ParticleSystem::stop_on_nonfinite_grains() const {

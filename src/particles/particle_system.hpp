@@ -19,7 +19,6 @@
 #include "particles/grain_audit.hpp"
 #include "particles/grain_exchange.hpp"
 #include "particles/grain_flight.hpp"
-#include "particles/hard_sphere_collision.hpp"
 #include "particles/jump_statistics.hpp"
 #include "particles/particle_params.hpp"
 #include "particles/particle_store.hpp"
@@ -109,24 +108,7 @@ public:
   void gather_positions(std::vector<std::uint64_t>& ids, std::vector<double>& x,
                         std::vector<double>& z) const;
 
-  // The whole state under `at` in a checkpoint (grain_checkpoint.cpp): every
-  // grain with its jump in progress, Basset history and draw counts (the
-  // counter-based streams need nothing else), the jumps so far, the counters,
-  // the audit and the clock. Collective. Read back on as many ranks as wrote
-  // it, each rank takes its own grains in their order, so the run continues
-  // bit for bit; on another rank count each takes the grains of its slab.
-  // read_state throws InputError for a record that does not fit the setup.
-  void write_state(H5File& file, const std::string& at) const;
-  void read_state(H5File& file, const std::string& at);
-
 private:
-  // grain_checkpoint.cpp: the rows of a checkpoint's grain columns this rank
-  // takes, its grains' Basset histories, and the clock, counters, audit and jumps.
-  [[nodiscard]] std::vector<std::size_t> rows_to_read(H5File& file, const std::string& g,
-                                                      std::size_t total) const;
-  void read_basset_state(H5File& file, const std::string& g, const std::vector<std::size_t>& rows,
-                         std::size_t total);
-  void read_clock_and_tallies(H5File& file, const std::string& at);
   void advance_particle(std::size_t p);
   // A resting grain whose rest is over, or that was struck, starts a jump with
   // its launch (or struck) velocity u and spin; false while it still rests.
@@ -143,53 +125,9 @@ private:
   // Every decision is ordered by grain ids, so the order changes no result.
   void sort_by_place();
   static constexpr long long kSortInterval = 25; // steps
-  // grain_collisions.cpp
-  void particle_collisions(const std::vector<Vec3>& start, const std::vector<Vec3>& end);
-  // What one grain of a collision takes: its new velocity and spin, the end of
-  // its step x_end, a rebound where the collision drove it into the bed.
-  void take_collision(std::size_t p, const SphereState& s, Vec3 x_end, bool approaching);
-  void resolve_overlaps();
-  // The deepest overlap of two grains (1 - their centres' distance) on this
-  // rank, copies of the neighbours' included; 0 for none (collective).
-  [[nodiscard]] double deepest_overlap() const;
-  // A grain in the collision search: its start, mean velocity over the step,
-  // end-of-step velocity and spin (own grains first, then other ranks' copies).
-  struct Candidate {
-    Vec3 x0, xbar_velocity, u, spin;
-    std::uint64_t id;
-    bool changed = true; // by the last sweep of overlap removal
-  };
-  // Copies of the other ranks' candidates within `band` of this rank's slab faces.
-  // This rank's grains at their current state (no path), then the copies of
-  // the neighbours' within `band` of the slab faces (collective).
-  // `changed` (per own grain, optional) marks what the last sweep changed.
-  [[nodiscard]] std::vector<Candidate>
-  grains_with_copies(double band, const std::vector<char>* changed = nullptr) const;
-  [[nodiscard]] static std::vector<Vec3> start_positions(const std::vector<Candidate>& c);
-  // A contact of two candidates at tau (d/u*) into the step; a < b by id.
-  struct CollisionEvent {
-    double tau;
-    std::uint64_t id_a, id_b;
-    int a, b;
-  };
-  // The contacts of the candidates' straight paths within the step h, in
-  // time order with ties broken by ids.
-  [[nodiscard]] static std::vector<CollisionEvent>
-  contact_events(const std::vector<Candidate>& c, const std::vector<std::pair<int, int>>& pairs,
-                 const PeriodicBox& box, double h);
-  // One sweep of overlap removal, summed per own grain: displacement,
-  // velocity and spin changes, and the collisions taken.
-  struct OverlapPushes {
-    std::vector<Vec3> dx, du, dw;
-    std::vector<int> hits;
-  };
-  [[nodiscard]] OverlapPushes overlap_pushes(const std::vector<Candidate>& c,
-                                             const std::vector<std::pair<int, int>>& pairs,
-                                             const PeriodicBox& box) const;
-  // Applies a sweep's sums; changed_own marks the grains it moved or struck.
-  void apply_overlap_pushes(const OverlapPushes& sums, std::vector<char>& changed_own);
-  [[nodiscard]] std::vector<Candidate> copies_near_faces(const std::vector<Candidate>& own,
-                                                         double band) const;
+  // The parts with their own files reach the grains' state.
+  friend class GrainCollisions; // grain_collisions.cpp
+  friend class GrainCheckpoint; // grain_checkpoint.cpp
 
   ParticleRunSetup setup_;
   const FlowSampler& flow_;

@@ -24,6 +24,7 @@
 #include "flow/channel_flow.hpp"
 #include "flow/flow_output.hpp"
 #include "flow/statistics.hpp"
+#include "particles/grain_checkpoint.hpp"
 #include "particles/particle_recorder.hpp"
 #include "particles/particle_system.hpp"
 
@@ -152,7 +153,7 @@ void write_corrupted(Bytes& in) {
       grains.recorder.after_step(grains.system);
     }
     salto::write_checkpoint(scratch(), flow, stats, [&](salto::H5File& f) {
-      grains.system.write_state(f, "grains/0/system");
+      salto::GrainCheckpoint::write(grains.system, f, "grains/0/system");
       grains.recorder.write_state(f, "grains/0/record");
     });
   }
@@ -204,7 +205,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       salto::H5File f(scratch(), salto::H5File::Mode::Read, MPI_COMM_SELF);
       if (f.has("grains")) {
         Grains grains;
-        grains.system.read_state(f, "grains/0/system");
+        salto::GrainCheckpoint::read(grains.system, f, "grains/0/system");
         grains.recorder.read_state(f, "grains/0/record");
       }
     }

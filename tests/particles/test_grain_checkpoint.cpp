@@ -13,6 +13,7 @@
 #include "core/mpi_comm.hpp"
 #include "coupling/analytic_samplers.hpp"
 #include "particles/dispersion.hpp"
+#include "particles/grain_checkpoint.hpp"
 #include "particles/particle_system.hpp"
 
 using namespace salto;
@@ -73,11 +74,11 @@ TEST(GrainCheckpoint, ContinuesBitForBit) {
       whole.step();
     const std::string path = scratch("whole");
     write_hdf5_atomically(path, MPI_COMM_WORLD,
-                          [&](H5File& f) { whole.write_state(f, "grains/0/system"); });
+                          [&](H5File& f) { GrainCheckpoint::write(whole, f, "grains/0/system"); });
     ParticleSystem continued(s, flow, MPI_COMM_WORLD);
     {
       H5File f(path, H5File::Mode::Read, MPI_COMM_WORLD);
-      continued.read_state(f, "grains/0/system");
+      GrainCheckpoint::read(continued, f, "grains/0/system");
     }
     expect_same(whole, continued);
     for (int n = 0; n < 60; ++n) {
@@ -103,12 +104,12 @@ TEST(GrainCheckpoint, RecordOfAnotherSetupIsRefused) {
   written.step();
   const std::string path = scratch("other");
   write_hdf5_atomically(path, MPI_COMM_WORLD,
-                        [&](H5File& f) { written.write_state(f, "grains/0/system"); });
+                        [&](H5File& f) { GrainCheckpoint::write(written, f, "grains/0/system"); });
   s.params.basset_window = 8; // another history length per grain
   ParticleSystem other(s, flow, MPI_COMM_WORLD);
   H5File f(path, H5File::Mode::Read, MPI_COMM_WORLD);
-  EXPECT_THROW(other.read_state(f, "grains/0/system"), InputError);
-  EXPECT_THROW(other.read_state(f, "grains/1/system"), InputError);
+  EXPECT_THROW(GrainCheckpoint::read(other, f, "grains/0/system"), InputError);
+  EXPECT_THROW(GrainCheckpoint::read(other, f, "grains/1/system"), InputError);
   Comm().barrier();
   if (Comm().is_root()) std::remove(path.c_str());
 }
