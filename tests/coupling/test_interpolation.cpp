@@ -90,7 +90,7 @@ TEST(Interpolation, SecondOrderForSmoothPeriodicFieldsAcrossSeams) {
     if (Comm().is_root())
       std::printf("[ interpolation %d ] errors %.3e %.3e %.3e, order %.2f\n",
                   static_cast<int>(where), e1, e2, e3, order);
-    test::expect_order(order, 2.0);
+    EXPECT_TRUE(test::order_within(order, 2.0));
   }
 }
 
@@ -130,7 +130,7 @@ TEST(Interpolation, CubicIsFourthOrderAcrossSlabsAndSeams) {
     if (Comm().is_root())
       std::printf("[ cubic interpolation %d ] errors %.3e %.3e %.3e, order %.2f\n",
                   static_cast<int>(where), e1, e2, e3, order);
-    test::expect_order(order, 4.0);
+    EXPECT_TRUE(test::order_within(order, 4.0));
   }
 }
 

@@ -123,7 +123,7 @@ TEST(InterpolationOfOpenFoam, SecondOrderOntoSaltoGridInChannelUnits) {
   // The order over the whole range: from one level to the next the salto points
   // sit at other places within the mesh's cells, so a maximum over them moves
   // by more than the h^2 trend (orders 2.31 then 1.56; 1.93 over both).
-  test::expect_order(test::observed_order(error[0], error[2], 4.0), 2.0);
+  EXPECT_TRUE(test::order_within(test::observed_order(error[0], error[2], 4.0), 2.0));
 }
 
 TEST(InterpolationOfOpenFoam, BadInputIsRefusedNamingTheFile) {

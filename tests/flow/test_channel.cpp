@@ -79,7 +79,7 @@ TEST(Channel, InviscidEnergyConservedToTimeError) {
                 "(order %.2f)\n",
                 d1, d2, order);
   EXPECT_LT(d1, 1e-3);
-  test::expect_order(order, 3.0); // RK3's dissipation over a fixed time
+  EXPECT_TRUE(test::order_within(order, 3.0)); // RK3's dissipation over a fixed time
 }
 
 TEST(Channel, SpectralInviscidEnergyConservedToTimeError) {
@@ -96,7 +96,7 @@ TEST(Channel, SpectralInviscidEnergyConservedToTimeError) {
                 "%.3e (order %.2f), compact6 %.3e / %.3e (order %.2f)\n",
                 d1, d2, order, c1, c2, test::observed_order(c1, c2));
   EXPECT_LT(d1, 1e-3);
-  test::expect_order(order, 3.0);
+  EXPECT_TRUE(test::order_within(order, 3.0));
 }
 
 TEST(Channel, SmagorinskyViscosityOfUniformShear) {

@@ -44,8 +44,8 @@ TEST_P(Poiseuille, SecondOrderInY) {
     std::printf("[ poiseuille %s ] relative max errors ny=16,32,64: %.3e %.3e %.3e; order %.3f\n",
                 dy1 > 0 ? "stretched" : "uniform", e16, e32, e64, order);
   EXPECT_LT(e32, 5e-3);
-  test::expect_order(test::observed_order(e16, e32), 2.0);
-  test::expect_order(order, 2.0);
+  EXPECT_TRUE(test::order_within(test::observed_order(e16, e32), 2.0));
+  EXPECT_TRUE(test::order_within(order, 2.0));
 }
 
 // 0: uniform grid; 0.02: tanh grid with the wall cell at 0.02 h for ny = 32.

@@ -94,8 +94,8 @@ TEST(Orders, TaylorGreenSpatialSecondOrder) {
     std::printf("[ taylor-green space ] u errors n=16,32,64: %.3e %.3e %.3e (order %.3f); "
                 "w order %.3f\n",
                 e16.u, e32.u, e64.u, ou, ow);
-  test::expect_order(ou, 2.0, 0.1);
-  test::expect_order(ow, 2.0, 0.1);
+  EXPECT_TRUE(test::order_within(ou, 2.0, 0.1));
+  EXPECT_TRUE(test::order_within(ow, 2.0, 0.1));
 }
 
 TEST(Orders, TaylorGreenTemporal) {
@@ -110,7 +110,7 @@ TEST(Orders, TaylorGreenTemporal) {
     std::printf("[ taylor-green time ] |error - spatial error| dt=0.1,0.05,0.025: %.3e %.3e %.3e; "
                 "order %.3f then %.3f\n",
                 e1, e2, e3, test::observed_order(e1, e2), order);
-  test::expect_order(order, 3.0); // low-storage RK3
+  EXPECT_TRUE(test::order_within(order, 3.0)); // low-storage RK3
 }
 
 TEST(Orders, WallNormalDiffusionCrankNicolsonSecondOrderInTime) {
@@ -121,7 +121,7 @@ TEST(Orders, WallNormalDiffusionCrankNicolsonSecondOrderInTime) {
   const double order = test::observed_order(e2, e3);
   if (Comm().is_root())
     std::printf("[ wall mode time ] CN: %.3e %.3e %.3e; order %.3f\n", e1, e2, e3, order);
-  test::expect_order(order, 2.0);
+  EXPECT_TRUE(test::order_within(order, 2.0));
 }
 
 TEST(Orders, WallNormalModeSpatialSecondOrder) {
@@ -131,5 +131,5 @@ TEST(Orders, WallNormalModeSpatialSecondOrder) {
   if (Comm().is_root())
     std::printf("[ wall mode space ] ny=16,32,64: %.3e %.3e %.3e; order %.3f\n", e16, e32, e64,
                 order);
-  test::expect_order(order, 2.0);
+  EXPECT_TRUE(test::order_within(order, 2.0));
 }

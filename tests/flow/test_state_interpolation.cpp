@@ -116,7 +116,7 @@ TEST(InterpolationOfState, SecondOrderOntoAFinerStretchedGrid) {
   if (c.is_root())
     std::printf("[ state interpolation ] max errors %.3e %.3e, order %.2f\n", error[0], error[1],
                 order);
-  test::expect_order(order, 2.0);
+  EXPECT_TRUE(test::order_within(order, 2.0));
   EXPECT_LT(error[1], 2e-2);
 }
 

@@ -73,7 +73,7 @@ TEST(GrainFlight, SecondOrderInTheStep) {
   const double order = std::log2(err[1] / err[2]);
   std::printf("[ grain flight ] errors %.3e %.3e %.3e, order %.2f\n", err[0], err[1], err[2],
               order);
-  test::expect_order(order, 2.0);
+  EXPECT_TRUE(test::order_within(order, 2.0));
 }
 
 TEST(GrainFlight, StiffGrainRelaxesInOneStep) {

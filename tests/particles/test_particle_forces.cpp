@@ -141,7 +141,8 @@ TEST(Basset, QuadratureOrderOnAnExactIntegral) {
   const double order = std::log(e2 / e3) / std::log(2.0);
   std::printf("[ basset ] piecewise-constant g: errors %.3e %.3e %.3e, order %.2f\n", e1, e2, e3,
               order);
-  test::expect_order(order, 1.5); // a piecewise-constant g against the t^(-1/2) kernel: h^(3/2)
+  EXPECT_TRUE(test::order_within(
+      order, 1.5)); // a piecewise-constant g against the t^(-1/2) kernel: h^(3/2)
   EXPECT_LT(e3, 2e-3);
 }
 
@@ -172,7 +173,7 @@ TEST(Basset, QuadratureOrderAfterAPartialFirstStep) {
   std::printf("[ basset ] first step %.1f h: relative errors %.3e %.3e %.3e, order %.2f; taken "
               "as a whole step %.3e at h = 0.0025\n",
               phi, e1, e2, e3, order, whole);
-  test::expect_order(order, 1.5);
+  EXPECT_TRUE(test::order_within(order, 1.5));
   EXPECT_GT(whole, 10.0 * e3);
 }
 
