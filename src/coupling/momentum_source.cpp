@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 
 #include "core/halo.hpp"
 #include "core/mpi_comm.hpp"
@@ -31,27 +30,32 @@ std::vector<std::pair<int, double>> averaged_linear_weights(const std::vector<do
   auto place = [&](int a, double y) {
     return std::clamp((y - nodes[a]) / (nodes[a + 1] - nodes[a]), 0.0, 1.0);
   };
-  std::map<int, double> w;
+  // The nodes that can take a share: first .. first + w.size() - 1.
+  const int first = below(lo), last = below(hi) + 1;
+  std::vector<std::pair<int, double>> w;
+  for (int j = first; j <= last; ++j)
+    w.emplace_back(j, 0.0);
   if (!(hi > lo)) {
-    const int a = below(lo);
-    w[a] += 1.0 - place(a, lo);
-    w[a + 1] += place(a, lo);
-    return {w.begin(), w.end()};
+    w[0].second += 1.0 - place(first, lo);
+    w[1].second += place(first, lo);
+    return w;
   }
   // The weights are linear between nodes: the trapezoid rule over the pieces
   // of [lo, hi] that the nodes cut is exact.
-  std::vector<double> cuts{lo};
-  for (double y : nodes)
-    if (y > lo && y < hi) cuts.push_back(y);
-  cuts.push_back(hi);
-  for (std::size_t q = 0; q + 1 < cuts.size(); ++q) {
-    const double share = 0.5 * (cuts[q + 1] - cuts[q]) / (hi - lo);
-    const int a = below(0.5 * (cuts[q] + cuts[q + 1])); // the piece lies between a and a + 1
-    const double f_lo = place(a, cuts[q]), f_hi = place(a, cuts[q + 1]);
-    w[a] += share * ((1.0 - f_lo) + (1.0 - f_hi));
-    w[a + 1] += share * (f_lo + f_hi);
+  double from = lo;
+  for (int j = first; j <= last + 1; ++j) {
+    const double to = j <= last && j < n && nodes[j] < hi ? nodes[j] : hi;
+    if (to <= from) continue;
+    const double share = 0.5 * (to - from) / (hi - lo);
+    const int a = below(0.5 * (from + to)); // the piece lies between a and a + 1
+    const double f_lo = place(a, from), f_hi = place(a, to);
+    w[a - first].second += share * ((1.0 - f_lo) + (1.0 - f_hi));
+    w[a + 1 - first].second += share * (f_lo + f_hi);
+    from = to;
+    if (to >= hi) break;
   }
-  return {w.begin(), w.end()};
+  std::erase_if(w, [](const auto& q) { return q.second == 0.0; });
+  return w;
 }
 
 void MomentumSource::deposit(const Vec3& x, const Vec3& impulse) {
