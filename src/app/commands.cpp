@@ -24,6 +24,29 @@ std::string default_text(const toml::value& v) {
 }
 } // namespace
 
+std::string shell_quoted(const std::string& text) {
+  const bool plain =
+      !text.empty() && text.find_first_not_of("abcdefghijklmnopqrstuvwxyz"
+                                              "ABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                              "0123456789_-./=+,:@") == std::string::npos;
+  if (plain) return text;
+  std::string quoted = "'";
+  for (char c : text)
+    quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return quoted + "'";
+}
+
+std::string RunOptions::command_line(const std::vector<std::string>& extra,
+                                     const std::string& output) const {
+  std::string line = "salto run " + shell_quoted(case_path);
+  const std::string folder = output.empty() ? output_dir : output;
+  if (!folder.empty()) line += " -o " + shell_quoted(folder);
+  for (const auto& list : {overrides, extra})
+    for (const auto& o : list)
+      line += " --set " + shell_quoted(o);
+  return line;
+}
+
 int print_case_keys(bool tsv) {
   if (tsv) {
     const char* kinds[] = {"integer", "float", "boolean", "string", "string_list"};

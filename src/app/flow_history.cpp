@@ -11,14 +11,14 @@ namespace salto {
 
 FlowHistory::FlowHistory(const std::filesystem::path& file, long long interval,
                          std::int64_t continue_at, bool is_root)
-    : interval_(interval) {
+    : interval_(interval), path_(file.string()) {
   if (interval_ <= 0 || !is_root) return;
   std::error_code ec;
   const auto have = std::filesystem::file_size(file, ec);
   const bool fresh = continue_at <= 0 || ec || have < static_cast<std::uintmax_t>(continue_at);
   if (!fresh) std::filesystem::resize_file(file, static_cast<std::uintmax_t>(continue_at));
   out_.open(file, fresh ? std::ios::trunc : std::ios::app);
-  if (!out_) throw InputError("cannot write " + file.string());
+  if (!out_) throw OutputError(path_ + ": cannot open the file (" + system_reason() + ")");
   if (fresh) out_ << "t,step,dt,cfl,u_bulk_plus,re_tau_wall,dpdx_drive\n";
 }
 
@@ -32,6 +32,7 @@ void FlowHistory::record(const ChannelFlow& flow) {
                 flow.state().step, flow.last_dt(), flow.last_cfl(), u_bulk,
                 flow.params().re_tau * std::sqrt(std::max(tau_w, 0.0)), flow.state().dpdx_drive);
   out_ << row << std::flush;
+  if (!out_) throw OutputError(path_ + ": cannot append a row (" + system_reason() + ")");
 }
 
 std::int64_t FlowHistory::bytes() {

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <string>
 
 #include "flow/channel_flow.hpp"
 
@@ -23,6 +24,7 @@ public:
 
 private:
   long long interval_;
+  std::string path_;
   std::ofstream out_;
 };
 

@@ -6,6 +6,8 @@
 
 #include "app/flow_history.hpp"
 #include "app/group_outputs.hpp"
+#include "app/output_folder.hpp"
+#include "app/retry_advice.hpp"
 #include "app/run_checkpoint.hpp"
 #include "app/run_support.hpp"
 #include "core/atomic_file.hpp"
@@ -128,7 +130,11 @@ public:
 
   int run() {
     start_flow();
-    open_outputs();
+    start_grains();
+    if (rs_.snapshot_interval > 0 && record_.snapshots > 0)
+      check_snapshots_to_continue(snapshot_path(), record_.snapshots, world_.get());
+    open_outputs(); // every input is read and checked: the first write
+    loop();
     loop();
     return finish();
   }
@@ -151,35 +157,38 @@ private:
     start_time_ = flow_.state().time;
   }
 
-  // Input is valid: from here on files are written. A continued run keeps the
-  // checkpoint it started from, takes its grains back, and continues its
-  // appended outputs from the checkpoint's moment (what a killed run wrote
-  // after it is dropped).
+  // The grain groups: those due at the start released (seeded, not yet
+  // stepped), or a continued run's grains from its checkpoint; nothing is
+  // written yet.
+  void start_grains() {
+    if (run_.groups.empty()) return;
+    grains_.emplace(group_specs(run_), grid_, flow_.params().re_tau, world_.get());
+    point_group_outputs(run_, grains_->groups());
+    if (rs_.restart.empty()) {
+      grains_->step(flow_); // releases the groups due now: their memory is taken here
+      return;
+    }
+    H5File file(rs_.restart, H5File::Mode::Read, world_.get());
+    grains_->read_state(file, flow_);
+  }
+
+  // From here on files are written. A continued run keeps the checkpoint it
+  // started from and continues its appended outputs from the checkpoint's
+  // moment (what a killed run wrote after it is dropped).
   void open_outputs() {
-    const bool continued = !rs_.restart.empty();
     std::vector<fs::path> keep = kept_by_continued_run(run_);
     if (rs_.init.type == "state") keep.emplace_back(rs_.init_file); // an input may sit there
-    open_output_folder(run_.output, keep);
+    folder_.emplace(run_.output, keep, options_.command_line());
     history_.emplace(run_.output / "history.csv", rs_.history_interval, record_.history_bytes,
                      world_.is_root());
-    if (!run_.groups.empty()) {
-      grains_.emplace(group_specs(run_), grid_, flow_.params().re_tau, world_.get());
-      open_group_outputs(run_, grains_->groups());
-    }
+    if (grains_) open_group_outputs(run_, grains_->groups());
     if (rs_.snapshot_interval > 0) {
-      const std::string file = (run_.output / "snapshots.h5").string();
       if (record_.snapshots > 0) {
-        snapshots_.emplace(file, grid_, world_.get(), record_.snapshots);
+        snapshots_.emplace(snapshot_path(), grid_, world_.get(), record_.snapshots);
       } else {
-        snapshots_.emplace(file, grid_, world_.get(), flow_.params().roughness.height);
+        snapshots_.emplace(snapshot_path(), grid_, world_.get(), flow_.params().roughness.height);
         snapshots_->write(flow_.state());
       }
-    }
-    if (grains_ && continued) {
-      H5File file(rs_.restart, H5File::Mode::Read, world_.get());
-      grains_->read_state(file, flow_);
-    } else if (grains_) {
-      grains_->step(flow_);
     }
     if (talks())
       std::fprintf(stderr,
@@ -226,16 +235,17 @@ private:
   }
 
   // Nothing more is written: say where the last good state is (a checkpoint
-  // is written only when finite, and a restart's state was refused if not).
+  // is written only when finite, and a restart's state was refused if not),
+  // and the command that goes on from it.
   [[noreturn]] void fail_numerically(const NumericalError& e) const {
+    const std::string advice = retry_advice(run_, options_, e.step_key, loop_.last_good);
     throw NumericalError(std::string(e.what()) + "; " +
-                         (loop_.last_good.empty()
-                              ? std::string("no checkpoint was written (run.checkpoint_interval)")
-                              : "the last good state, " + loop_.last_good +
-                                    " (t = " + short_number(loop_.last_good_time) +
-                                    " h/u_tau), is intact: continue from it with run.restart, or "
-                                    "start a new run from its flow with flow.init.type = "
-                                    "\"state\" and flow.init.file, having changed what failed"));
+                             (loop_.last_good.empty()
+                                  ? "no checkpoint was written (run.checkpoint_interval); " + advice
+                                  : "the last good state, " + loop_.last_good +
+                                        " (t = " + short_number(loop_.last_good_time) +
+                                        " h/u_tau), is intact; " + advice),
+                         e.step_key);
   }
 
   // The whole run at the end of a step: flow, statistics, grains and where
@@ -265,15 +275,20 @@ private:
       stats_.sample(flow_);
     history_->record(flow_);
     if (snapshots_ && RunClock::due(step, rs_.snapshot_interval)) snapshots_->write(flow_.state());
-    if (grains_) {
-      ScopedTimer t(loop_.particle_wall_s);
-      grains_->step(flow_); // release if due, advance to the flow's time, feed back
-    }
+    if (grains_) try {
+        ScopedTimer t(loop_.particle_wall_s);
+        grains_->step(flow_); // release if due, advance to the flow's time, feed back
+      } catch (const NumericalError& e) {
+        fail_numerically(e);
+      }
     if (RunClock::due(step, rs_.checkpoint_interval)) checkpoint();
   }
 
   [[nodiscard]] std::string checkpoint_path() const {
     return (run_.output / "checkpoint.h5").string();
+  }
+  [[nodiscard]] std::string snapshot_path() const {
+    return (run_.output / "snapshots.h5").string();
   }
 
   int finish() {
@@ -342,7 +357,8 @@ private:
   FlowStatistics stats_;
   const RunClock clock_;
   CheckpointClock checkpoints_;
-  double start_time_ = 0.0; // h/u_tau, the flow's time when this run began
+  double start_time_ = 0.0;            // h/u_tau, the flow's time when this run began
+  std::optional<OutputFolder> folder_; // held from the first write to the end
   std::optional<FlowHistory> history_;
   std::optional<GrainsInFlow> grains_;
   std::optional<SnapshotWriter> snapshots_;

@@ -1,5 +1,6 @@
 #include "app/group_outputs.hpp"
 
+#include "app/output_folder.hpp"
 #include "core/mpi_comm.hpp"
 
 namespace salto {
@@ -13,12 +14,17 @@ std::vector<GrainGroupSpec> group_specs(const PreparedRun& run) {
   return specs;
 }
 
+void point_group_outputs(const PreparedRun& run, std::vector<GrainGroup>& groups) {
+  for (std::size_t i = 0; i < groups.size(); ++i)
+    groups[i].recorder().set_output(run.groups[i].folder(run.output));
+}
+
 void open_group_outputs(const PreparedRun& run, std::vector<GrainGroup>& groups) {
   const std::vector<fs::path> keep = kept_by_continued_run(run);
   for (std::size_t i = 0; i < groups.size(); ++i) {
     const fs::path folder = run.groups[i].folder(run.output);
-    if (folder != run.output) open_output_folder(folder, keep);
-    groups[i].recorder().set_output(folder);
+    if (folder != run.output) clear_output_folder(folder, keep);
+    groups[i].recorder().resume_output();
   }
 }
 

@@ -15,9 +15,12 @@ namespace salto {
 // The groups of the run as the coupling builds them (one per GroupRun).
 std::vector<GrainGroupSpec> group_specs(const PreparedRun& run);
 
-// Collective: opens every group's folder (DIR/groups/NAME; the scene's own
-// grains write into DIR itself) and points its recorder there. A continued
-// run keeps the trajectories it appends to.
+// Points every group's recorder at its folder (DIR/groups/NAME; the scene's
+// own grains write into DIR itself); writes nothing, so a continued run's
+// groups can read their state before the run holds its folder.
+void point_group_outputs(const PreparedRun& run, std::vector<GrainGroup>& groups);
+// Collective, once the run holds its folder: clears every group's folder and
+// resumes what a continued run appends to (each group's trajectories).
 void open_group_outputs(const PreparedRun& run, std::vector<GrainGroup>& groups);
 // What a continued run keeps in its folders: the checkpoint it continues
 // from and the files it appends to (history, snapshots, each group's

@@ -12,6 +12,8 @@
 
 namespace {
 
+constexpr int kOutputFailed = 4; // a file of the run could not be written
+
 // -o "" would silently mean output/<case name>.
 std::string not_empty(const std::string& folder) {
   return folder.empty() ? "the output folder is an empty name" : "";
@@ -21,8 +23,7 @@ std::string not_empty(const std::string& folder) {
 struct CommandLine {
   CLI::App app{"salto: channel LES coupled with a Lagrangian saltation model"};
   salto::RunOptions options;
-  int jobs = 1;
-  bool separate = false;
+  salto::SweepOptions how;
   bool keys_tsv = false;
   CLI::App* run = nullptr;
   CLI::App* check = nullptr;
@@ -54,8 +55,20 @@ struct CommandLine {
                      "output folder (default output/<case name>)")
         ->check(not_empty);
     sweep->add_option("--set", options.overrides, "override a case key in every run");
-    sweep->add_option("-j,--jobs", jobs, "runs at a time")->check(CLI::Range(1, 256));
-    sweep->add_flag("--separate", separate,
+    sweep->add_flag("-q,--quiet", options.quiet, "no progress lines (of a --member run)");
+    sweep->add_option("-j,--jobs", how.jobs, "runs at a time")->check(CLI::Range(1, 256));
+    auto* list = sweep->add_flag("--list", how.list,
+                                 "print the members (index, folder, keys) and exit; nothing runs");
+    auto* member = sweep
+                       ->add_option("--member", how.member,
+                                    "run member I alone into DIR/run_NNN (a job array's task)")
+                       ->check(CLI::NonNegativeNumber);
+    auto* gather = sweep->add_flag("--gather", how.gather,
+                                   "write DIR/results.csv from the members' folders, run "
+                                   "elsewhere with --member");
+    list->excludes(member)->excludes(gather);
+    member->excludes(gather);
+    sweep->add_flag("--separate", how.separate,
                     "run every combination as its own process, even a sweep of particle keys "
                     "over a one-way LES (which otherwise runs as one LES with a group each)");
     keys = app.add_subcommand("keys", "list every case-file key as a Markdown table");
@@ -85,7 +98,7 @@ int dispatch(const CommandLine& cli, bool root) {
   try {
     if (cli.run->parsed()) return salto::run_case(cli.options);
     if (cli.check->parsed()) return salto::check_case(cli.options);
-    if (cli.sweep->parsed()) return salto::sweep_case(cli.options, cli.jobs, cli.separate);
+    if (cli.sweep->parsed()) return salto::sweep_case(cli.options, cli.how);
     if (cli.keys->parsed()) return root ? salto::print_case_keys(cli.keys_tsv) : 0;
   } catch (const salto::InputError& e) {
     if (root) std::fprintf(stderr, "salto: error: %s\n", e.what());
@@ -93,6 +106,23 @@ int dispatch(const CommandLine& cli, bool root) {
   } catch (const salto::NumericalError& e) {
     if (root) std::fprintf(stderr, "salto: numerical failure: %s\n", e.what());
     return 3;
+  } catch (const salto::OutputError& e) {
+    // Often one rank's alone (the root writes the text files): the others
+    // would wait for it in the next collective, so the job ends here.
+    std::fprintf(stderr,
+                 "salto: output failed: %s; the last checkpoint written is intact, and no "
+                 "temporary file is left of this write\n",
+                 e.what());
+    // A file whose close failed stays open inside HDF5, which would crash
+    // closing it again in MPI_Finalize: the process ends without either.
+    std::fflush(stderr);
+    MPI_Abort(MPI_COMM_WORLD, kOutputFailed);
+    return kOutputFailed;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "salto: error: out of memory (std::bad_alloc): this process could not "
+                         "get the memory the scene needs; lower flow.grid.* or particles.count, "
+                         "or run on more machines\n");
+    return 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "salto: error: %s\n", e.what());
     return 1;
@@ -109,6 +139,9 @@ int main(int argc, char** argv) {
   // progress lines (writes fail with EPIPE), not the simulation. Set after
   // PETSc, whose handler pop resets the signals to their defaults.
   std::signal(SIGPIPE, SIG_IGN);
+  // Past a file-size limit (ulimit -f) a write fails with EFBIG, which names
+  // the file (exit 4), instead of the signal killing the run without a word.
+  std::signal(SIGXFSZ, SIG_IGN);
   salto::install_stop_handlers();
   const bool root = salto::Comm().is_root();
   CommandLine cli;

@@ -8,10 +8,13 @@
 
 #include "app/build_info.hpp"
 #include "app/group_outputs.hpp"
+#include "app/output_folder.hpp"
+#include "app/retry_advice.hpp"
 #include "app/run_checkpoint.hpp"
 #include "app/run_support.hpp"
 #include "core/atomic_file.hpp"
 #include "core/checkpoint_clock.hpp"
+#include "core/errors.hpp"
 #include "core/hdf5_file.hpp"
 #include "core/json_writer.hpp"
 #include "core/mpi_comm.hpp"
@@ -136,7 +139,12 @@ int step_grains(const PreparedRun& run, const RunOptions& options, ParticleSyste
   CheckpointClock checkpoints(rs.checkpoint_wall_s);
   while (clock.running(system.time(), system.steps())) {
     const auto t0 = std::chrono::steady_clock::now();
-    system.step();
+    try {
+      system.step();
+    } catch (const NumericalError& e) {
+      throw NumericalError(
+          std::string(e.what()) + "; " + retry_advice(run, options, e.step_key, ""), e.step_key);
+    }
     step_s += seconds_since(t0);
     recorder.after_step(system);
     progress.update(system.steps(), system.time(), setup.dt, 0.0);
@@ -166,8 +174,6 @@ int run_particle_case(const PreparedRun& run, const RunOptions& options) {
   const auto sampler = make_sampler(rs.flow_mode, setup);
   ParticleSystem system(setup, *sampler, world.get());
   if (!continued) system.seed_particles();
-  open_output_folder(run.output, kept_by_continued_run(run));
-
   ParticleRecorder recorder(recorder_params_from_case(scene), setup, world.get());
   recorder.set_output(run.output);
   double step_s = 0.0; // wall time of the particle steps, those before a restart included
@@ -177,6 +183,9 @@ int run_particle_case(const PreparedRun& run, const RunOptions& options) {
     recorder.read_state(file, "grains/0/record");
     step_s = file.read_array("grains/0/group").at(2);
   }
+  // Every input is read and checked: the first write.
+  const OutputFolder folder(run.output, kept_by_continued_run(run), options.command_line());
+  recorder.resume_output();
   const int stopped = step_grains(run, options, system, recorder, step_s);
   const auto result = recorder.finish(system, run.output, step_s, setup.count * system.steps());
   const double wall_s = seconds_since(t_start);

@@ -10,6 +10,8 @@
 #include <optional>
 
 #include "app/group_outputs.hpp"
+#include "app/output_folder.hpp"
+#include "app/retry_advice.hpp"
 #include "app/run_checkpoint.hpp"
 #include "app/run_support.hpp"
 #include "core/checkpoint_clock.hpp"
@@ -264,20 +266,28 @@ int run_replay_case(const PreparedRun& run, const RunOptions& options) {
     for (std::size_t i = 0; i < groups.size(); ++i)
       place.active.push_back(record.loop[2 + i] != 0.0 ? 1 : 0);
   }
-  std::vector<fs::path> keep = kept_by_continued_run(run);
-  keep.emplace_back(run.settings.replay_file); // the stored LES may sit in the folder
-  open_output_folder(run.output, keep);
-  open_group_outputs(run, groups);
+  point_group_outputs(run, groups);
   if (!restart.empty()) {
     H5File file(restart, H5File::Mode::Read, world.get());
     for (std::size_t i = 0; i < groups.size(); ++i)
       groups[i].read_state(file, "grains/" + std::to_string(i), &levels, fp.roughness.height);
   }
+  // Every input is read and checked: the first write.
+  std::vector<fs::path> keep = kept_by_continued_run(run);
+  keep.emplace_back(run.settings.replay_file); // the stored LES may sit in the folder
+  const OutputFolder folder(run.output, keep, options.command_line());
+  open_group_outputs(run, groups);
   for (const auto& g : groups)
     place.step_cap.push_back(g.system()->steps() +
                              std::min(run.settings.steps, (1LL << 62) - g.system()->steps()));
   if (world.is_root() && !options.quiet) print_replay_header(run, groups, stored);
-  const int stopped = replay_groups(run, options, groups, stored, levels, place);
+  int stopped = 0;
+  try {
+    stopped = replay_groups(run, options, groups, stored, levels, place);
+  } catch (const NumericalError& e) {
+    throw NumericalError(std::string(e.what()) + "; " + retry_advice(run, options, e.step_key, ""),
+                         e.step_key);
+  }
   write_replay_checkpoint(run, groups, place);
   finish_replay(run, options, groups, seconds_since(t_start), stopped);
   return stopped ? stopped_exit_code(stopped) : 0;

@@ -43,19 +43,18 @@ std::string trimmed(std::string s) {
 } // namespace
 
 bool may_change_on_restart(const std::string& key) {
-  static const char* const kSchedule[] = {"case.name",
-                                          "run.end_time",
-                                          "run.steps",
-                                          "run.restart",
-                                          "run.checkpoint_interval",
-                                          "run.checkpoint_wall_interval",
-                                          "run.history_interval",
-                                          "run.snapshot_interval",
-                                          "run.progress_interval_s",
-                                          "run.write_fields",
-                                          "particles.end_time"};
+  static const char* const kSchedule[] = {
+      "case.name", "run.end_time", "run.steps", "run.restart", "run.checkpoint_interval",
+      "run.checkpoint_wall_interval", "run.history_interval", "run.snapshot_interval",
+      "run.progress_interval_s", "run.write_fields", "particles.end_time",
+      // The flow's step: a smaller one gets a run past
+      // a blow-up (what follows then differs).
+      "flow.time.cfl", "flow.time.dt_max", "flow.time.fixed_dt"};
   for (const char* k : kSchedule)
     if (key == k) return true;
+  // How the first part started its flow: a restart starts from the checkpoint,
+  // and may not name a state as well (so it drops these keys).
+  if (key.rfind("flow.init.", 0) == 0) return true;
   // A group's own end time: particles.group.NAME.end_time.
   const std::string group = "particles.group.", end = ".end_time";
   return key.rfind(group, 0) == 0 && key.size() > group.size() + end.size() &&

@@ -22,7 +22,9 @@ struct RunRecord {
 };
 
 // Keys a continued run may change: they schedule outputs and checkpoints, say
-// when to stop, or report progress; nothing computed depends on them.
+// when to stop or report progress, say how the first part started its flow
+// (flow.init.*), or bound the flow's step (a smaller one gets a run past a
+// blow-up; what follows then differs from the run uninterrupted).
 bool may_change_on_restart(const std::string& key);
 
 // Collective.

@@ -1,9 +1,10 @@
 #include "app/run_support.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
-#include <fstream>
 
+#include "app/scene_checks.hpp"
 #include "core/errors.hpp"
 #include "core/machine_memory.hpp"
 #include "core/mpi_comm.hpp"
@@ -38,45 +39,6 @@ RunSettings run_settings_from_case(const CaseFile& scene) {
   return r;
 }
 
-void open_output_folder(const fs::path& folder, const std::vector<fs::path>& keep) {
-  const Comm world;
-  std::string why;
-  if (world.is_root()) {
-    std::error_code ec;
-    fs::create_directories(folder, ec);
-    if (ec) {
-      why = ec.message();
-    } else {
-      for (const char* name :
-           {"summary.json", "profiles.csv", "history.csv", "fields.h5", "fields.xdmf",
-            "checkpoint.h5", "jumps.csv", "dispersion.csv", "particles.h5", "particles.xdmf",
-            "trajectories.csv", "snapshots.h5", "results.toml", "results.csv"}) {
-        const fs::path old = folder / name;
-        const bool kept = std::any_of(keep.begin(), keep.end(), [&](const fs::path& k) {
-          return fs::exists(k) && fs::equivalent(k, old, ec);
-        });
-        if (!kept) fs::remove(old, ec);
-      }
-      // Groups of an earlier run (their names may differ from this run's).
-      const fs::path groups = folder / "groups";
-      const bool holds_kept = std::any_of(keep.begin(), keep.end(), [&](const fs::path& k) {
-        const std::string inside = fs::weakly_canonical(k, ec).string();
-        const std::string top = fs::weakly_canonical(groups, ec).string() + "/";
-        return inside.rfind(top, 0) == 0;
-      });
-      if (fs::is_directory(groups, ec) && !holds_kept) fs::remove_all(groups, ec);
-      const fs::path probe = folder / ".salto_write_probe";
-      std::ofstream(probe) << "probe\n";
-      if (!fs::exists(probe) || fs::file_size(probe, ec) == 0)
-        why = "files cannot be written there";
-      fs::remove(probe, ec);
-    }
-  }
-  if (world.sum(static_cast<long long>(why.empty() ? 0 : 1)) > 0)
-    throw InputError("output folder '" + folder.string() + "' cannot be used (" +
-                     (why.empty() ? "see rank 0" : why) + "); choose another with -o");
-}
-
 FlowMode flow_mode_from_text(const std::string& text) {
   if (text == "les") return FlowMode::Les;
   if (text == "replay") return FlowMode::Replay;
@@ -105,6 +67,20 @@ namespace {
 // 2.7 kB per grain (its Basset history), 50 MB per process (MPI, PETSc, HDF5).
 constexpr double kBytesPerLesCell = 200.0, kBytesPerGrain = 3000.0, kBytesPerProcess = 50e6;
 
+// A group's collision cell table (cells of at least 1 d, 64 rows of them:
+// particles/cell_list.cpp) and its dispersion recorder (the origins alive at
+// once, 24 B a grain each, and 5 sums per lag), on the root.
+double grain_search_and_record_bytes(const GroupRun& g) {
+  constexpr double kCellBytesPerBedArea = 64.0 * 4.0; // B per d^2 of bed
+  const ParticleRunSetup& s = g.particles;
+  const auto [lx, lz] = seeded_footprint(g.scene, s.params);
+  const double cells = s.collisions ? kCellBytesPerBedArea * lx * lz : 0.0;
+  const double max_lag = static_cast<double>(g.scene.integer("particles.stats.max_lag"));
+  const double origins =
+      std::ceil(max_lag / static_cast<double>(g.scene.integer("particles.stats.origin_every")));
+  return cells + 24.0 * static_cast<double>(s.count) * origins + 40.0 * max_lag;
+}
+
 // One rank's memory before anything is allocated, by what its flow mode holds:
 // the LES's fields, a replay's two snapshots and the state they are read into
 // (counted as a third snapshot), or grains alone.
@@ -112,6 +88,8 @@ double estimated_bytes_per_rank(const PreparedRun& r) {
   const Comm world;
   double bytes =
       kBytesPerGrain * static_cast<double>(r.grain_count()) / world.size() + kBytesPerProcess;
+  for (const auto& g : r.groups)
+    bytes += grain_search_and_record_bytes(g) / world.size();
   if (r.settings.flow_mode == FlowMode::Les)
     bytes += kBytesPerLesCell * grid_spec_from_case(r.scene).cells() / world.size();
   if (r.settings.flow_mode == FlowMode::Replay) {
@@ -238,6 +216,7 @@ PreparedRun prepare_scene(const CaseFile& scene, const RunOptions& options) {
   r.particles = particle_setup_from_case(r.scene);
   collect_groups(r);
   check_groups(r);
+  check_scene_physics(r);
   check_channel(r);
   (void)r.scene.sweep_entries(); // a malformed [sweep] table is an input error too
   check_start_files(r);

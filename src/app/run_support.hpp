@@ -76,14 +76,6 @@ PreparedRun prepare(const RunOptions& options);
 // The same for a scene already loaded (options give the output folder).
 PreparedRun prepare_scene(const CaseFile& scene, const RunOptions& options);
 
-// Collective: creates the output folder and writes a probe file in it, so an
-// unwritable place fails now (InputError, exit 2), not at the first checkpoint.
-// salto's own outputs of an earlier run there are removed (but those in
-// `keep`: the checkpoint a run continues from, its history), so no stale file
-// sits beside the new ones.
-void open_output_folder(const std::filesystem::path& folder,
-                        const std::vector<std::filesystem::path>& keep = {});
-
 int run_flow_case(const PreparedRun& run, const RunOptions& options);
 int run_particle_case(const PreparedRun& run, const RunOptions& options);
 int run_replay_case(const PreparedRun& run, const RunOptions& options);

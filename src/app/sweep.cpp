@@ -15,9 +15,12 @@
 #include <string>
 #include <vector>
 
+#include "app/commands.hpp"
+#include "app/output_folder.hpp"
 #include "app/run_support.hpp"
 #include "core/atomic_file.hpp"
 #include "core/errors.hpp"
+#include "core/folder_lock.hpp"
 #include "core/mpi_comm.hpp"
 
 extern char** environ;
@@ -49,6 +52,16 @@ std::string csv_field(const std::string& text) {
     out += c;
   }
   return out + "\"";
+}
+
+// Each swept key with its values as TOML text.
+using SweepEntries = std::vector<std::pair<std::string, std::vector<std::string>>>;
+
+// A member's folder name in DIR: run_000, run_001, ...
+std::string member_name(std::size_t i) {
+  char name[32];
+  std::snprintf(name, sizeof name, "run_%03zu", i);
+  return name;
 }
 
 struct SweepRun {
@@ -140,8 +153,7 @@ void remove_run_folders(const fs::path& output, std::size_t from) {
 
 // DIR/results.csv: a row per combination, its key results from the
 // results.toml in its folder.
-void write_results_csv(const fs::path& output,
-                       const std::vector<std::pair<std::string, std::vector<std::string>>>& entries,
+void write_results_csv(const fs::path& output, const SweepEntries& entries,
                        const std::vector<SweepRun>& runs) {
   AtomicFile csv_file(output / "results.csv");
   std::ofstream& csv = csv_file.stream();
@@ -173,8 +185,7 @@ void write_results_csv(const fs::path& output,
 
 // A sweep of particle keys only over a one-way live LES needs one LES: the
 // combinations become grain groups of one run (groups/run_NNN).
-bool sweeps_groups(const PreparedRun& base,
-                   const std::vector<std::pair<std::string, std::vector<std::string>>>& entries) {
+bool sweeps_groups(const PreparedRun& base, const SweepEntries& entries) {
   if (base.settings.flow_mode != FlowMode::Les || base.scene.has_groups()) return false;
   if (base.scene.boolean("particles.two_way")) return false;
   for (const auto& [key, values] : entries)
@@ -183,8 +194,7 @@ bool sweeps_groups(const PreparedRun& base,
   return true;
 }
 
-int sweep_as_groups(const RunOptions& options, const PreparedRun& base,
-                    const std::vector<std::pair<std::string, std::vector<std::string>>>& entries,
+int sweep_as_groups(const RunOptions& options, const PreparedRun& base, const SweepEntries& entries,
                     std::vector<SweepRun>& runs) {
   const Comm world;
   CaseFile scene = base.scene;
@@ -193,8 +203,7 @@ int sweep_as_groups(const RunOptions& options, const PreparedRun& base,
     for (std::size_t k = 0; k < entries.size(); ++k)
       keys.emplace_back(entries[k].first.substr(std::string("particles.").size()),
                         runs[i].values[k]);
-    char name[32];
-    std::snprintf(name, sizeof name, "run_%03zu", i);
+    const std::string name = member_name(i);
     scene.add_group(name, keys);
     runs[i].folder = base.output / "groups" / name;
   }
@@ -206,8 +215,10 @@ int sweep_as_groups(const RunOptions& options, const PreparedRun& base,
                  "salto sweep: %zu combinations of particle keys over one one-way LES: one run "
                  "with a grain group each (%s/groups/run_NNN) on %d rank(s)\n",
                  runs.size(), base.output.string().c_str(), world.size());
+  // The LES run holds this folder again (its own lock, the same process).
+  const OutputFolder folder(base.output, {}, "salto sweep " + shell_quoted(options.case_path));
   // Folders of an earlier sweep run as separate processes would read as this one's.
-  if (world.is_root() && fs::is_directory(base.output)) remove_run_folders(base.output, 0);
+  if (world.is_root()) remove_run_folders(base.output, 0);
   const int rc = run_flow_case(run, o);
   for (auto& r : runs)
     r.status = rc;
@@ -218,22 +229,87 @@ int sweep_as_groups(const RunOptions& options, const PreparedRun& base,
   return rc;
 }
 
-} // namespace
+// DIR/run_NNN/exit_code: how a member ended, for --gather.
+void write_exit_code(const fs::path& folder, int code) {
+  std::error_code ec;
+  fs::create_directories(folder, ec);
+  AtomicFile file(folder / "exit_code");
+  file.stream() << code << "\n";
+  file.commit();
+}
 
-int sweep_case(const RunOptions& options, int jobs, bool separate) {
-  const Comm world;
-  const PreparedRun base = prepare(options);
-  const auto entries = base.scene.sweep_entries();
-  if (entries.empty()) throw InputError(options.case_path + ": no [sweep] table to expand");
-  std::vector<SweepRun> runs;
-  for (auto& values : sweep_combinations(options, base.scene))
-    runs.push_back(SweepRun{std::move(values), {}, -1, -1});
-  if (!separate && sweeps_groups(base, entries))
-    return sweep_as_groups(options, base, entries, runs);
-  if (world.size() > 1)
+int read_exit_code(const fs::path& folder) {
+  std::ifstream in(folder / "exit_code");
+  int code = -1;
+  return (in >> code) ? code : -1; // -1: the member has not ended (or never ran)
+}
+
+// The members, one a line: index, folder, the swept keys (stdout, root).
+int list_members(const SweepEntries& entries, const std::vector<SweepRun>& runs) {
+  if (!Comm().is_root()) return 0;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    std::printf("%zu\t%s", i, runs[i].folder.filename().c_str());
+    for (std::size_t k = 0; k < entries.size(); ++k)
+      std::printf("\t%s", shell_quoted(entries[k].first + "=" + runs[i].values[k]).c_str());
+    std::printf("\n");
+  }
+  return 0;
+}
+
+// One member as `salto run` would run it, its exit code kept in its folder
+// (but when the folder is another run's: that run keeps its own).
+int run_member(const RunOptions& options, const SweepEntries& entries,
+               const std::vector<SweepRun>& runs, long long index) {
+  if (index >= static_cast<long long>(runs.size()))
+    throw InputError("--member " + std::to_string(index) + ": the sweep has " +
+                     std::to_string(runs.size()) + " members (0 to " +
+                     std::to_string(runs.size() - 1) + "; --list prints them)");
+  const SweepRun& r = runs[static_cast<std::size_t>(index)];
+  RunOptions o = options;
+  o.output_dir = r.folder.string();
+  for (std::size_t k = 0; k < entries.size(); ++k)
+    o.overrides.push_back(entries[k].first + "=" + r.values[k]);
+  const bool root = Comm().is_root();
+  try {
+    const int code = run_case(o);
+    if (root) write_exit_code(r.folder, code);
+    return code;
+  } catch (const FolderInUse&) {
+    throw;
+  } catch (const InputError&) {
+    if (root) write_exit_code(r.folder, 2);
+    throw;
+  } catch (const NumericalError&) {
+    if (root) write_exit_code(r.folder, 3);
+    throw;
+  }
+}
+
+// DIR/results.csv from the members' folders, as the sweep run here writes it.
+int gather_members(const fs::path& output, const SweepEntries& entries,
+                   std::vector<SweepRun>& runs) {
+  if (!Comm().is_root()) return 0;
+  if (!fs::is_directory(output))
+    throw InputError("--gather: '" + output.string() + "' is not a folder of the sweep's members");
+  const FolderLock lock(output, "salto sweep --gather");
+  int missing = 0;
+  for (auto& r : runs)
+    if ((r.status = read_exit_code(r.folder)) < 0) ++missing;
+  write_results_csv(output, entries, runs);
+  std::fprintf(stderr, "salto sweep: results of %zu members in %s", runs.size(),
+               (output / "results.csv").c_str());
+  if (missing > 0) std::fprintf(stderr, " (%d not ended: exit_code -1)", missing);
+  std::fprintf(stderr, "\n");
+  return missing == 0 ? 0 : 1;
+}
+
+// The combinations run here as processes, `jobs` at a time.
+int sweep_here(const RunOptions& options, const PreparedRun& base, const SweepEntries& entries,
+               std::vector<SweepRun>& runs, int jobs) {
+  if (Comm().size() > 1)
     throw InputError("salto sweep runs these cases as separate processes (only a sweep of "
                      "particle keys over a one-way LES runs as one): start it without mpirun");
-  open_output_folder(base.output);
+  const OutputFolder folder(base.output, {}, "salto sweep " + shell_quoted(options.case_path));
   // Folders of a larger earlier sweep here would read as this sweep's runs.
   remove_run_folders(base.output, runs.size());
   const std::vector<std::string> env = child_environment();
@@ -244,9 +320,6 @@ int sweep_case(const RunOptions& options, int jobs, bool separate) {
   while (done < runs.size()) {
     while (running < static_cast<std::size_t>(jobs) && next < runs.size()) {
       SweepRun& r = runs[next];
-      char name[32];
-      std::snprintf(name, sizeof name, "run_%03zu", next);
-      r.folder = base.output / name;
       std::vector<std::string> args = {"salto",           "run", options.case_path, "-o",
                                        r.folder.string(), "-q"};
       for (const auto& o : options.overrides)
@@ -254,6 +327,7 @@ int sweep_case(const RunOptions& options, int jobs, bool separate) {
       for (std::size_t k = 0; k < entries.size(); ++k)
         args.insert(args.end(), {"--set", entries[k].first + "=" + r.values[k]});
       fs::create_directories(r.folder);
+      fs::remove(r.folder / "exit_code");
       r.pid = spawn(args, env, r.folder / "stderr.log");
       ++running;
       ++next;
@@ -264,6 +338,7 @@ int sweep_case(const RunOptions& options, int jobs, bool separate) {
     for (auto& r : runs)
       if (r.pid == pid) {
         r.status = WIFEXITED(status) ? WEXITSTATUS(status) : 1;
+        write_exit_code(r.folder, r.status);
         --running;
         ++done;
         if (r.status != 0) ++failures;
@@ -274,6 +349,23 @@ int sweep_case(const RunOptions& options, int jobs, bool separate) {
   write_results_csv(base.output, entries, runs);
   std::fprintf(stderr, "salto sweep: results in %s\n", (base.output / "results.csv").c_str());
   return failures == 0 ? 0 : 1;
+}
+
+} // namespace
+
+int sweep_case(const RunOptions& options, const SweepOptions& how) {
+  const PreparedRun base = prepare(options);
+  const SweepEntries entries = base.scene.sweep_entries();
+  if (entries.empty()) throw InputError(options.case_path + ": no [sweep] table to expand");
+  std::vector<SweepRun> runs;
+  for (auto& values : sweep_combinations(options, base.scene))
+    runs.push_back(SweepRun{std::move(values), base.output / member_name(runs.size()), -1, -1});
+  if (how.list) return list_members(entries, runs);
+  if (how.member >= 0) return run_member(options, entries, runs, how.member);
+  if (how.gather) return gather_members(base.output, entries, runs);
+  if (!how.separate && sweeps_groups(base, entries))
+    return sweep_as_groups(options, base, entries, runs);
+  return sweep_here(options, base, entries, runs, how.jobs);
 }
 
 } // namespace salto

@@ -16,8 +16,9 @@ public:
   AtomicFile& operator=(const AtomicFile&) = delete;
 
   [[nodiscard]] std::ofstream& stream() { return out_; }
-  // Flushes, checks every write succeeded (throws std::runtime_error naming the
-  // file otherwise) and renames the temporary over the target.
+  // Flushes, checks every write succeeded (throws OutputError naming the file
+  // otherwise; the destructor then removes the temporary) and renames the
+  // temporary over the target.
   void commit();
 
 private:

@@ -226,6 +226,55 @@ std::string CaseFile::where(const std::string& key) const {
   return overridden_.count(key) ? "--set " + key : origin_;
 }
 
+namespace {
+// A key's value against its schema entry: kind, range, choices (an integer
+// where a float is expected becomes one); InputError from `at` otherwise.
+void check_value(toml::value& v, const KeySpec& spec, const std::string& key,
+                 const std::string& at) {
+  const std::string expected = describe_expected(spec);
+  auto fail = [&](const std::string& got) {
+    throw InputError(at + ": key '" + key + "' is " + got + "; expected " + expected);
+  };
+  switch (spec.kind) {
+  case KeyKind::Integer: {
+    if (!v.is_integer()) fail(type_name(v));
+    const auto x = static_cast<double>(v.as_integer());
+    if (x < spec.min || x > spec.max) fail(std::to_string(v.as_integer()));
+    break;
+  }
+  case KeyKind::Float: {
+    if (v.is_integer()) v = toml::value(static_cast<double>(v.as_integer()));
+    if (!v.is_floating()) fail(type_name(v));
+    const double x = v.as_floating();
+    if (!std::isfinite(x) || x < spec.min || x > spec.max) fail(toml::format(v));
+    break;
+  }
+  case KeyKind::Boolean:
+    if (!v.is_boolean()) fail(type_name(v));
+    break;
+  case KeyKind::String: {
+    if (!v.is_string()) fail(type_name(v));
+    const auto& s = v.as_string().str;
+    if (!spec.choices.empty() &&
+        std::find(spec.choices.begin(), spec.choices.end(), s) == spec.choices.end())
+      fail("\"" + s + "\"");
+    break;
+  }
+  case KeyKind::StringList: {
+    if (!v.is_array()) fail(type_name(v));
+    for (const auto& item : v.as_array()) {
+      if (!item.is_string()) fail("a list holding " + type_name(item));
+      const auto& s = item.as_string().str;
+      if (!spec.choices.empty() &&
+          std::find(spec.choices.begin(), spec.choices.end(), s) == spec.choices.end())
+        fail("a list holding \"" + s + "\"");
+    }
+    break;
+  }
+  }
+}
+} // namespace
+
 void CaseFile::validate_and_fill_defaults() {
   std::vector<std::string> present;
   try {
@@ -233,53 +282,17 @@ void CaseFile::validate_and_fill_defaults() {
   } catch (const InputError& e) {
     throw InputError(origin_ + ": " + e.what());
   }
+  if (given_.empty()) given_.insert(present.begin(), present.end()); // before any default
   for (const auto& key : present) {
     const KeySpec* spec = find_key_spec(key);
-    if (!spec) throw InputError(where(key) + ": unknown key '" + key + "'");
+    if (!spec) {
+      const std::string near = nearest_key(key);
+      throw InputError(where(key) + ": unknown key '" + key + "'" +
+                       (near.empty() ? "" : "; did you mean '" + near + "'?"));
+    }
     toml::value* found = find_or_null(root_, key);
     if (!found) throw InputError(where(key) + ": key '" + key + "' is malformed");
-    toml::value& v = *found;
-    const std::string expected = describe_expected(*spec);
-    auto fail = [&](const std::string& got) {
-      throw InputError(where(key) + ": key '" + key + "' is " + got + "; expected " + expected);
-    };
-    switch (spec->kind) {
-    case KeyKind::Integer: {
-      if (!v.is_integer()) fail(type_name(v));
-      const auto x = static_cast<double>(v.as_integer());
-      if (x < spec->min || x > spec->max) fail(std::to_string(v.as_integer()));
-      break;
-    }
-    case KeyKind::Float: {
-      if (v.is_integer()) v = toml::value(static_cast<double>(v.as_integer()));
-      if (!v.is_floating()) fail(type_name(v));
-      const double x = v.as_floating();
-      if (!std::isfinite(x) || x < spec->min || x > spec->max) fail(toml::format(v));
-      break;
-    }
-    case KeyKind::Boolean:
-      if (!v.is_boolean()) fail(type_name(v));
-      break;
-    case KeyKind::String: {
-      if (!v.is_string()) fail(type_name(v));
-      const auto& s = v.as_string().str;
-      if (!spec->choices.empty() &&
-          std::find(spec->choices.begin(), spec->choices.end(), s) == spec->choices.end())
-        fail("\"" + s + "\"");
-      break;
-    }
-    case KeyKind::StringList: {
-      if (!v.is_array()) fail(type_name(v));
-      for (const auto& item : v.as_array()) {
-        if (!item.is_string()) fail("a list holding " + type_name(item));
-        const auto& s = item.as_string().str;
-        if (!spec->choices.empty() &&
-            std::find(spec->choices.begin(), spec->choices.end(), s) == spec->choices.end())
-          fail("a list holding \"" + s + "\"");
-      }
-      break;
-    }
-    }
+    check_value(*found, *spec, key, where(key));
   }
   for (const auto& spec : case_schema())
     if (!find_or_null(root_, spec.key))
@@ -290,6 +303,14 @@ void CaseFile::validate_and_fill_defaults() {
 bool CaseFile::has_groups() const {
   return find_or_null(const_cast<toml::value&>(root_), "particles.group") != nullptr;
 }
+
+namespace {
+// "; did you mean 'KEY'?" for a group's unknown key, as a group writes it.
+std::string group_key_hint(const std::string& key) {
+  const std::string near = nearest_key(key, "particles.");
+  return near.empty() ? "" : "; did you mean '" + near.substr(10) + "'?";
+}
+} // namespace
 
 std::vector<CaseFile::Group> CaseFile::groups() const {
   std::vector<Group> out;
@@ -312,7 +333,7 @@ std::vector<CaseFile::Group> CaseFile::groups() const {
     check_case_name(name, at, "name");
     for (const auto& g : out)
       if (g.name == name) throw InputError(at + ": the name '" + name + "' is taken already");
-    Group group{name, base};
+    Group group{name, base, {}};
     CaseFile& scene = group.scene;
     scene.origin_ = origin_ + " (group '" + name + "')";
     toml::value keys = item;
@@ -327,11 +348,13 @@ std::vector<CaseFile::Group> CaseFile::groups() const {
       if (key == "particles.group") throw InputError(at + ": a group cannot hold groups");
       if (!find_key_spec(key))
         throw InputError(at + " ('" + name + "'): unknown key '" + key.substr(10) +
-                         "'; a group sets particles.* keys, written without 'particles.'");
+                         "'; a group sets particles.* keys, written without 'particles.'" +
+                         group_key_hint(key));
       find_or_create(scene.root_, key, scene.origin_) =
           *find_or_null(keys, key.substr(std::string("particles.").size()));
     }
     scene.validate_and_fill_defaults();
+    group.keys = present;
     out.push_back(std::move(group));
   }
   return out;

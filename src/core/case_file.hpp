@@ -42,6 +42,8 @@ public:
   // Sets one dotted key to a TOML-parsed value (a bare word becomes a string);
   // an inline table sets each of its keys.
   void set(const std::string& dotted_key, const std::string& value_text);
+  // The keys the file and --set gave (before defaults were filled in).
+  [[nodiscard]] const std::set<std::string>& given_keys() const { return given_; }
   // Where a key's value came from, for messages: the file, or "--set KEY".
   [[nodiscard]] std::string where(const std::string& key) const;
 
@@ -53,11 +55,13 @@ private:
   toml::value root_;
   std::string origin_;
   std::set<std::string> overridden_; // keys given by --set
+  std::set<std::string> given_;      // keys given by the file or --set
 };
 
 struct CaseFile::Group {
   std::string name; // names DIR/groups/NAME
   CaseFile scene;
+  std::vector<std::string> keys; // the particles.* keys the group sets
 };
 
 // Splits a "key=value" override; throws InputError when there is no '='.

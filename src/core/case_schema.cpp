@@ -1,5 +1,6 @@
 #include "core/case_schema.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -267,6 +268,36 @@ std::string describe_expected(const KeySpec& spec) {
     what += "}";
   }
   return what;
+}
+
+namespace {
+// Levenshtein distance: insertions, deletions and substitutions.
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j)
+    row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1] ? 1 : 0)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+} // namespace
+
+std::string nearest_key(const std::string& unknown, const std::string& prefix) {
+  const KeySpec* best = nullptr;
+  std::size_t best_distance = unknown.size() / 3 + 1;
+  for (const auto& spec : case_schema()) {
+    if (spec.key.rfind(prefix, 0) != 0) continue;
+    const std::size_t d = edit_distance(unknown, spec.key);
+    if (d < best_distance) best = &spec, best_distance = d;
+  }
+  return best ? best->key : "";
 }
 
 } // namespace salto

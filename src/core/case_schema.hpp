@@ -22,6 +22,9 @@ struct KeySpec {
 
 const std::vector<KeySpec>& case_schema();
 const KeySpec* find_key_spec(const std::string& dotted_key);
+// The schema key nearest to an unknown one by edit distance (within a third
+// of its length), among those starting with `prefix`; "" when none is near.
+std::string nearest_key(const std::string& unknown, const std::string& prefix = "");
 std::string describe_expected(const KeySpec& spec);
 
 } // namespace salto

@@ -1,5 +1,8 @@
 #include "core/hdf5_file.hpp"
 
+#include <sys/resource.h>
+#include <sys/statvfs.h>
+
 #include <cmath>
 #include <filesystem>
 #include <stdexcept>
@@ -8,6 +11,28 @@
 #include "core/mpi_comm.hpp"
 
 namespace salto {
+
+namespace {
+// HDF5 says little of why a write failed, and the MPI-IO layer under it
+// clears errno on its way out: the two causes a user can mend are looked up.
+std::string why_not_written(const std::string& path) {
+  struct rlimit limit {};
+  if (getrlimit(RLIMIT_FSIZE, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY) {
+    std::error_code ec;
+    if (std::filesystem::file_size(path, ec) + (1U << 20) > limit.rlim_cur)
+      return "the file-size limit (ulimit -f) of " +
+             std::to_string(static_cast<unsigned long long>(limit.rlim_cur)) + " bytes";
+  }
+  const std::filesystem::path folder = std::filesystem::path(path).parent_path();
+  struct statvfs fs {};
+  if (statvfs(folder.empty() ? "." : folder.c_str(), &fs) == 0 &&
+      static_cast<double>(fs.f_bavail) * static_cast<double>(fs.f_frsize) < 1048576.0)
+    return "no space left on the device";
+  if (!std::filesystem::is_directory(folder.empty() ? "." : folder)) return "its folder is gone";
+  const std::string reason = system_reason();
+  return reason.empty() ? "the HDF5 library refused it" : reason;
+}
+} // namespace
 
 H5File::H5File(const std::string& path, Mode mode, MPI_Comm comm) : comm_(comm), path_(path) {
   H5Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
@@ -19,7 +44,7 @@ H5File::H5File(const std::string& path, Mode mode, MPI_Comm comm) : comm_(comm),
           : H5Fopen(path.c_str(), mode == Mode::Append ? H5F_ACC_RDWR : H5F_ACC_RDONLY, fapl.get());
   if (id < 0) {
     if (mode == Mode::Read) throw InputError(path + ": cannot open as an HDF5 file");
-    throw std::runtime_error(path + ": cannot create the HDF5 file");
+    throw OutputError(path + ": cannot create the file (" + why_not_written(path) + ")");
   }
   file_ = H5Handle(id, H5Fclose);
 }
@@ -62,7 +87,9 @@ void H5File::write_field(const std::string& name, const Field3& f, int ny_extent
   H5Handle dset(H5Dcreate2(file_.get(), name.c_str(), H5T_NATIVE_DOUBLE, space.get(), lcpl.get(),
                            H5P_DEFAULT, H5P_DEFAULT),
                 H5Dclose);
-  if (!dset.valid()) throw std::runtime_error(path_ + ": cannot create dataset " + name);
+  if (!dset.valid())
+    throw OutputError(path_ + ": cannot create dataset " + name + " (" + why_not_written(path_) +
+                      ")");
   std::vector<double> buffer(static_cast<std::size_t>(g.nz_local) * ny_extent * g.nx);
   std::size_t n = 0;
   for (int k = 0; k < g.nz_local; ++k)
@@ -73,7 +100,8 @@ void H5File::write_field(const std::string& name, const Field3& f, int ny_extent
   H5Handle dxpl = collective_transfer();
   if (H5Dwrite(dset.get(), H5T_NATIVE_DOUBLE, sel.mem_space.get(), sel.file_space.get(), dxpl.get(),
                buffer.data()) < 0)
-    throw std::runtime_error(path_ + ": cannot write dataset " + name);
+    throw OutputError(path_ + ": cannot write dataset " + name + " (" + why_not_written(path_) +
+                      ")");
 }
 
 H5Handle H5File::open_dataset(const std::string& name) const {
@@ -154,7 +182,9 @@ void H5File::write_rows(const std::string& name, const double* values, std::size
   H5Handle dset(H5Dcreate2(file_.get(), name.c_str(), H5T_NATIVE_DOUBLE, space.get(), lcpl.get(),
                            H5P_DEFAULT, H5P_DEFAULT),
                 H5Dclose);
-  if (!dset.valid()) throw std::runtime_error(path_ + ": cannot create dataset " + name);
+  if (!dset.valid())
+    throw OutputError(path_ + ": cannot create dataset " + name + " (" + why_not_written(path_) +
+                      ")");
   if (count == 0) return; // every rank knows: nothing to write
   // Rank 0 writes; the others take part in the collective call with nothing.
   int rank = 0;
@@ -168,7 +198,8 @@ void H5File::write_rows(const std::string& name, const double* values, std::size
   H5Handle dxpl = collective_transfer();
   if (H5Dwrite(dset.get(), H5T_NATIVE_DOUBLE, mem_space.get(), file_space.get(), dxpl.get(),
                values) < 0)
-    throw std::runtime_error(path_ + ": cannot write dataset " + name);
+    throw OutputError(path_ + ": cannot write dataset " + name + " (" + why_not_written(path_) +
+                      ")");
 }
 
 std::vector<double> H5File::read_array(const std::string& name) {
@@ -212,16 +243,38 @@ bool H5File::has(const std::string& name) const {
   return H5Lexists(file_.get(), name.c_str(), H5P_DEFAULT) > 0;
 }
 
+void H5File::close() {
+  const hid_t id = file_.release();
+  if (id >= 0 && H5Fclose(id) < 0)
+    throw OutputError(path_ + ": cannot finish the file (" + why_not_written(path_) + ")");
+}
+
 void write_hdf5_atomically(const std::string& path, MPI_Comm comm,
                            const std::function<void(H5File&)>& write) {
   const std::string tmp = path + ".tmp";
-  {
+  try {
+    errno = 0;
     H5File f(tmp, H5File::Mode::Create, comm);
     write(f);
+    f.close();
+  } catch (...) {
+    // A failed write leaves the file it replaces, and no temporary beside it.
+    std::error_code ignored;
+    if (Comm(comm).is_root()) std::filesystem::remove(tmp, ignored);
+    throw;
   }
-  MPI_Barrier(comm);
-  if (Comm(comm).is_root()) std::filesystem::rename(tmp, path);
-  MPI_Barrier(comm);
+  std::string why; // the root's rename
+  if (Comm(comm).is_root()) {
+    std::error_code ec;
+    std::filesystem::rename(tmp, path, ec);
+    if (ec) {
+      why = ec.message();
+      std::filesystem::remove(tmp, ec);
+    }
+  }
+  if (Comm(comm).sum(static_cast<long long>(why.empty() ? 0 : 1)) > 0)
+    throw OutputError(path + ": cannot put the written file in place (" +
+                      (why.empty() ? "see rank 0" : why) + ")");
 }
 
 } // namespace salto

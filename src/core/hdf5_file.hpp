@@ -36,6 +36,12 @@ public:
     if (id_ >= 0 && close_) close_(id_);
     id_ = -1;
   }
+  // The id, no longer closed by this handle.
+  [[nodiscard]] hid_t release() {
+    const hid_t id = id_;
+    id_ = -1;
+    return id;
+  }
 
 private:
   hid_t id_ = -1;
@@ -69,6 +75,9 @@ public:
   [[nodiscard]] double read_scalar(const std::string& name);
   [[nodiscard]] bool has(const std::string& name) const;
   [[nodiscard]] hid_t id() const { return file_.get(); }
+  // Closes the file now, so that what the close writes can fail aloud
+  // (OutputError naming the file); the destructor cannot say.
+  void close();
 
 private:
   // Rows of `cols` values, `count` values in all (the same on every rank);

@@ -32,6 +32,7 @@ ParticleRunSetup particle_setup_in_channel(const ParticleRunSetup& scene_setup,
   for (int r = 0; r < grid.nranks; ++r)
     s.slab_bounds.push_back(grid.slab_starts[r] * grid.dz / d_over_h);
   s.slab_bounds.push_back(s.lz);
+  s.top = (grid.y_face.back() - grid.y_face.front()) / d_over_h - 0.5;
   return s;
 }
 

@@ -17,6 +17,18 @@ std::string group(int n) {
 }
 } // namespace
 
+void check_snapshots_to_continue(const std::string& path, long long keep, MPI_Comm comm) {
+  if (!std::filesystem::exists(path))
+    throw InputError(path + ": a continued run appends to the " + std::to_string(keep) +
+                     " snapshots it held at the checkpoint, and it is missing: continue in the "
+                     "run's own output folder");
+  H5File f(path, H5File::Mode::Read, comm);
+  const std::size_t have = f.read_array("times").size();
+  if (static_cast<long long>(have) < keep)
+    throw InputError(path + ": holds " + std::to_string(have) + " snapshots, fewer than the " +
+                     std::to_string(keep) + " of the checkpoint the run continues from");
+}
+
 SnapshotWriter::SnapshotWriter(std::string path, const ChannelGrid& g, MPI_Comm comm,
                                double roughness_height)
     : path_(std::move(path)), g_(g), comm_(comm) {
@@ -29,16 +41,9 @@ SnapshotWriter::SnapshotWriter(std::string path, const ChannelGrid& g, MPI_Comm 
 SnapshotWriter::SnapshotWriter(std::string path, const ChannelGrid& g, MPI_Comm comm,
                                long long keep)
     : path_(std::move(path)), g_(g), comm_(comm) {
-  if (!std::filesystem::exists(path_))
-    throw InputError(path_ + ": a continued run appends to the " + std::to_string(keep) +
-                     " snapshots it held at the checkpoint, and it is missing: continue in the "
-                     "run's own output folder");
+  check_snapshots_to_continue(path_, keep, comm_);
   H5File f(path_, H5File::Mode::Append, comm_);
   times_ = f.read_array("times");
-  if (static_cast<long long>(times_.size()) < keep)
-    throw InputError(path_ + ": holds " + std::to_string(times_.size()) +
-                     " snapshots, fewer than the " + std::to_string(keep) +
-                     " of the checkpoint the run continues from");
   for (auto n = static_cast<int>(times_.size()) - 1; n >= keep; --n)
     H5Ldelete(f.id(), group(n).c_str(), H5P_DEFAULT);
   times_.resize(static_cast<std::size_t>(keep));

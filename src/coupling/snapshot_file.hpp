@@ -14,6 +14,10 @@
 
 namespace salto {
 
+// InputError unless `path` holds the `keep` snapshots a continued run appends
+// to; reads only (collective).
+void check_snapshots_to_continue(const std::string& path, long long keep, MPI_Comm comm);
+
 class SnapshotWriter {
 public:
   SnapshotWriter(std::string path, const ChannelGrid& g, MPI_Comm comm,

@@ -326,8 +326,7 @@ void ChannelFlow::step_with_dt(double dt) {
   if (!std::isfinite(last_cfl_) || last_cfl_ > 10.0)
     throw NumericalError("CFL " + short_number(last_cfl_) + " at step " +
                          std::to_string(state_.step) + ", t = " + short_number(state_.time) +
-                         ": the flow has blown up; lower flow.time.cfl or flow.time.fixed_dt "
-                         "(or restart from the last checkpoint with a smaller step)");
+                         ": the flow has blown up; lower flow.time.cfl or flow.time.fixed_dt");
 }
 
 void ChannelFlow::step() {

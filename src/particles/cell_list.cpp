@@ -9,6 +9,10 @@ namespace {
 
 using Pairs = std::vector<std::pair<int, int>>;
 
+// Cell rows a search keeps at least (grains within 64 cut-offs of the lowest
+// have rows of their own: every saltation height).
+constexpr double kMinRows = 64.0;
+
 // The grains binned in cells of at least the cut-off, periodic in x and z,
 // counting-sorted by cell so that each cell's grains lie together.
 struct CellGrid {
@@ -29,7 +33,7 @@ struct CellGrid {
     const double zw = p.z() - box.lz * std::floor(p.z() / box.lz);
     ix = std::min(ncx - 1, static_cast<int>(xw / cx));
     iz = std::min(ncz - 1, static_cast<int>(zw / cz));
-    iy = std::min(ncy - 1, static_cast<int>((p.y() - y_min) / cutoff));
+    iy = static_cast<int>(std::min<double>(ncy - 1, (p.y() - y_min) / cutoff));
   }
   // The grains of cells lo..hi (each at most one outside [0, ncx)) of the
   // x-row (iy, iz): one contiguous stretch of the cell order unless the row
@@ -155,7 +159,14 @@ std::vector<std::pair<int, int>> neighbour_pairs(const std::vector<Vec3>& positi
   // At least 3 cells per periodic direction so the 27 neighbours are distinct.
   int ncx = std::max(1, static_cast<int>(box.lx / cutoff));
   int ncz = std::max(1, static_cast<int>(box.lz / cutoff));
-  const int ncy = std::max(1, static_cast<int>((y_max - y_min) / cutoff) + 1);
+  // Rows of the cut-off's height up from the lowest grain; the last row holds
+  // every grain above. Its grains are still binned in x and z, and the pair
+  // test is on distances, so the bound changes no pair: it keeps a grain far
+  // above the rest from costing a table of empty cells (memory and time).
+  const double rows_wanted = (y_max - y_min) / cutoff + 1.0;
+  const double max_rows = std::max(
+      kMinRows, 4.0 * n / std::max(1.0, std::floor(box.lx / cutoff) * std::floor(box.lz / cutoff)));
+  const int ncy = std::max(1, static_cast<int>(std::min(rows_wanted, max_rows)));
   // A search from a few active particles would spend its time building a table
   // of mostly empty cells: there, cells grow in x and z until there are no more
   // of them than particles (still at least 3 a direction).

@@ -154,8 +154,30 @@ void GrainCheckpoint::read(ParticleSystem& grains, H5File& file, const std::stri
         for (std::size_t p = 0; p < rows.size(); ++p)
           c[p] = static_cast<Int>(whole(g + name, all[rows[p]]));
       });
+  refuse_grains_outside(grains, g);
   read_basset(grains, file, g, rows, total);
   read_clock_and_tallies(grains, file, at);
+}
+
+void GrainCheckpoint::refuse_grains_outside(const ParticleSystem& grains, const std::string& g) {
+  // A centre half a diameter below the crests is inside the bed's spheres.
+  constexpr double kLowest = -0.5;
+  long long outside = 0;
+  double worst = 0.0;
+  const std::vector<double>& y = grains.store_.y;
+  for (double height : y)
+    if (height < kLowest || height > grains.setup_.top)
+      if (outside++ == 0) worst = height;
+  const Comm comm(grains.comm_);
+  if (comm.sum(outside) == 0) return;
+  const double top = grains.setup_.top;
+  throw InputError("checkpoint: '" + g + "y' puts " + std::to_string(comm.sum(outside)) +
+                   " grain(s) outside the flow (one at " + short_number(worst) +
+                   " d above the crests; a grain centre lies between " + short_number(kLowest) +
+                   " d and " +
+                   (top < 1e299 ? short_number(top) + " d, the channel's top"
+                                : std::string("any height above")) +
+                   "): a corrupt or foreign file");
 }
 
 void GrainCheckpoint::read_basset(ParticleSystem& grains, H5File& file, const std::string& g,
@@ -250,13 +272,17 @@ void ParticleRecorder::read_state(H5File& file, const std::string& at) {
             " bytes it had at the checkpoint, and it " +
             (ec ? std::string("is missing") : "has " + std::to_string(have)) +
             ": continue in the run's own output folder";
-    if (why.empty() && trace_bytes > 0) {
-      std::filesystem::resize_file(trace_path_, trace_bytes);
-      trace_.open(trace_path_, std::ios::app);
-      trace_.precision(9);
-    }
   }
   refuse_on_all(comm, why);
+  resume_trace_bytes_ = trace_bytes;
+}
+
+void ParticleRecorder::resume_output() {
+  if (!Comm(comm_).is_root() || resume_trace_bytes_ == 0) return;
+  std::filesystem::resize_file(trace_path_, resume_trace_bytes_);
+  trace_.open(trace_path_, std::ios::app);
+  trace_.precision(9);
+  resume_trace_bytes_ = 0;
 }
 
 } // namespace salto

@@ -30,6 +30,9 @@ private:
                                                const std::string& g, std::size_t total);
   static void read_basset(ParticleSystem& grains, H5File& file, const std::string& g,
                           const std::vector<std::size_t>& rows, std::size_t total);
+  // InputError when a grain read lies below the bed or above the flow's top
+  // (collective).
+  static void refuse_grains_outside(const ParticleSystem& grains, const std::string& g);
   // The clock, counters, audit and jumps so far.
   static void read_clock_and_tallies(ParticleSystem& grains, H5File& file, const std::string& at);
 };

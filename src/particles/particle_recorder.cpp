@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "core/atomic_file.hpp"
+#include "core/errors.hpp"
 #include "core/hdf5_file.hpp"
 #include "core/mpi_comm.hpp"
 
@@ -123,6 +124,8 @@ void ParticleRecorder::after_step(const ParticleSystem& system) {
       trace_ << ',' << forces[q][c];
     trace_ << '\n';
   }
+  trace_.flush();
+  if (!trace_) throw OutputError(trace_path_ + ": cannot append rows (" + system_reason() + ")");
 }
 
 void ParticleRecorder::set_output(const std::filesystem::path& output) {

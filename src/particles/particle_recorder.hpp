@@ -69,10 +69,13 @@ public:
 
   // What has been sampled so far under `at` in a checkpoint, with the length
   // trajectories.csv had then (grain_checkpoint.cpp); collective. read_state
-  // (after set_output) cuts trajectories.csv back to that length and appends
-  // from there; InputError if it is shorter, or the record does not fit.
+  // (after set_output) checks trajectories.csv holds that length (InputError
+  // if it is shorter, or the record does not fit) and writes nothing;
+  // resume_output, once the run holds its folder, cuts the file back to that
+  // length and appends from there.
   void write_state(H5File& file, const std::string& at);
   void read_state(H5File& file, const std::string& at);
+  void resume_output();
 
 private:
   RecorderParams params_;
@@ -88,6 +91,7 @@ private:
   static constexpr double kProfileStep = 0.25;
   std::vector<double> fluid_u_sum_ = std::vector<double>(kProfileHeights, 0.0);
   long long fluid_samples_ = 0, samples_seen_ = 0;
+  std::uintmax_t resume_trace_bytes_ = 0; // trajectories.csv's length at the checkpoint
   LayerStatistics layer_; // spin and the layer profile, sampled with the fluid profile
   [[nodiscard]] double fluid_u_at(double height) const; // interpolated mean profile
   // The scene's part of summary.json's particles table: count, concentration,

@@ -270,9 +270,10 @@ void ParticleSystem::stop_on_nonfinite_grains() const {
   if (bad == 0) return;
   throw NumericalError(
       std::to_string(bad) +
-      " grain(s) with a non-finite state at t = " + short_number(time_ + setup_.dt) + " d/u*" +
-      (mine > 0 ? " (grain " + std::to_string(first) + " among them)" : std::string()) +
-      "; lower particles.dt, or check the flow the grains read");
+          " grain(s) with a non-finite state at t = " + short_number(time_ + setup_.dt) + " d/u*" +
+          (mine > 0 ? " (grain " + std::to_string(first) + " among them)" : std::string()) +
+          "; lower particles.dt, or check the flow the grains read",
+      "particles.dt");
 }
 
 ParticleSystem::Counters ParticleSystem::counters() const {

@@ -43,7 +43,8 @@ struct ParticleRunSetup {
   long long count = 0;
   double seed_height = 1.0, seed_floor = 0.5; // d above the crests
   double end_time = 1000.0;                   // d/u*, runs without the LES
-  double bed_virtual_origin = 0.25;           // d below the crests, for the log law
+  double top = 1e300; // d above the crests: the highest a grain centre may be (a channel's top)
+  double bed_virtual_origin = 0.25; // d below the crests, for the log law
   BedRoughness bed_roughness;
   // Integrity checks (grain_audit.hpp) at the end of every N-th step, with the
   // energy balance of that step's collisions; 0: none, at no cost.

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "app/output_folder.hpp"
 #include "app/run_support.hpp"
 #include "core/errors.hpp"
 #include "core/mpi_comm.hpp"
@@ -41,16 +42,31 @@ TEST(RunSupport, OutputFolderLosesStaleOutputsButKeepsWhatItIsTold) {
   if (Comm().is_root()) {
     fs::remove_all(dir);
     fs::create_directories(dir / "groups" / "old");
-    for (const char* name : {"jumps.csv", "checkpoint.h5", "notes.txt"})
+    for (const char* name : {"jumps.csv", "checkpoint.h5", "notes.txt", "checkpoint.h5.tmp",
+                             "checkpoint.h5.tmp-1234.lock", "notes.txt.tmp"})
       std::ofstream(dir / name) << "earlier run\n";
   }
   Comm().barrier();
-  open_output_folder(dir, {dir / "checkpoint.h5"});
-  EXPECT_FALSE(fs::exists(dir / "jumps.csv"));    // salto's, stale
-  EXPECT_FALSE(fs::exists(dir / "groups"));       // an earlier run's groups
-  EXPECT_TRUE(fs::exists(dir / "checkpoint.h5")); // kept: the run continues from it
-  EXPECT_TRUE(fs::exists(dir / "notes.txt"));     // not salto's
+  {
+    const OutputFolder folder(dir, {dir / "checkpoint.h5"}, "salto run test.toml");
+    EXPECT_FALSE(fs::exists(dir / "jumps.csv"));                   // salto's, stale
+    EXPECT_FALSE(fs::exists(dir / "groups"));                      // an earlier run's groups
+    EXPECT_FALSE(fs::exists(dir / "checkpoint.h5.tmp"));           // an interrupted write's
+    EXPECT_FALSE(fs::exists(dir / "checkpoint.h5.tmp-1234.lock")); // the MPI-IO layer's
+    EXPECT_TRUE(fs::exists(dir / "checkpoint.h5")); // kept: the run continues from it
+    EXPECT_TRUE(fs::exists(dir / "notes.txt"));     // not salto's
+    EXPECT_TRUE(fs::exists(dir / "notes.txt.tmp")); // not salto's either
+    if (Comm().is_root()) {
+      std::ifstream lock(dir / FolderLock::kFileName);
+      std::string holder;
+      std::getline(lock, holder);
+      EXPECT_NE(holder.find("pid "), std::string::npos) << holder;
+      EXPECT_NE(holder.find("salto run test.toml"), std::string::npos) << holder;
+    }
+    // The same process may hold its folder again (a sweep run as one LES).
+    const OutputFolder again(dir, {}, "salto sweep test.toml");
+  }
   Comm().barrier();
   if (Comm().is_root()) fs::remove_all(dir);
-  EXPECT_THROW(open_output_folder("/proc/salto_cannot_write_here"), InputError);
+  EXPECT_THROW(OutputFolder("/proc/salto_cannot_write_here", {}, "salto run"), InputError);
 }

@@ -24,6 +24,29 @@ rows = list(csv.DictReader(open(sys.argv[1])))
 assert [r["particles.forces"] for r in rows] == ['["weight","drag"]', '["weight","drag","lift"]'], rows
 assert all(r["folder"].startswith("run_") and r["exit_code"] == "0" for r in rows), rows
 PY
+# Beyond one machine: --list names the members, --member I runs one (a job
+# array's task), --gather writes the results.csv the sweep run here wrote
+# (all but the timing column, which no two runs share).
+"$SALTO" sweep "$WORK/lists.toml" --list > "$WORK/members.txt"
+[ "$(wc -l < "$WORK/members.txt")" -eq 2 ] || fail "--list: $(cat "$WORK/members.txt")"
+grep -qP "^1\trun_001\t'particles.forces=\[\"weight\",\"drag\",\"lift\"\]'$" "$WORK/members.txt" ||
+  fail "--list does not name member 1's keys: $(cat "$WORK/members.txt")"
+for i in 1 0; do
+  "$SALTO" sweep "$WORK/lists.toml" -o "$WORK/spread" --member $i -q 2> /dev/null || fail "--member $i"
+done
+"$SALTO" sweep "$WORK/lists.toml" -o "$WORK/spread" --gather 2> /dev/null || fail "--gather"
+untimed() { /usr/bin/python3 -c "
+import csv, sys
+for r in csv.DictReader(open(sys.argv[1])):
+    r.pop('particle_ns_per_particle_step'); print(sorted(r.items()))" "$1"; }
+[ "$(untimed "$WORK/lists/results.csv")" = "$(untimed "$WORK/spread/results.csv")" ] ||
+  fail "--gather differs from the sweep run here: $(cat "$WORK/spread/results.csv")"
+rm "$WORK/spread/run_001/exit_code"
+set +e; "$SALTO" sweep "$WORK/lists.toml" -o "$WORK/spread" --gather 2> "$WORK/gather.log"; rc=$?; set -e
+[ $rc -eq 1 ] || fail "--gather with a member not ended exited $rc"
+grep -q ',-1$' "$WORK/spread/results.csv" || fail "a member not ended is not -1: $(cat "$WORK/spread/results.csv")"
+set +e; "$SALTO" sweep "$WORK/lists.toml" -o "$WORK/spread" --member 2 2> "$WORK/member.log"; rc=$?; set -e
+[ $rc -eq 2 ] && grep -q "the sweep has 2 members" "$WORK/member.log" || fail "--member 2 of 2: $rc"
 printf '[flow]\nmode = "loglaw"\n[particles]\ncount = 1\n[sweep]\n"particles.tau_ratio" = [1.5, -3.0]\n' > "$WORK/bad.toml"
 set +e; "$SALTO" sweep "$WORK/bad.toml" -o "$WORK/bad" 2> "$WORK/bad.log"; rc=$?; set -e
 [ $rc -eq 2 ] || fail "bad sweep value exited $rc"

@@ -158,6 +158,31 @@ TEST(CellList, FindsExactlyTheBruteForcePairs) {
   }
 }
 
+// Grains far above the rest share the search's top row of cells: the same
+// pairs, with a table of cells bounded by the grain count (a grain 1e12 d
+// up once asked for rows to reach it).
+TEST(CellList, GrainsFarAboveTheRestFindTheSamePairs) {
+  std::mt19937_64 g(11);
+  const PeriodicBox box{40.0, 25.0};
+  std::vector<Vec3> pos;
+  auto uniform = [&](double a, double b) {
+    return std::uniform_real_distribution<double>(a, b)(g);
+  };
+  for (int i = 0; i < 600; ++i)
+    pos.emplace_back(uniform(0, box.lx), uniform(0.5, 6), uniform(0, box.lz));
+  for (int i = 0; i < 200; ++i) // a cluster 1e4 d up, 3 d deep
+    pos.emplace_back(uniform(0, 8), uniform(1e4, 1e4 + 3), uniform(0, 5));
+  pos.emplace_back(3.0, 1e12, 2.0);
+  auto sorted_pairs = [](std::vector<std::pair<int, int>> v) {
+    std::sort(v.begin(), v.end());
+    return v;
+  };
+  const auto slow = sorted_pairs(neighbour_pairs_brute_force(pos, box, 1.2));
+  EXPECT_EQ(sorted_pairs(neighbour_pairs(pos, box, 1.2)), slow);
+  EXPECT_GT(std::count_if(slow.begin(), slow.end(), [](const auto& q) { return q.first >= 600; }),
+            50);
+}
+
 TEST(ParticleCollision, NoPersistentOverlapInADenseBox) {
   const LogLawSampler flow(17.5, 0.25);
   ParticleRunSetup s;

@@ -4,7 +4,8 @@
 # t = 3-5 h/u_tau within 3 %; they differ by 0.6 % and 0.55 %).
 # Then a new run from its checkpoint (flow.init.type = "state") with a fixed
 # step far too large: exit 3, a message that names the key to change and the
-# last good state, that state intact (a run from it with a sane step runs).
+# last good state, that state intact, and a command that continues from it
+# with half the step, which runs as written.
 source "$(dirname "$0")/common.sh"
 $MPIRUN -np 2 "$SALTO" run "$HARD/les_cfl_limit.toml" -o "$WORK/a" -q --set run.end_time=5.0 \
   --set flow.stats.start_time=3.0
@@ -37,14 +38,17 @@ set -e
 cat "$WORK/b.err"
 [ $code -eq 3 ] || fail "a fixed step far too large gave exit $code, not 3"
 grep -q "flow.time.fixed_dt" "$WORK/b.err" || fail "the message does not name flow.time.fixed_dt"
-grep -q "is intact: continue from it with run.restart" "$WORK/b.err" || fail "no last good state named"
-grep -q 'flow.init.type = "state"' "$WORK/b.err" || fail "no way named to start afresh from it"
 cmp "$WORK/a/checkpoint.h5" "$WORK/start.h5" || fail "the starting checkpoint changed"
 good=$(grep -o "the last good state, [^ ]*" "$WORK/b.err" | sed 's/.*state, //')
 [ -f "$good" ] || fail "the named state $good is missing"
-$MPIRUN -np 2 "$SALTO" run "$HARD/les_cfl_limit.toml" -o "$WORK/c" -q \
-  --set 'flow.init.type="state"' --set "flow.init.file=\"$good\"" --set run.steps=20 \
-  --set run.end_time=100.0 \
-  || fail "the last good state does not restart"
-$CHECK "$WORK/c/summary.json" 'flow.u_bulk_instant > 0' 'flow.steps > 0' || fail "restarted run"
+# The advice is a command that runs as written: it continues the run from the
+# last good state with half the step (here bounded to 20 steps).
+advice=$(grep -o "is intact; continue from it with half the step: salto run .*" "$WORK/b.err" |
+  sed 's/^.*half the step: //')
+[ -n "$advice" ] || fail "no command to continue from the last good state"
+grep -qF -- "--set flow.time.fixed_dt=0.01" <<<"$advice" || fail "the command does not halve the step: $advice"
+mkdir -p "$WORK/bin" && ln -sf "$(readlink -f "$SALTO")" "$WORK/bin/salto"
+(export PATH="$WORK/bin:$PATH" && eval "$MPIRUN -np 2 $advice -q --set run.steps=20") ||
+  fail "the advised command does not run: $advice"
+$CHECK "$WORK/b/summary.json" 'flow.u_bulk_instant > 0' 'flow.steps > 20' || fail "continued run"
 echo "test_les_cfl_limit: every check passed"
