@@ -2,13 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <regex>
 #include <sstream>
 
 #include "core/errors.hpp"
+#include "core/mpi_comm.hpp"
 
 namespace salto {
 
@@ -97,36 +100,64 @@ int level_of(const std::vector<double>& lv, double x) {
   return static_cast<int>(it - lv.begin());
 }
 
-// The case's time directories holding a nonuniform U, by time (s), and the
-// cell centres C of the first directory that holds them ("" if none).
+// A time directory's name as OpenFOAM writes it: a finite decimal number
+// ("100", "0.005", "1e-05"); not "inf", "nan" or "0x65", which strtod reads.
+bool is_time_name(const std::string& name, double& t) {
+  static const std::regex decimal(R"([+-]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][+-]?[0-9]+)?)");
+  if (!std::regex_match(name, decimal)) return false;
+  t = std::strtod(name.c_str(), nullptr);
+  return std::isfinite(t);
+}
+
+// What a time directory's U holds: "nonuniform", "uniform", or "" (no U, or
+// no internalField line in it).
+std::string internal_field_kind(const fs::path& u) {
+  std::ifstream in(u);
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind("internalField", 0) == 0)
+      return line.find("nonuniform") != std::string::npos ? "nonuniform" : "uniform";
+  return "";
+}
+
+// The case's time directories by time (s), and the cell centres C of the
+// first directory that holds them ("" if none). The earliest directory may
+// hold a uniform U (a case's initial condition, 0/U): it is left out, and
+// said so; any other without a nonuniform U is refused naming it.
 struct TimeDirectories {
   std::map<double, std::string> dirs;
   std::string centres;
 };
 
 TimeDirectories time_directories(const std::string& case_dir) {
-  TimeDirectories found;
-  auto& dirs = found.dirs;
-  auto& centres = found.centres;
+  std::map<double, fs::path> all;
   for (const auto& entry : fs::directory_iterator(case_dir)) {
-    if (!entry.is_directory()) continue;
-    const std::string name = entry.path().filename().string();
-    char* end = nullptr;
-    const double t = std::strtod(name.c_str(), &end);
-    if (end == name.c_str() || *end != '\0') continue;
-    if (fs::is_regular_file(entry.path() / "C") && centres.empty())
-      centres = (entry.path() / "C").string();
-    if (!fs::is_regular_file(entry.path() / "U")) continue;
-    // A uniform starting field (0/U of most cases) holds no flow: left out.
-    std::ifstream in(entry.path() / "U");
-    std::string line;
-    bool uniform = false;
-    while (std::getline(in, line))
-      if (line.rfind("internalField", 0) == 0) {
-        uniform = line.find("nonuniform") == std::string::npos;
-        break;
-      }
-    if (!uniform) dirs.emplace(t, entry.path().string());
+    double t = 0.0;
+    if (entry.is_directory() && is_time_name(entry.path().filename().string(), t))
+      all.emplace(t, entry.path());
+  }
+  TimeDirectories found;
+  for (const auto& [t, dir] : all) {
+    if (fs::is_regular_file(dir / "C") && found.centres.empty())
+      found.centres = (dir / "C").string();
+    const std::string kind = internal_field_kind(dir / "U");
+    if (kind == "nonuniform") {
+      found.dirs.emplace(t, dir.string());
+      continue;
+    }
+    if (kind == "uniform" && t == all.begin()->first) {
+      if (Comm().is_root())
+        std::fprintf(stderr,
+                     "salto: OpenFOAM case %s: %s holds a uniform U (the initial condition): "
+                     "left out of the replay\n",
+                     case_dir.c_str(), (dir / "U").string().c_str());
+      continue;
+    }
+    throw InputError((dir / "U").string() +
+                     (kind == "uniform" ? ": a uniform U in a time directory after the first "
+                                          "(no flow to replay); remove the directory"
+                                        : ": missing or without an internalField; a time "
+                                          "directory of the replay needs a nonuniform U"));
   }
   return found;
 }

@@ -46,6 +46,17 @@ jumps=$(($(wc -l < "$WORK/one/jumps.csv") - 1))
 [ "$jumps" -gt 20 ] || fail "only $jumps jumps in the OpenFOAM replay"
 cmp "$WORK/one/jumps.csv" "$WORK/two/jumps.csv" || fail "1 and 2 ranks differ in the OpenFOAM replay"
 echo "OpenFOAM replay: $jumps jumps, identical on 1 and 2 ranks"
+# Only finite decimal names are times: "inf" and "0x65" (which strtod reads
+# as numbers) holding a good U change nothing; the first directory's uniform
+# U (an initial condition) is left out and said so.
+for odd in inf 0x65 nan; do mkdir "$FOAM/$odd" && cp "$FOAM/101/U" "$FOAM/$odd/U"; done
+mkdir "$FOAM/0"
+printf 'FoamFile\n{\n    format      ascii;\n    object      U;\n}\n\ninternalField   uniform (0 0 0);\n\nboundaryField\n{\n}\n' > "$FOAM/0/U"
+"$SALTO" run "$QS" -o "$WORK/odd" "${KEYS[@]}" -q 2> "$WORK/odd.err"
+cmp "$WORK/one/jumps.csv" "$WORK/odd/jumps.csv" || fail "time folders inf/0x65/nan changed the replay"
+grep -qF "$FOAM/0/U holds a uniform U (the initial condition): left out" "$WORK/odd.err" ||
+  fail "the initial condition's uniform U was left out without a word: $(cat "$WORK/odd.err")"
+rm -r "$FOAM/inf" "$FOAM/0x65" "$FOAM/nan"
 # Bad input: exit 2, the file named, the output folder as it was (common.sh).
 bad() { expect_bad "$1" "$2" "$QS" "${KEYS[@]}" "${@:3}"; }
 bad "no u_tau" "openfoam_u_tau" --set flow.replay.openfoam_u_tau=0
@@ -60,6 +71,11 @@ bad "NaN in U" "$FOAM/101/U: entry 0 holds a non-finite value"
 mv "$WORK/U_good" "$FOAM/101/U"
 head -c 5000 "$FOAM/102/U" > "$WORK/cut" && mv "$WORK/cut" "$FOAM/102/U"
 bad "truncated U" "$FOAM/102/U"
+mkdir "$FOAM/103" && cp "$FOAM/0/U" "$FOAM/103/U"
+bad "a uniform U after the first time" "$FOAM/103/U: a uniform U in a time directory after the first"
+rm "$FOAM/103/U"
+bad "a time directory without U" "$FOAM/103/U: missing"
+rm -r "$FOAM/103"
 rm "$FOAM/100/C"
 bad "no cell centres" "writeCellCentres"
 echo "test_openfoam_replay: every check passed"
