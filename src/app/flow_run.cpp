@@ -313,9 +313,9 @@ private:
       if (stopped)
         std::fprintf(stderr,
                      "salto: stopped by %s at step %lld, t = %.6g h/u_tau; outputs so far and the "
-                     "checkpoint are written: continue with --set 'run.restart=\"%s\"'\n",
+                     "checkpoint are written; continue with: %s\n",
                      signal_name(stopped), flow_.state().step, flow_.state().time,
-                     checkpoint_path().c_str());
+                     continue_command(run_, options_, checkpoint_path()).c_str());
     }
     return stopped ? stopped_exit_code(stopped) : 0;
   }

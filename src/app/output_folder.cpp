@@ -13,10 +13,9 @@ namespace fs = std::filesystem;
 
 const std::vector<std::string>& output_file_names() {
   static const std::vector<std::string> names = {
-      "summary.json", "profiles.csv",   "history.csv",      "fields.h5",
-      "fields.xdmf",  "checkpoint.h5",  "jumps.csv",        "dispersion.csv",
-      "particles.h5", "particles.xdmf", "trajectories.csv", "snapshots.h5",
-      "results.toml", "results.csv"};
+      "summary.json",     "profiles.csv", "history.csv",    "fields.h5",    "fields.xdmf",
+      "checkpoint.h5",    "jumps.csv",    "dispersion.csv", "particles.h5", "particles.xdmf",
+      "trajectories.csv", "snapshots.h5", "results.toml",   "results.csv"};
   return names;
 }
 
@@ -45,8 +44,9 @@ void remove_leftovers(const fs::path& folder) {
 
 bool is_kept(const fs::path& file, const std::vector<fs::path>& keep) {
   std::error_code ec;
-  return std::any_of(keep.begin(), keep.end(),
-                     [&](const fs::path& k) { return fs::exists(k) && fs::equivalent(k, file, ec); });
+  return std::any_of(keep.begin(), keep.end(), [&](const fs::path& k) {
+    return fs::exists(k) && fs::equivalent(k, file, ec);
+  });
 }
 
 // Root: the clearing itself; returns why the folder cannot be used, or "".
@@ -97,7 +97,8 @@ OutputFolder::OutputFolder(const fs::path& folder, const std::vector<fs::path>& 
       refused = e.what();
     }
   if (world.sum(in_use) > 0)
-    throw FolderInUse(refused.empty() ? "output folder '" + folder.string() + "' is in use" : refused);
+    throw FolderInUse(refused.empty() ? "output folder '" + folder.string() + "' is in use"
+                                      : refused);
   if (world.sum(static_cast<long long>(refused.empty() ? 0 : 1)) > 0)
     throw InputError(refused.empty() ? "output folder '" + folder.string() + "' refused on rank 0"
                                      : refused);

@@ -50,9 +50,9 @@ void write_particle_summary(const PreparedRun& run, const RunOptions& options,
   if (stopped)
     std::fprintf(stderr,
                  "salto: stopped by %s at t = %.6g d/u*; the outputs so far and the checkpoint "
-                 "are written: continue with --set 'run.restart=\"%s\"'\n",
+                 "are written; continue with: %s\n",
                  signal_name(stopped), result.particles.at("time").as_floating(),
-                 (run.output / "checkpoint.h5").string().c_str());
+                 continue_command(run, options, (run.output / "checkpoint.h5").string()).c_str());
 }
 
 void write_group_summary(const fs::path& folder, const CaseFile& scene,

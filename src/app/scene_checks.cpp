@@ -20,20 +20,21 @@ void check_seeding(const GroupRun& g, const PreparedRun& run) {
   const CaseFile& scene = g.scene;
   const ParticleRunSetup& s = g.particles;
   if (s.seed_floor > s.seed_height)
-    throw InputError(scene.where("particles.seed_floor") + ": key 'particles.seed_floor' = " +
-                     short_number(s.seed_floor) + " d is above particles.seed_height = " +
-                     short_number(s.seed_height) +
+    throw InputError(scene.where("particles.seed_floor") +
+                     ": key 'particles.seed_floor' = " + short_number(s.seed_floor) +
+                     " d is above particles.seed_height = " + short_number(s.seed_height) +
                      " d: grains start between the two heights, the floor the lower");
   if (!in_channel(run.settings.flow_mode)) return;
   // The channel is 2 h tall; d/h = Re* / Re_tau.
   const double channel_d = 2.0 * scene.real("flow.re_tau") / s.params.re_star();
   if (s.seed_height + 0.5 > channel_d)
-    throw InputError(scene.where("particles.seed_height") + ": key 'particles.seed_height' = " +
-                     short_number(s.seed_height) + " d puts grains above the channel's top: " +
-                     "the channel is " + short_number(channel_d) +
-                     " d tall (2 h, d/h = " + short_number(s.params.re_star() / scene.real("flow.re_tau")) +
-                     "), so a grain centre starts at most " + short_number(channel_d - 0.5) +
-                     " d above the bed");
+    throw InputError(
+        scene.where("particles.seed_height") +
+        ": key 'particles.seed_height' = " + short_number(s.seed_height) +
+        " d puts grains above the channel's top: " + "the channel is " + short_number(channel_d) +
+        " d tall (2 h, d/h = " + short_number(s.params.re_star() / scene.real("flow.re_tau")) +
+        "), so a grain centre starts at most " + short_number(channel_d - 0.5) +
+        " d above the bed");
 }
 
 void warn_on_meaning(const GroupRun& g, const PreparedRun& run) {
@@ -53,8 +54,8 @@ void warn_on_meaning(const GroupRun& g, const PreparedRun& run) {
   const double response = grain_response_time(s.params);
   if (s.dt > response)
     warn(who + "particles.dt = " + short_number(s.dt) +
-         " d/u* is longer than the grains' response time to the fluid, " +
-         short_number(response) + " d/u*: the step cannot follow their drag");
+         " d/u* is longer than the grains' response time to the fluid, " + short_number(response) +
+         " d/u*: the step cannot follow their drag");
 }
 
 // A top-level particles.* key the scene gives that every group sets again.

@@ -65,8 +65,8 @@ FolderLock::FolderLock(const fs::path& folder, const std::string& command) {
   const fs::path file = folder / kFileName;
   fd_ = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
   if (fd_ < 0)
-    throw InputError("output folder '" + folder.string() + "' cannot be used (" +
-                     file.string() + ": " + std::strerror(errno) + "); choose another with -o");
+    throw InputError("output folder '" + folder.string() + "' cannot be used (" + file.string() +
+                     ": " + std::strerror(errno) + "); choose another with -o");
   if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
     const int why = errno;
     const std::string holder = read_holder(fd_);
@@ -74,7 +74,7 @@ FolderLock::FolderLock(const fs::path& folder, const std::string& command) {
     fd_ = -1;
     if (why == EWOULDBLOCK)
       throw FolderInUse("output folder '" + folder.string() + "' is in use by another salto run (" +
-                       holder + "): wait for it to end, or choose another folder with -o");
+                        holder + "): wait for it to end, or choose another folder with -o");
     throw InputError("output folder '" + folder.string() + "' cannot be locked (" +
                      std::strerror(why) + "); choose another with -o");
   }

@@ -60,7 +60,7 @@ for np in 1 2; do
     --set "run.restart=\"$WORK/term$np/checkpoint.h5\"" || fail "no restart after SIGTERM"
 done
 "$SALTO" run "$SRC/cases/saltation_validation.toml" -o "$WORK/int" -q \
-  --set particles.end_time=1e7 --set particles.count=20 &
+  --set particles.end_time=1e7 --set particles.count=20 2> "$WORK/int.err" &
 pid=$!
 sleep 3
 kill -INT $pid
@@ -68,10 +68,14 @@ set +e; wait $pid; rc=$?; set -e
 [ $rc -eq 130 ] || fail "SIGINT of a grain run: exit $rc, expected 130"
 grep -q '"status": "stopped by SIGINT"' "$WORK/int/summary.json" || fail "no summary after SIGINT"
 [ -s "$WORK/int/jumps.csv" ] || fail "no jumps.csv after SIGINT"
-# ... and a checkpoint of the grains it continues from.
-"$SALTO" run "$SRC/cases/saltation_validation.toml" -o "$WORK/int" -q \
-  --set particles.end_time=1e7 --set particles.count=20 --set run.steps=5 \
-  --set "run.restart=\"$WORK/int/checkpoint.h5\"" || fail "no continuing after SIGINT"
+# ... and a checkpoint of the grains it continues from, with the command
+# that does so, which runs as written (here for 5 more steps).
+advice=$(grep -o "continue with: salto run .*" "$WORK/int.err" | sed 's/^continue with: //')
+grep -qF -- "--set 'run.restart=\"$WORK/int/checkpoint.h5\"'" <<<"$advice" ||
+  fail "no command to continue after SIGINT: $(cat "$WORK/int.err")"
+mkdir -p "$WORK/bin" && ln -sf "$(readlink -f "$SALTO")" "$WORK/bin/salto"
+(export PATH="$WORK/bin:$PATH" && eval "$advice -q --set run.steps=5") ||
+  fail "the advised command does not continue after SIGINT: $advice"
 # Progress into a pipe that closes (`| head -1`): the run goes on to the end and its
 # summary replaces the earlier one whole. PETSc's signal handler once made this exit 59.
 "$SALTO" run "$CASE" -o "$WORK/pipe" "${SMALL[@]}" --set run.steps=2
