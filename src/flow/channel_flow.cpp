@@ -6,7 +6,6 @@
 #include "core/errors.hpp"
 #include "core/halo.hpp"
 #include "core/mpi_comm.hpp"
-#include "flow/projection.hpp"
 
 namespace salto {
 
@@ -93,18 +92,12 @@ GridSpec grid_spec_from_case(const CaseFile& c) {
 }
 
 ChannelFlow::ChannelFlow(const ChannelGrid& g, const FlowParams& p, MPI_Comm comm)
-    : g_(g), p_(p), comm_(comm), state_(g), n_prev_(g), work_(g), div_(g.nx, g.ny, g.nz_local),
-      phi_(g.nx, g.ny, g.nz_local), wall_diffusion_(g, p.bottom, p.top) {
-  if (p.scheme == XzScheme::Fd2) {
-    pressure_ = make_pressure_solver(p.pressure_solver, g, comm, p.petsc_options);
-  } else {
-    if (const std::string why = scheme_conflict(p); !why.empty())
-      throw InputError(std::string("flow.scheme = ") + xz_scheme_name(p.scheme) + ": " + why);
-    auto fft = std::make_unique<FftPoissonSolver>(g, comm, p.scheme);
-    xz_.emplace(g, p.scheme, *fft, comm);
-    pressure_ = std::move(fft);
-    if (p.sgs) xz_strain_.emplace(g);
-  }
+    : g_(g), p_(p), comm_(comm), state_(g), n_prev_(g), phi_(g.nx, g.ny, g.nz_local),
+      wall_diffusion_(g, p.bottom, p.top) {
+  if (const std::string why = scheme_conflict(p); !why.empty())
+    throw InputError(std::string("flow.scheme = ") + xz_scheme_name(p.scheme) + ": " + why);
+  xz_ = make_xz_discretisation(g, {p.scheme, p.pressure_solver, p.petsc_options, p.sgs}, comm,
+                               timers_);
   if (p.sgs) sgs_.emplace(g, p.eddy_viscosity);
   if (p.roughness.active()) roughness_.emplace(g, p.roughness);
   state_.dpdx_drive = 1.0;
@@ -150,7 +143,7 @@ double ChannelFlow::stable_dt() const {
   // Explicit diffusion: RK3 reaches about -2.5 on the real axis. The x-z part
   // scales with the scheme's largest k'^2 (fd2: 4/h^2).
   const double xz_rate = 1.0 / (g_.dx * g_.dx) + 1.0 / (g_.dz * g_.dz);
-  const double xz_factor = xz_ ? xz_->max_second() / (4.0 * xz_rate) : 1.0;
+  const double xz_factor = xz_->diffusion_factor();
   double diff_rate = p_.nu() * xz_rate * xz_factor;
   if (!p_.implicit_y_diffusion) {
     double dy_min = *std::min_element(g_.dy_f.begin(), g_.dy_f.end());
@@ -196,7 +189,7 @@ double ChannelFlow::wall_shear() const {
 }
 
 double ChannelFlow::max_divergence() const {
-  return xz_ ? xz_->max_divergence(state_) : max_abs_divergence(g_, state_, comm_);
+  return xz_->max_divergence(state_);
 }
 
 void ChannelFlow::project() {
@@ -217,35 +210,9 @@ void ChannelFlow::project() {
 }
 
 void ChannelFlow::pressure_projection(double dt_k, int slot) {
-  if (xz_) {
-    ScopedTimer t(timers_.slot("pressure_solve"));
-    // Only the last substep's pressure is the step's; after the step phi_
-    // keeps it, as the fd2 path's swap does.
-    if (slot == 3) std::swap(state_.p, phi_);
-    xz_->project(dt_k, state_, slot >= 2);
-  } else {
-    fd2_projection(dt_k, slot);
-  }
+  xz_->project(dt_k, slot, state_, phi_);
   if (p_.driving == Driving::FlowRate) hold_flow_rate();
   apply_boundary_conditions();
-}
-
-void ChannelFlow::fd2_projection(double dt_k, int slot) {
-  {
-    ScopedTimer t(timers_.slot("pressure_rhs"));
-    divergence(g_, state_, 1.0 / dt_k, div_);
-  }
-  {
-    ScopedTimer t(timers_.slot("pressure_solve"));
-    pressure_->set_projection_slot(slot);
-    pressure_->solve(div_, phi_);
-  }
-  {
-    ScopedTimer t(timers_.slot("projection"));
-    exchange_halo(phi_, comm_);
-    subtract_gradient(g_, phi_, dt_k, state_);
-    std::swap(state_.p, phi_);
-  }
 }
 
 void ChannelFlow::hold_flow_rate() {
@@ -254,7 +221,7 @@ void ChannelFlow::hold_flow_rate() {
     for (int j = 0; j < g_.ny; ++j)
       for (int i = 0; i < g_.nx; ++i)
         state_.u(i, j, k) += shift;
-  if (xz_) xz_->shift_mean_u(shift);
+  xz_->shift_mean_u(shift);
   flow_rate_shift_ += shift;
 }
 
@@ -262,14 +229,7 @@ void ChannelFlow::substep(int k, double dt) {
   const double gamma = rk_gamma[k], zeta = rk_zeta[k];
   const double fraction = gamma + zeta; // alpha_k + beta_k
   const double nu = p_.nu();
-  if (xz_) {
-    ScopedTimer t(timers_.slot("xz_transforms"));
-    // Substeps 1 and 2 start from the last projection's spectra; each step
-    // starts from the state alone, so a restart repeats it exactly.
-    if (k == 0) xz_->transform_velocity(state_);
-    if (sgs_) xz_->strain_derivatives(*xz_strain_);
-  }
-  const XzStrain* strain = xz_strain_ ? &*xz_strain_ : nullptr;
+  const XzStrain* strain = xz_->prepare_substep(k, state_, sgs_.has_value());
   if (sgs_) {
     ScopedTimer t(timers_.slot("sgs_viscosity"));
     sgs_->update(state_, nu, std::sqrt(std::max(wall_shear(), 1e-30)), comm_, strain);
@@ -279,29 +239,7 @@ void ChannelFlow::substep(int k, double dt) {
                    state_.dpdx_drive * fraction};
   const ExplicitTerms terms{nu, !p_.implicit_y_diffusion, sgs_ ? &*sgs_ : nullptr,
                             roughness_ ? &*roughness_ : nullptr};
-  if (xz_) {
-    {
-      // Convection, molecular diffusion and the SGS stress divergence in one pass.
-      ScopedTimer t(timers_.slot("momentum_terms"));
-      xz_->convection_and_diffusion(state_, nu, terms.include_y_diffusion, terms.sgs, strain,
-                                    work_);
-    }
-    if (roughness_) {
-      ScopedTimer t(timers_.slot("roughness"));
-      roughness_->add(state_, work_);
-    }
-    ScopedTimer t(timers_.slot("rk_update"));
-    rk_explicit_update(g_, c, work_, n_prev_, state_);
-    std::swap(work_, n_prev_);
-  } else {
-    // The explicit terms and the update in one pass; the new velocity (in
-    // work_) becomes the state's, its walls and ghosts set below.
-    ScopedTimer t(timers_.slot("momentum_terms"));
-    fused_explicit_substep(g_, state_, terms, c, n_prev_, work_);
-    std::swap(state_.u, work_.u);
-    std::swap(state_.v, work_.v);
-    std::swap(state_.w, work_.w);
-  }
+  xz_->explicit_substep(state_, terms, c, strain, n_prev_);
   if (p_.implicit_y_diffusion) {
     ScopedTimer t(timers_.slot("implicit_diffusion"));
     wall_diffusion_.solve(0.5 * fraction * dt * nu, state_);

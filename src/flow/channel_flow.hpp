@@ -17,8 +17,8 @@
 #include "flow/pressure_solver.hpp"
 #include "flow/roughness_forcing.hpp"
 #include "flow/wall_normal_diffusion.hpp"
+#include "flow/xz_discretisation.hpp"
 #include "flow/xz_scheme.hpp"
-#include "flow/xz_terms.hpp"
 
 namespace salto {
 
@@ -77,7 +77,7 @@ public:
   [[nodiscard]] const ChannelGrid& grid() const { return g_; }
   [[nodiscard]] const FlowParams& params() const { return p_; }
   [[nodiscard]] const Field3* nu_t() const { return sgs_ ? &sgs_->nu_t() : nullptr; }
-  [[nodiscard]] const PressureSolver& pressure_solver() const { return *pressure_; }
+  [[nodiscard]] const PressureSolver& pressure_solver() const { return xz_->pressure_solver(); }
   [[nodiscard]] const RoughnessForcing* roughness() const {
     return roughness_ ? &*roughness_ : nullptr;
   }
@@ -89,8 +89,6 @@ private:
   void substep(int k, double dt);
   // slot: the RK substep 0-2, or 3 for the projection after the step.
   void pressure_projection(double dt_k, int slot);
-  // The second-order projection: D, the Poisson solve, G (any pressure solver).
-  void fd2_projection(double dt_k, int slot);
   void hold_flow_rate();
 
   const ChannelGrid& g_;
@@ -98,17 +96,12 @@ private:
   MPI_Comm comm_;
   FlowState state_;
   MomentumRhs n_prev_; // N of the last substep
-  // x-z scheme: this substep's N; fd2: the new velocity of the fused pass.
-  MomentumRhs work_;
-  Field3 div_, phi_;
-  std::unique_ptr<PressureSolver> pressure_;
-  // The high-order x-z scheme (absent for fd2, which keeps its stencils).
-  mutable std::optional<XzTerms> xz_; // its transforms use work buffers
-  std::optional<XzStrain> xz_strain_;
+  Field3 phi_;         // the step's pressure while a projection after the step runs
+  PhaseTimers timers_;
+  std::unique_ptr<XzDiscretisation> xz_; // how x and z are differenced (flow.scheme)
   std::optional<EddyViscosity> sgs_;
   std::optional<RoughnessForcing> roughness_;
   WallNormalDiffusion wall_diffusion_;
-  PhaseTimers timers_;
   double last_dt_ = 0.0, last_cfl_ = 0.0;
   double flow_rate_shift_ = 0.0; // uniform u added this step to hold the flow rate
 };
