@@ -7,7 +7,9 @@
 #include <random>
 
 #include "core/halo.hpp"
+#include "flow/channel_flow.hpp"
 #include "flow/eddy_viscosity.hpp"
+#include "flow/initial_condition.hpp"
 #include "flow/projection.hpp"
 #include "flow/xz_terms.hpp"
 #include "flow_test_utils.hpp"
@@ -54,6 +56,57 @@ ChannelGrid small_grid(int nx, int ny, int nz, double lz = 1.5, double stretchin
 }
 
 } // namespace
+
+// The dynamic model reads the scheme's strain rates as Smagorinsky does: with
+// fd2's multipliers the Fourier path gives the stencils' nu_t and C(y); with
+// the spectral scheme C(y) is amplitude-free (L and M are both quadratic in
+// u) and positive in the core of a turbulent field, of the order of C_s^2.
+TEST(XzScheme, DynamicModelReadsTheSchemesStrain) {
+  const ChannelGrid g = small_grid(16, 24, 16, 1.5, 2.0);
+  FlowParams p;
+  p.re_tau = 180.0;
+  p.eddy_viscosity.model = SgsModel::Dynamic;
+  ChannelFlow flow(g, p, MPI_COMM_WORLD);
+  set_initial_condition(flow, {"turbulent", 0.5, 7});
+  FlowState& s = flow.state();
+  const auto dynamic_on = [&](XzScheme scheme, EddyViscosity& sgs) {
+    FftPoissonSolver pressure(g, MPI_COMM_WORLD, scheme);
+    XzTerms xz(g, scheme, pressure, MPI_COMM_WORLD);
+    XzStrain strain(g);
+    xz.transform_velocity(s);
+    xz.strain_derivatives(strain);
+    sgs.update(s, p.nu(), 1.0, MPI_COMM_WORLD, &strain);
+  };
+  EddyViscosity stencil(g, p.eddy_viscosity), fd2(g, p.eddy_viscosity);
+  stencil.update(s, p.nu(), 1.0, MPI_COMM_WORLD);
+  dynamic_on(XzScheme::Fd2, fd2);
+  EXPECT_LT(max_difference(g, stencil.nu_t(), fd2.nu_t()), 1e-12 * max_abs(g, stencil.nu_t()));
+  for (int j = 0; j < g.ny; ++j)
+    EXPECT_NEAR(fd2.dynamic_coefficient()[j], stencil.dynamic_coefficient()[j], 1e-12);
+
+  EddyViscosity spectral(g, p.eddy_viscosity);
+  dynamic_on(XzScheme::Spectral, spectral);
+  const std::vector<double> c1 = spectral.dynamic_coefficient();
+  const Field3 nu1 = spectral.nu_t();
+  // ... and it is the spectral strain it read, not the stencils'.
+  EXPECT_GT(max_difference(g, nu1, stencil.nu_t()), 0.01 * max_abs(g, stencil.nu_t()));
+  for (Field3* f : {&s.u, &s.v, &s.w})
+    for (std::size_t q = 0; q < f->size(); ++q)
+      f->data()[q] *= 3.0;
+  dynamic_on(XzScheme::Spectral, spectral);
+  double core = 0.0, worst_c = 0.0;
+  for (int j = 0; j < g.ny; ++j) {
+    worst_c = std::max(worst_c, std::abs(spectral.dynamic_coefficient()[j] - c1[j]));
+    if (std::abs(g.yc(j) - 1.0) < 0.5) core = std::max(core, c1[j]);
+  }
+  Field3 tripled = nu1;
+  for (std::size_t q = 0; q < tripled.size(); ++q)
+    tripled.data()[q] *= 3.0;
+  EXPECT_LT(worst_c, 1e-12);
+  EXPECT_LT(max_difference(g, spectral.nu_t(), tripled), 1e-10 * max_abs(g, tripled));
+  EXPECT_GT(core, 1e-3);
+  EXPECT_LT(core, 0.1);
+}
 
 // Independent paths to the same numbers: the fd2 stencils of momentum_terms,
 // eddy_viscosity and projection against the Fourier-space path with fd2's
