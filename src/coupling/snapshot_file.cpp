@@ -22,8 +22,18 @@ void check_snapshots_to_continue(const std::string& path, long long keep, MPI_Co
     throw InputError(path + ": a continued run appends to the " + std::to_string(keep) +
                      " snapshots it held at the checkpoint, and it is missing: continue in the "
                      "run's own output folder");
-  H5File f(path, H5File::Mode::Read, comm);
-  const std::size_t have = f.read_array("times").size();
+  std::size_t have = 0;
+  try {
+    H5File f(path, H5File::Mode::Read, comm);
+    have = f.read_array("times").size();
+  } catch (const InputError& e) {
+    // A write into it that failed (a full disk) leaves it unreadable: it is
+    // appended in place, not written beside and renamed as a checkpoint is.
+    throw InputError(std::string(e.what()) +
+                     ": the snapshots a continued run appends to cannot be read; continue "
+                     "without them with --set run.snapshot_interval=0, or start a new run from "
+                     "the checkpoint's flow (flow.init.type = \"state\")");
+  }
   if (static_cast<long long>(have) < keep)
     throw InputError(path + ": holds " + std::to_string(have) + " snapshots, fewer than the " +
                      std::to_string(keep) + " of the checkpoint the run continues from");

@@ -73,6 +73,14 @@ for gone in snapshots.h5 trajectories.csv; do
   refused "a restart whose $gone is missing" "$WORK/copy/$gone: a continued run appends" \
     "$WORK/copy" "${CONT[@]}" --set "run.restart=\"$WORK/copy/checkpoint.h5\""
 done
+# snapshots.h5 is appended in place: a write that failed (a full disk) can
+# leave it unreadable; the refusal says how to go on, which runs.
+rm -rf "$WORK/copy" && cp -a "$RUN" "$WORK/copy"
+head -c 4096 "$RUN/snapshots.h5" > "$WORK/copy/snapshots.h5"
+refused "a restart whose snapshots.h5 is cut short" "continue without them with --set run.snapshot_interval=0" \
+  "$WORK/copy" "${CONT[@]}" --set "run.restart=\"$WORK/copy/checkpoint.h5\""
+"$SALTO" run "$S" -o "$WORK/copy" -q "${CONT[@]}" --set "run.restart=\"$WORK/copy/checkpoint.h5\"" \
+  --set run.snapshot_interval=0 || fail "the advice for an unreadable snapshots.h5 does not run"
 refused "a restart that changes the SGS model" "flow.sgs.model" "$RUN" "${CONT[@]}" \
   --set 'flow.sgs.model="none"' --set "run.restart=\"$RUN/checkpoint.h5\""
 # Out of memory at set-up (ulimit -v): an LES's fields, then the grains of a
