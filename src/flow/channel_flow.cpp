@@ -29,10 +29,6 @@ std::string scheme_conflict(const FlowParams& p) {
   if (p.pressure_solver != "fft")
     return "its pressure solve is the FFT solver with the scheme's wavenumbers; set "
            "flow.pressure.solver = \"fft\" (the PETSc operator is the second-order one)";
-  if (p.sgs && p.eddy_viscosity.model == SgsModel::Wale)
-    return "WALE reads the whole velocity gradient from the staggered differences; "
-           "flow.sgs.model = \"wale\" is fd2 only (\"smagorinsky\", \"dynamic\" and "
-           "\"none\" take the scheme's strain rates)";
   return "";
 }
 

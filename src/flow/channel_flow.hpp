@@ -42,7 +42,8 @@ struct FlowParams {
 
 FlowParams flow_params_from_case(const CaseFile& c);
 // Why the flow's x-z scheme cannot run with its other settings ("" when it can):
-// a non-fd2 scheme needs the fft pressure solver and no SGS model or Smagorinsky.
+// a non-fd2 scheme needs the fft pressure solver (every SGS model reads its
+// strain rates).
 std::string scheme_conflict(const FlowParams& p);
 GridSpec grid_spec_from_case(const CaseFile& c);
 // Dean's correlation Re_tau = 0.09 Re_b^0.88, as U_b/u_tau.

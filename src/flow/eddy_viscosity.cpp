@@ -44,7 +44,7 @@ void EddyViscosity::update(const FlowState& s, double nu, double u_tau, MPI_Comm
         smagorinsky_row(s, j, k, damped_length2(j, nu, u_tau), nt, xz);
         break;
       case SgsModel::Wale:
-        wale_row(s, j, k, nt);
+        wale_row(s, j, k, nt, xz);
         break;
       case SgsModel::Dynamic:
         smagorinsky_row(s, j, k, 1.0, nt, xz);
@@ -213,7 +213,8 @@ void EddyViscosity::edge_stress_row(const FlowState& s, int j, int k, EdgeSet ed
   }
 }
 
-void EddyViscosity::wale_row(const FlowState& s, int j, int k, double* nu_t_row) const {
+void EddyViscosity::wale_row(const FlowState& s, int j, int k, double* nu_t_row,
+                             const XzStrain* xz) const {
   const int nx = g_.nx;
   const double idx = 1.0 / g_.dx, idz = 1.0 / g_.dz, idyc = 1.0 / g_.dyc(j);
   // Centre-to-centre spacings below and above the cell (edges j and j + 1).
@@ -227,24 +228,37 @@ void EddyViscosity::wale_row(const FlowState& s, int j, int k, double* nu_t_row)
   const double* w = s.w.data() + o;
   for (int i = 0; i < nx; ++i) {
     double g[3][3]; // g[a][b] = du_a/dx_b at the centre
-    g[0][0] = (u[i + 1] - u[i]) * idx;
     g[1][1] = (v[i + sy] - v[i]) * idyc;
-    g[2][2] = (w[i + sz] - w[i]) * idz;
     // Off-diagonal gradients on the four edges around the centre, averaged.
     g[0][1] = 0.25 * ((u[i] - u[i - sy] + u[i + 1] - u[i + 1 - sy]) * idy_lo +
                       (u[i + sy] - u[i] + u[i + 1 + sy] - u[i + 1]) * idy_hi);
-    g[1][0] = 0.25 * (v[i + 1] - v[i - 1] + v[i + 1 + sy] - v[i - 1 + sy]) * idx;
-    g[0][2] = 0.25 *
-              (u[i] - u[i - sz] + u[i + 1] - u[i + 1 - sz] + u[i + sz] - u[i] + u[i + 1 + sz] -
-               u[i + 1]) *
-              idz;
-    g[2][0] = 0.25 * (w[i + 1] - w[i - 1] + w[i + 1 + sz] - w[i - 1 + sz]) * idx;
-    g[1][2] = 0.25 *
-              (v[i] - v[i - sz] + v[i + sy] - v[i + sy - sz] + v[i + sz] - v[i] + v[i + sy + sz] -
-               v[i + sy]) *
-              idz;
     g[2][1] = 0.25 * ((w[i] - w[i - sy] + w[i + sz] - w[i + sz - sy]) * idy_lo +
                       (w[i + sy] - w[i] + w[i + sz + sy] - w[i + sz]) * idy_hi);
+    if (xz) { // the x and z derivatives are the scheme's, on the same edges
+      const auto edges = [&](const Field3& f, std::ptrdiff_t a, std::ptrdiff_t b) {
+        const double* e = f.data() + o + i;
+        return 0.25 * (e[0] + e[a] + e[b] + e[a + b]);
+      };
+      g[0][0] = xz->dudx.data()[o + i];
+      g[2][2] = xz->dwdz.data()[o + i];
+      g[1][0] = edges(xz->dvdx, 1, sy);
+      g[0][2] = edges(xz->dudz, 1, sz);
+      g[2][0] = edges(xz->dwdx, 1, sz);
+      g[1][2] = edges(xz->dvdz, sy, sz);
+    } else {
+      g[0][0] = (u[i + 1] - u[i]) * idx;
+      g[2][2] = (w[i + sz] - w[i]) * idz;
+      g[1][0] = 0.25 * (v[i + 1] - v[i - 1] + v[i + 1 + sy] - v[i - 1 + sy]) * idx;
+      g[0][2] = 0.25 *
+                (u[i] - u[i - sz] + u[i + 1] - u[i + 1 - sz] + u[i + sz] - u[i] + u[i + 1 + sz] -
+                 u[i + 1]) *
+                idz;
+      g[2][0] = 0.25 * (w[i + 1] - w[i - 1] + w[i + 1 + sz] - w[i - 1 + sz]) * idx;
+      g[1][2] = 0.25 *
+                (v[i] - v[i - sz] + v[i + sy] - v[i + sy - sz] + v[i + sz] - v[i] + v[i + sy + sz] -
+                 v[i + sy]) *
+                idz;
+    }
     double g2[3][3]; // g_ik g_kj
     for (int a = 0; a < 3; ++a)
       for (int b = 0; b < 3; ++b)

@@ -40,8 +40,8 @@ class EddyViscosity {
 public:
   EddyViscosity(const ChannelGrid& g, SgsParams params);
   // Computes nu_t from the current velocity; `u_tau` sets y+ for the damping.
-  // With `xz`, the x and z derivatives of the strain rates are the high-order
-  // scheme's (Smagorinsky only); without, the staggered second-order differences.
+  // With `xz`, the x and z derivatives of the velocity are the high-order
+  // scheme's (every model); without, the staggered second-order differences.
   void update(const FlowState& s, double nu, double u_tau, MPI_Comm comm,
               const XzStrain* xz = nullptr);
   // rhs += div(2 nu_t S) on the row (j, k) (uses the last update()); called from
@@ -68,8 +68,9 @@ private:
   // the centred S_ij its test filter reads.
   void smagorinsky_row(const FlowState& s, int j, int k, double length2, double* nu_t_row,
                        const XzStrain* xz);
-  // nu_t on the cells of row (j, k) by WALE, from the staggered velocity.
-  void wale_row(const FlowState& s, int j, int k, double* nu_t_row) const;
+  // nu_t on the cells of row (j, k) by WALE: the y derivatives from the
+  // staggered velocity, the x and z ones the scheme's (xz) or the stencils'.
+  void wale_row(const FlowState& s, int j, int k, double* nu_t_row, const XzStrain* xz) const;
   // Dynamic model: nu_t_ holds |S| and dyn_.s the centred S_ij on entry;
   // multiplies each plane by C(y) Delta^2.
   void apply_dynamic_coefficient(const FlowState& s, MPI_Comm comm);

@@ -57,6 +57,43 @@ ChannelGrid small_grid(int nx, int ny, int nz, double lz = 1.5, double stretchin
 
 } // namespace
 
+// WALE reads the scheme's x and z derivatives (the y ones stay the staggered
+// differences): with fd2's multipliers the Fourier path gives the stencils'
+// nu_t; with the spectral scheme's it differs, and vanishes in pure shear.
+TEST(XzScheme, WaleReadsTheSchemesGradient) {
+  const ChannelGrid g = small_grid(12, 10, 8);
+  FlowState s(g);
+  random_velocity(g, s, WallCondition::NoSlip);
+  SgsParams sp;
+  sp.model = SgsModel::Wale;
+  const auto wale_on = [&](XzScheme scheme, EddyViscosity& sgs) {
+    FftPoissonSolver pressure(g, MPI_COMM_WORLD, scheme);
+    XzTerms xz(g, scheme, pressure, MPI_COMM_WORLD);
+    XzStrain strain(g);
+    xz.transform_velocity(s, false);
+    xz.strain_derivatives(strain);
+    sgs.update(s, 0.01, 1.0, MPI_COMM_WORLD, &strain);
+  };
+  EddyViscosity stencil(g, sp), fd2(g, sp), spectral(g, sp);
+  stencil.update(s, 0.01, 1.0, MPI_COMM_WORLD);
+  wale_on(XzScheme::Fd2, fd2);
+  const double scale = max_abs(g, stencil.nu_t());
+  EXPECT_GT(scale, 0.0);
+  EXPECT_LT(max_difference(g, stencil.nu_t(), fd2.nu_t()), 1e-13 * scale);
+  wale_on(XzScheme::Spectral, spectral);
+  EXPECT_GT(max_difference(g, stencil.nu_t(), spectral.nu_t()), 0.01 * scale);
+  // u = u(y): pure shear, which WALE leaves without eddy viscosity.
+  for (int k = 0; k < g.nz_local; ++k)
+    for (int j = 0; j < g.ny; ++j)
+      for (int i = 0; i < g.nx; ++i) {
+        s.u(i, j, k) = g.yc(j) * (2.0 - g.yc(j));
+        s.v(i, j, k) = s.w(i, j, k) = 0.0;
+      }
+  apply_boundary_conditions(s, WallCondition::NoSlip, WallCondition::NoSlip, MPI_COMM_WORLD);
+  wale_on(XzScheme::Spectral, spectral);
+  EXPECT_LT(max_abs(g, spectral.nu_t()), 1e-12);
+}
+
 // The dynamic model reads the scheme's strain rates as Smagorinsky does: with
 // fd2's multipliers the Fourier path gives the stencils' nu_t and C(y); with
 // the spectral scheme C(y) is amplitude-free (L and M are both quadratic in

@@ -1,7 +1,7 @@
 # The same steps of a turbulent case on 1 and on 2 ranks agree to 1e-10,
 # for both pressure solvers and for the high-order x-z schemes, these with
-# two-way coupled grains in the flow too, and for the dynamic model on the
-# spectral scheme.
+# two-way coupled grains in the flow too, and for the dynamic model and WALE
+# on the spectral scheme.
 source "$(dirname "$0")/common.sh"
 for solver in fft petsc; do
   for np in 1 2; do
@@ -26,12 +26,14 @@ for scheme in spectral compact6; do
     fail "$scheme differs between 1 and 2 ranks"
   grep -q '"scheme": "'$scheme'"' "$WORK/${scheme}1/summary.json" || fail "summary lacks the scheme"
 done
-# The dynamic model on the spectral scheme's strain rates.
-for np in 1 2; do
-  $MPIRUN -np $np "$SALTO" run "$CASE" -o "$WORK/dynamic$np" "${SMALL[@]}" --set run.steps=20 \
-    --set 'flow.scheme="spectral"' --set 'flow.sgs.model="dynamic"'
+# The dynamic model and WALE on the spectral scheme's derivatives.
+for model in dynamic wale; do
+  for np in 1 2; do
+    $MPIRUN -np $np "$SALTO" run "$CASE" -o "$WORK/$model$np" "${SMALL[@]}" --set run.steps=20 \
+      --set 'flow.scheme="spectral"' --set "flow.sgs.model=\"$model\""
+  done
+  echo "spectral with $model: 1 rank vs 2 ranks"
+  "$COMPARE" "$WORK/${model}1/checkpoint.h5" "$WORK/${model}2/checkpoint.h5" 1e-10 ||
+    fail "spectral with $model differs between 1 and 2 ranks"
 done
-echo "spectral with the dynamic model: 1 rank vs 2 ranks"
-"$COMPARE" "$WORK/dynamic1/checkpoint.h5" "$WORK/dynamic2/checkpoint.h5" 1e-10 ||
-  fail "spectral with the dynamic model differs between 1 and 2 ranks"
 echo "test_ranks_match: every check passed"
