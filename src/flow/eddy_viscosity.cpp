@@ -213,6 +213,29 @@ void EddyViscosity::edge_stress_row(const FlowState& s, int j, int k, EdgeSet ed
   }
 }
 
+namespace {
+// WALE's nu_t from the velocity gradient g[a][b] = du_a/dx_b at a centre.
+double wale_viscosity(const double (&g)[3][3], double length2) {
+  double g2[3][3]; // g_ik g_kj
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b)
+      g2[a][b] = g[a][0] * g[0][b] + g[a][1] * g[1][b] + g[a][2] * g[2][b];
+  const double trace = (g2[0][0] + g2[1][1] + g2[2][2]) / 3.0;
+  double sd2 = 0.0, ss = 0.0;
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b) {
+      const double sd = 0.5 * (g2[a][b] + g2[b][a]) - (a == b ? trace : 0.0);
+      const double sab = 0.5 * (g[a][b] + g[b][a]);
+      sd2 += sd * sd;
+      ss += sab * sab;
+    }
+  // Powers through square roots: pow() would double the cost of the model.
+  const double root_sd2 = std::sqrt(sd2);
+  const double denominator = ss * ss * std::sqrt(ss) + sd2 * std::sqrt(root_sd2);
+  return denominator > 0.0 ? length2 * sd2 * root_sd2 / denominator : 0.0;
+}
+} // namespace
+
 void EddyViscosity::wale_row(const FlowState& s, int j, int k, double* nu_t_row,
                              const XzStrain* xz) const {
   const int nx = g_.nx;
@@ -259,23 +282,7 @@ void EddyViscosity::wale_row(const FlowState& s, int j, int k, double* nu_t_row,
                  v[i + sy]) *
                 idz;
     }
-    double g2[3][3]; // g_ik g_kj
-    for (int a = 0; a < 3; ++a)
-      for (int b = 0; b < 3; ++b)
-        g2[a][b] = g[a][0] * g[0][b] + g[a][1] * g[1][b] + g[a][2] * g[2][b];
-    const double trace = (g2[0][0] + g2[1][1] + g2[2][2]) / 3.0;
-    double sd2 = 0.0, ss = 0.0;
-    for (int a = 0; a < 3; ++a)
-      for (int b = 0; b < 3; ++b) {
-        const double sd = 0.5 * (g2[a][b] + g2[b][a]) - (a == b ? trace : 0.0);
-        const double sab = 0.5 * (g[a][b] + g[b][a]);
-        sd2 += sd * sd;
-        ss += sab * sab;
-      }
-    // Powers through square roots: pow() would double the cost of the model.
-    const double root_sd2 = std::sqrt(sd2);
-    const double denominator = ss * ss * std::sqrt(ss) + sd2 * std::sqrt(root_sd2);
-    nu_t_row[i] = denominator > 0.0 ? length2 * sd2 * root_sd2 / denominator : 0.0;
+    nu_t_row[i] = wale_viscosity(g, length2);
   }
 }
 
