@@ -7,52 +7,69 @@
 
 namespace salto {
 
+namespace {
+
+double fd2_transfer(double theta) {
+  return std::cos(0.5 * theta);
+}
+double fd2_wavenumber(double theta) {
+  return 2.0 * std::sin(0.5 * theta);
+}
+double spectral_transfer(double) {
+  return 1.0;
+}
+double spectral_wavenumber(double theta) {
+  return theta;
+}
+
+// Lele (1992), appendix C: midpoint interpolation, alpha = 3/10.
+double compact6_transfer(double theta) {
+  return (1.5 * std::cos(0.5 * theta) + 0.1 * std::cos(1.5 * theta)) /
+         (1.0 + 0.6 * std::cos(theta));
+}
+
+// Lele (1992), appendix B: midpoint derivative, alpha = 9/62.
+double compact6_wavenumber(double theta) {
+  const double a = 63.0 / 62.0, b = 17.0 / 62.0, alpha = 9.0 / 62.0;
+  return (2.0 * a * std::sin(0.5 * theta) + (2.0 * b / 3.0) * std::sin(1.5 * theta)) /
+         (1.0 + 2.0 * alpha * std::cos(theta));
+}
+
+} // namespace
+
+const std::vector<XzSchemeTraits>& xz_scheme_table() {
+  static const std::vector<XzSchemeTraits> table = {
+      {XzScheme::Fd2, "fd2", fd2_transfer, fd2_wavenumber, false},
+      {XzScheme::Spectral, "spectral", spectral_transfer, spectral_wavenumber, true},
+      {XzScheme::Compact6, "compact6", compact6_transfer, compact6_wavenumber, false}};
+  return table;
+}
+
+const XzSchemeTraits& xz_scheme_traits(XzScheme scheme) {
+  for (const auto& t : xz_scheme_table())
+    if (t.scheme == scheme) return t;
+  return xz_scheme_table().front();
+}
+
 XzScheme xz_scheme_from_text(const std::string& text) {
-  if (text == "fd2") return XzScheme::Fd2;
-  if (text == "spectral") return XzScheme::Spectral;
-  if (text == "compact6") return XzScheme::Compact6;
-  throw InputError("flow.scheme: unknown scheme '" + text +
-                   "'; expected fd2, spectral or compact6");
+  std::string names;
+  for (const auto& t : xz_scheme_table()) {
+    if (text == t.name) return t.scheme;
+    names += (names.empty() ? "" : ", ") + std::string(t.name);
+  }
+  throw InputError("flow.scheme: unknown scheme '" + text + "'; expected one of " + names);
 }
 
 const char* xz_scheme_name(XzScheme scheme) {
-  switch (scheme) {
-  case XzScheme::Fd2:
-    return "fd2";
-  case XzScheme::Spectral:
-    return "spectral";
-  case XzScheme::Compact6:
-    return "compact6";
-  }
-  return "fd2";
+  return xz_scheme_traits(scheme).name;
 }
 
 double interpolation_transfer(XzScheme scheme, double theta) {
-  switch (scheme) {
-  case XzScheme::Fd2:
-    return std::cos(0.5 * theta);
-  case XzScheme::Spectral:
-    return 1.0;
-  case XzScheme::Compact6: // Lele (1992), appendix C: midpoint interpolation, alpha = 3/10
-    return (1.5 * std::cos(0.5 * theta) + 0.1 * std::cos(1.5 * theta)) /
-           (1.0 + 0.6 * std::cos(theta));
-  }
-  return 1.0;
+  return xz_scheme_traits(scheme).transfer(theta);
 }
 
 double modified_wavenumber(XzScheme scheme, double theta) {
-  switch (scheme) {
-  case XzScheme::Fd2:
-    return 2.0 * std::sin(0.5 * theta);
-  case XzScheme::Spectral:
-    return theta;
-  case XzScheme::Compact6: { // Lele (1992), appendix B: midpoint derivative, alpha = 9/62
-    const double a = 63.0 / 62.0, b = 17.0 / 62.0, alpha = 9.0 / 62.0;
-    return (2.0 * a * std::sin(0.5 * theta) + (2.0 * b / 3.0) * std::sin(1.5 * theta)) /
-           (1.0 + 2.0 * alpha * std::cos(theta));
-  }
-  }
-  return theta;
+  return xz_scheme_traits(scheme).wavenumber(theta);
 }
 
 AxisOperators::AxisOperators(XzScheme scheme, int n, double h, const std::vector<int>& indices) {
@@ -64,6 +81,7 @@ AxisOperators::AxisOperators(XzScheme scheme, int n, double h, const std::vector
   second.resize(m);
   kept.resize(m);
   const std::complex<double> i1(0.0, 1.0);
+  const bool dealias = xz_scheme_traits(scheme).two_thirds_rule;
   for (std::size_t q = 0; q < m; ++q) {
     const int k = indices[q] <= n / 2 ? indices[q] : indices[q] - n;
     const double theta = 2.0 * M_PI * k / n;
@@ -79,10 +97,10 @@ AxisOperators::AxisOperators(XzScheme scheme, int n, double h, const std::vector
         *op = op->real();
     }
     second[q] = (d_to_face[q] * d_to_centre[q]).real();
-    kept[q] = scheme != XzScheme::Spectral || 3 * std::abs(k) < n;
+    kept[q] = !dealias || 3 * std::abs(k) < n;
   }
   for (int k = 0; k <= n / 2; ++k) {
-    if (scheme == XzScheme::Spectral && 3 * k >= n) break;
+    if (dealias && 3 * k >= n) break;
     const double kp = modified_wavenumber(scheme, 2.0 * M_PI * k / n) / h;
     max_second = std::max(max_second, kp * kp);
   }

@@ -25,6 +25,20 @@ namespace salto {
 
 enum class XzScheme { Fd2, Spectral, Compact6 };
 
+// What a scheme is, in one row of one table: its name in the case file, its
+// transfer function T and modified wavenumber k' h at theta, and its
+// dealiasing rule. Everything else reads the table (the case schema's
+// flow.scheme choices are held to its names by a test).
+struct XzSchemeTraits {
+  XzScheme scheme;
+  const char* name;
+  double (*transfer)(double theta);
+  double (*wavenumber)(double theta);
+  bool two_thirds_rule; // modes with 3|k| >= N removed from the velocity at each projection
+};
+const std::vector<XzSchemeTraits>& xz_scheme_table();
+const XzSchemeTraits& xz_scheme_traits(XzScheme scheme);
+
 XzScheme xz_scheme_from_text(const std::string& text);
 const char* xz_scheme_name(XzScheme scheme);
 

@@ -55,7 +55,7 @@ void XzTerms::to_physical(const Spectrum& in, const Ops& fx, const Ops& fz, Fiel
 }
 
 void XzTerms::truncate(Spectrum& s) const {
-  if (scheme_ != XzScheme::Spectral) return;
+  if (!xz_scheme_traits(scheme_).two_thirds_rule) return;
   const int ny = g_.ny, na = fft_.nkx_local();
   for (int m = 0; m < g_.nz; ++m)
     for (int j = 0; j < ny; ++j) {

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <random>
 
+#include "core/case_schema.hpp"
+#include "core/errors.hpp"
 #include "core/halo.hpp"
 #include "flow/channel_flow.hpp"
 #include "flow/eddy_viscosity.hpp"
@@ -56,6 +58,21 @@ ChannelGrid small_grid(int nx, int ny, int nz, double lz = 1.5, double stretchin
 }
 
 } // namespace
+
+// The scheme table is the one list of schemes: the case schema offers
+// exactly its names for flow.scheme, and each name reads back as its scheme.
+TEST(XzScheme, TheSchemaOffersTheTablesSchemes) {
+  const KeySpec* spec = find_key_spec("flow.scheme");
+  ASSERT_NE(spec, nullptr);
+  std::vector<std::string> names;
+  for (const auto& t : xz_scheme_table()) {
+    names.emplace_back(t.name);
+    EXPECT_EQ(xz_scheme_from_text(t.name), t.scheme);
+    EXPECT_STREQ(xz_scheme_name(t.scheme), t.name);
+  }
+  EXPECT_EQ(spec->choices, names);
+  EXPECT_THROW((void)xz_scheme_from_text("fd4"), InputError);
+}
 
 // WALE reads the scheme's x and z derivatives (the y ones stay the staggered
 // differences): with fd2's multipliers the Fourier path gives the stencils'
