@@ -290,6 +290,8 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
 } // namespace
 
 std::string nearest_key(const std::string& unknown, const std::string& prefix) {
+  constexpr std::size_t kLongestKeyLike = 200; // far longer than any key: no key is near it
+  if (unknown.size() > kLongestKeyLike) return "";
   const KeySpec* best = nullptr;
   std::size_t best_distance = unknown.size() / 3 + 1;
   for (const auto& spec : case_schema()) {

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/case_file.hpp"
+#include "core/case_schema.hpp"
 #include "core/errors.hpp"
 #include "flow/channel_flow.hpp"
 #include "particles/particle_setup.hpp"
@@ -39,6 +40,22 @@ TEST(CaseFile, UnknownKeyNamed) {
   const auto msg = error_of("[flow]\nre_taux = 180.0\n");
   EXPECT_NE(msg.find("unknown key 'flow.re_taux'"), std::string::npos) << msg;
   EXPECT_NE(msg.find("test.toml"), std::string::npos) << msg;
+}
+
+// A misspelt key is answered with the nearest key by edit distance, in a
+// group as the group writes it; a key near none gets no guess.
+TEST(CaseFile, MisspeltKeyGetsTheNearestKey) {
+  EXPECT_NE(error_of("[flow]\nre_taux = 180.0\n").find("did you mean 'flow.re_tau'?"),
+            std::string::npos);
+  EXPECT_NE(
+      error_of("[particles]\nseed_hieght = 2.0\n").find("did you mean 'particles.seed_height'?"),
+      std::string::npos);
+  const auto group = error_of("[[particles.group]]\nname = \"a\"\ncuont = 5\n");
+  EXPECT_NE(group.find("did you mean 'count'?"), std::string::npos) << group;
+  EXPECT_EQ(error_of("[flow]\nbanana = 1\n").find("did you mean"), std::string::npos);
+  EXPECT_EQ(salto::nearest_key(std::string(5000, 'x')), "");
+  EXPECT_EQ(salto::nearest_key("particles.dtt", "flow."), "");
+  EXPECT_EQ(salto::nearest_key("particles.dtt", "particles."), "particles.dt");
 }
 
 TEST(CaseFile, WrongTypeNamed) {
