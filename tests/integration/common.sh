@@ -16,7 +16,8 @@ SMALL=(--set flow.grid.nx=16 --set flow.grid.ny=24 --set flow.grid.nz=16
 CASE=$SRC/cases/channel180.toml
 fail() { echo "FAIL: $*"; exit 1; }
 # Bad input: `salto run ARGS -o $OUT -q` exits 2 with a message naming TEXT and
-# leaves the output folder (holding only a sentinel) as it was.
+# leaves the output folder (holding only a sentinel) as it was: no other
+# file, hidden ones included, and the sentinel's text unchanged.
 OUT=$WORK/out
 mkdir -p "$OUT"
 echo "keep me" > "$OUT/sentinel"
@@ -29,6 +30,7 @@ expect_bad() { # description, expected text, args...
   set -e
   [ $rc -eq 2 ] || fail "$what: exit code $rc, expected 2 ($msg)"
   grep -qF -- "$text" <<<"$msg" || fail "$what: message '$msg' does not name '$text'"
-  [ "$(ls "$OUT")" = "sentinel" ] || fail "$what: output folder changed"
+  [ "$(ls -A "$OUT")" = "sentinel" ] && [ "$(cat "$OUT/sentinel")" = "keep me" ] ||
+    fail "$what: output folder changed"
   echo "ok: $what -> $msg"
 }

@@ -81,6 +81,13 @@ refused "a restart whose snapshots.h5 is cut short" "continue without them with 
   "$WORK/copy" "${CONT[@]}" --set "run.restart=\"$WORK/copy/checkpoint.h5\""
 "$SALTO" run "$S" -o "$WORK/copy" -q "${CONT[@]}" --set "run.restart=\"$WORK/copy/checkpoint.h5\"" \
   --set run.snapshot_interval=0 || fail "the advice for an unreadable snapshots.h5 does not run"
+# A new run from a state, and a replay, whose input is cut short.
+head -c 4096 "$RUN/checkpoint.h5" > "$WORK/cut_state.h5"
+refused "a state cut short" "$WORK/cut_state.h5: cannot open as an HDF5 file" "$RUN" \
+  --set 'flow.init.type="state"' --set "flow.init.file=\"$WORK/cut_state.h5\""
+head -c 4096 "$RUN/snapshots.h5" > "$WORK/cut_snapshots.h5"
+refused "a replay of snapshots cut short" "$WORK/cut_snapshots.h5" "$RUN" \
+  --set 'flow.mode="replay"' --set "flow.replay.file=\"$WORK/cut_snapshots.h5\""
 refused "a restart that changes the SGS model" "flow.sgs.model" "$RUN" "${CONT[@]}" \
   --set 'flow.sgs.model="none"' --set "run.restart=\"$RUN/checkpoint.h5\""
 # Out of memory at set-up (ulimit -v): an LES's fields, then the grains of a
