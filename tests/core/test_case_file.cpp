@@ -169,7 +169,7 @@ TEST(CaseFile, QuotedDottedKeyIsAnInputError) {
   EXPECT_THROW((void)CaseFile::from_string("\"\" = 1\n"), InputError);
 }
 
-TEST(CaseFile, HighOrderSchemesRefuseWhatIsSecondOrderOnly) {
+TEST(CaseFile, HighOrderSchemesRefuseOnlyThePetscSolver) {
   auto message = [](const std::string& text) {
     try {
       (void)salto::flow_params_from_case(CaseFile::from_string(text, "scheme.toml"));
@@ -184,8 +184,12 @@ TEST(CaseFile, HighOrderSchemesRefuseWhatIsSecondOrderOnly) {
       message("[flow]\nscheme = \"spectral\"\n[flow.pressure]\nsolver = \"petsc\"\n");
   EXPECT_NE(petsc.find("flow.scheme"), std::string::npos) << petsc;
   EXPECT_NE(petsc.find("flow.pressure.solver"), std::string::npos) << petsc;
-  const std::string wale = message("[flow]\nscheme = \"compact6\"\n[flow.sgs]\nmodel = \"wale\"\n");
-  EXPECT_NE(wale.find("wale"), std::string::npos) << wale;
+  // Every SGS model reads the scheme's derivatives.
+  for (const char* model : {"wale", "dynamic", "smagorinsky"})
+    EXPECT_EQ(message(std::string("[flow]\nscheme = \"compact6\"\n[flow.sgs]\nmodel = \"") + model +
+                      "\"\n"),
+              "")
+        << model;
   EXPECT_NE(message("[flow]\nscheme = \"fd4\"\n"), "");
 }
 
