@@ -135,7 +135,6 @@ public:
       check_snapshots_to_continue(snapshot_path(), record_.snapshots, world_.get());
     open_outputs(); // every input is read and checked: the first write
     loop();
-    loop();
     return finish();
   }
 

@@ -51,4 +51,8 @@ mkdir -p "$WORK/bin" && ln -sf "$(readlink -f "$SALTO")" "$WORK/bin/salto"
 (export PATH="$WORK/bin:$PATH" && eval "$MPIRUN -np 2 $advice -q --set run.steps=20") ||
   fail "the advised command does not run: $advice"
 $CHECK "$WORK/b/summary.json" 'flow.u_bulk_instant > 0' 'flow.steps > 20' || fail "continued run"
+# The step's phases are timed (a loop run twice once zeroed them at the end).
+$CHECK "$WORK/a/summary.json" 'timing.phases_s.momentum_terms > 0' \
+  'timing.phases_s.pressure_solve > 0' 'timing.phases_s.implicit_diffusion > 0' ||
+  fail "the step's phases are not timed"
 echo "test_les_cfl_limit: every check passed"
