@@ -30,7 +30,7 @@ FftPoissonSolver::FftPoissonSolver(const ChannelGrid& grid, MPI_Comm comm, XzSch
       const bool singular = (kx0 + a == 0 && m == 0);
       double prev_upper = 0.0;
       for (int j = 0; j < ny; ++j) {
-        const std::size_t idx = (static_cast<std::size_t>(m) * ny + j) * nkxl + a;
+        const std::size_t idx = (static_cast<std::size_t>(j) * nz + m) * nkxl + a;
         // The mean mode is fixed by pinning phi at the first row.
         const double d = singular && j == 0 ? 1.0 : diag0[j] - lambda;
         const double up = singular && j == 0 ? 0.0 : upper[j];
@@ -49,40 +49,36 @@ void FftPoissonSolver::solve_spectrum(Spectrum& modes) const {
 }
 
 void FftPoissonSolver::solve_modes(std::complex<double>* modes) const {
-  const int ny = grid_.ny, nz = grid_.nz, na = transform_.nkx_local();
-  const std::size_t plane = static_cast<std::size_t>(ny) * na;
-  for (int m = 0; m < nz; ++m) {
-    auto* base = modes + m * plane;
-    const double* ip = inv_pivot_.data() + m * plane;
-    const double* up = upper_prime_.data() + m * plane;
-    const bool has_mean = (m == 0 && transform_.kx_start() == 0 && na > 0);
-    // Pinned row of the mean mode: phi = 0 there, so row 1 sees no coupling to it.
-    if (has_mean) base[0] = 0.0;
-    for (int a = 0; a < na; ++a)
-      base[a] *= ip[a];
-    for (int j = 1; j < ny; ++j) {
-      auto* row = base + static_cast<std::size_t>(j) * na;
-      const auto* prev = row - na;
-      const double* ipj = ip + static_cast<std::size_t>(j) * na;
-      const double l = lower_[j];
-      for (int a = 0; a < na; ++a)
-        row[a] = (row[a] - l * prev[a]) * ipj[a];
-    }
-    for (int j = ny - 2; j >= 0; --j) {
-      auto* row = base + static_cast<std::size_t>(j) * na;
-      const auto* next = row + na;
-      const double* upj = up + static_cast<std::size_t>(j) * na;
-      for (int a = 0; a < na; ++a)
-        row[a] -= upj[a] * next[a];
-    }
+  // The Thomas sweeps over j, each row a plane of independent (m, a) modes.
+  const int ny = grid_.ny;
+  const std::size_t plane = transform_.plane_size();
+  const double* ip = inv_pivot_.data();
+  const double* up = upper_prime_.data();
+  // Pinned row of the mean mode: phi = 0 there, so row 1 sees no coupling to it.
+  if (transform_.kx_start() == 0 && plane > 0) modes[0] = 0.0;
+  for (std::size_t q = 0; q < plane; ++q)
+    modes[q] *= ip[q];
+  for (int j = 1; j < ny; ++j) {
+    auto* row = modes + j * plane;
+    const auto* prev = row - plane;
+    const double* ipj = ip + j * plane;
+    const double l = lower_[j];
+    for (std::size_t q = 0; q < plane; ++q)
+      row[q] = (row[q] - l * prev[q]) * ipj[q];
+  }
+  for (int j = ny - 2; j >= 0; --j) {
+    auto* row = modes + j * plane;
+    const auto* next = row + plane;
+    const double* upj = up + j * plane;
+    for (std::size_t q = 0; q < plane; ++q)
+      row[q] -= upj[q] * next[q];
   }
 }
 
 void FftPoissonSolver::solve(const Field3& rhs, Field3& phi) {
-  // In the transform's own buffer: no copy of the spectrum either way.
-  transform_.forward_in_place(rhs);
-  solve_modes(transform_.buffer());
-  transform_.inverse_in_place(phi);
+  transform_.forward(rhs, modes_);
+  solve_modes(modes_.data());
+  transform_.inverse(modes_, phi);
 }
 
 } // namespace salto

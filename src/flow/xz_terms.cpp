@@ -32,34 +32,32 @@ XzTerms::XzTerms(const ChannelGrid& g, XzScheme scheme, FftPoissonSolver& pressu
       xz_(g.nx, g.ny, g.nz_local), zz_(g.nx, g.ny, g.nz_local), xy_(g.nx, g.ny, g.nz_local),
       yz_(g.nx, g.ny, g.nz_local) {}
 
-void XzTerms::apply(const Spectrum& in, const Ops& fx, const Ops& fz,
-                    std::complex<double>* out) const {
-  const int ny = g_.ny, na = fft_.nkx_local();
-  for (int m = 0; m < g_.nz; ++m) {
-    const std::complex<double> cz = fz.empty() ? 1.0 : fz[m];
-    for (int j = 0; j < ny; ++j) {
-      const std::size_t o = (static_cast<std::size_t>(m) * ny + j) * na;
-      if (fx.empty())
-        for (int a = 0; a < na; ++a)
-          out[o + a] = in[o + a] * cz;
-      else
-        for (int a = 0; a < na; ++a)
-          out[o + a] = in[o + a] * (fx[a] * cz);
-    }
-  }
-}
-
 void XzTerms::to_physical(const Spectrum& in, const Ops& fx, const Ops& fz, Field3& out) {
-  apply(in, fx, fz, fft_.buffer());
-  fft_.inverse_in_place(out);
+  const int nz = g_.nz, na = fft_.nkx_local();
+  const std::size_t plane_size = fft_.plane_size();
+  fft_.inverse_from(
+      [&](int j, std::complex<double>* plane) {
+        const std::complex<double>* row = in.data() + j * plane_size;
+        for (int m = 0; m < nz; ++m) {
+          const std::complex<double> cz = fz.empty() ? 1.0 : fz[m];
+          const std::size_t o = static_cast<std::size_t>(m) * na;
+          if (fx.empty())
+            for (int a = 0; a < na; ++a)
+              plane[o + a] = row[o + a] * cz;
+          else
+            for (int a = 0; a < na; ++a)
+              plane[o + a] = row[o + a] * (fx[a] * cz);
+        }
+      },
+      out);
 }
 
 void XzTerms::truncate(Spectrum& s) const {
   if (!xz_scheme_traits(scheme_).two_thirds_rule) return;
-  const int ny = g_.ny, na = fft_.nkx_local();
-  for (int m = 0; m < g_.nz; ++m)
-    for (int j = 0; j < ny; ++j) {
-      const std::size_t o = (static_cast<std::size_t>(m) * ny + j) * na;
+  const int na = fft_.nkx_local();
+  for (int j = 0; j < g_.ny; ++j)
+    for (int m = 0; m < g_.nz; ++m) {
+      const std::size_t o = (static_cast<std::size_t>(j) * g_.nz + m) * na;
       for (int a = 0; a < na; ++a)
         if (!oz_.kept[m] || !ox_.kept[a]) s[o + a] = 0.0;
     }
@@ -187,16 +185,19 @@ void XzTerms::convection_and_diffusion(const FlowState& s, double nu, bool inclu
   fft_.forward(zz_, zz);
   fft_.forward(xy_, xy);
   fft_.forward(yz_, yz);
-  const int ny = g_.ny, na = fft_.nkx_local();
+  const int nz = g_.nz, na = fft_.nkx_local();
+  const std::size_t plane_size = fft_.plane_size();
   auto combine = [&](auto term, Field3& target) {
-    std::complex<double>* acc = fft_.buffer();
-    for (int m = 0; m < g_.nz; ++m)
-      for (int j = 0; j < ny; ++j) {
-        const std::size_t o = (static_cast<std::size_t>(m) * ny + j) * na;
-        for (int a = 0; a < na; ++a)
-          acc[o + a] = term(m, a, o + a);
-      }
-    fft_.inverse_in_place(target);
+    fft_.inverse_from(
+        [&](int j, std::complex<double>* plane) {
+          for (int m = 0; m < nz; ++m) {
+            const std::size_t o = static_cast<std::size_t>(m) * na;
+            const std::size_t q = j * plane_size + o;
+            for (int a = 0; a < na; ++a)
+              plane[o + a] = term(m, a, q + a);
+          }
+        },
+        target);
   };
   auto lap = [&](int m, int a) { return nu * (ox_.second[a] + oz_.second[m]); };
   combine(
@@ -219,14 +220,15 @@ void XzTerms::convection_and_diffusion(const FlowState& s, double nu, bool inclu
 
 void XzTerms::divergence_spectrum(double scale, Spectrum& out) const {
   const int ny = g_.ny, na = fft_.nkx_local();
+  const std::size_t plane_size = fft_.plane_size();
   out.resize(u_hat_.size());
-  for (int m = 0; m < g_.nz; ++m)
-    for (int j = 0; j < ny; ++j) {
-      const std::size_t o = (static_cast<std::size_t>(m) * ny + j) * na;
+  for (int j = 0; j < ny; ++j)
+    for (int m = 0; m < g_.nz; ++m) {
+      const std::size_t o = j * plane_size + static_cast<std::size_t>(m) * na;
       const double idy = scale / g_.dyc(j);
       for (int a = 0; a < na; ++a) {
         // v on the top wall (face ny) is zero.
-        const std::complex<double> v_top = j + 1 < ny ? v_hat_[o + na + a] : 0.0;
+        const std::complex<double> v_top = j + 1 < ny ? v_hat_[o + plane_size + a] : 0.0;
         out[o + a] =
             scale * (ox_.d_to_centre[a] * u_hat_[o + a] + oz_.d_to_centre[m] * w_hat_[o + a]) +
             idy * (v_top - v_hat_[o + a]);
@@ -236,9 +238,8 @@ void XzTerms::divergence_spectrum(double scale, Spectrum& out) const {
 
 void XzTerms::shift_mean_u(double shift) {
   if (fft_.kx_start() != 0 || fft_.nkx_local() == 0) return;
-  const int na = fft_.nkx_local();
   for (int j = 0; j < g_.ny; ++j)
-    u_hat_[static_cast<std::size_t>(j) * na] += shift * g_.nx * g_.nz; // m = 0, kx = 0
+    u_hat_[j * fft_.plane_size()] += shift * g_.nx * g_.nz; // m = 0, kx = 0
 }
 
 void XzTerms::project(double dt, FlowState& s, bool write_pressure) {
@@ -246,15 +247,16 @@ void XzTerms::project(double dt, FlowState& s, bool write_pressure) {
   Spectrum& phi = phi_hat_;
   divergence_spectrum(1.0 / dt, phi);
   pressure_.solve_spectrum(phi);
-  const int ny = g_.ny, na = fft_.nkx_local();
-  for (int m = 0; m < g_.nz; ++m)
-    for (int j = 0; j < ny; ++j) {
-      const std::size_t o = (static_cast<std::size_t>(m) * ny + j) * na;
+  const int na = fft_.nkx_local();
+  const std::size_t plane_size = fft_.plane_size();
+  for (int j = 0; j < g_.ny; ++j)
+    for (int m = 0; m < g_.nz; ++m) {
+      const std::size_t o = j * plane_size + static_cast<std::size_t>(m) * na;
       const double cy = j > 0 ? dt / g_.dyf(j) : 0.0;
       for (int a = 0; a < na; ++a) {
         u_hat_[o + a] -= dt * ox_.d_to_face[a] * phi[o + a];
         w_hat_[o + a] -= dt * oz_.d_to_face[m] * phi[o + a];
-        if (j > 0) v_hat_[o + a] -= cy * (phi[o + a] - phi[o - na + a]);
+        if (j > 0) v_hat_[o + a] -= cy * (phi[o + a] - phi[o - plane_size + a]);
       }
     }
   truncate(u_hat_);

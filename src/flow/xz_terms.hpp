@@ -58,8 +58,7 @@ public:
 
 private:
   using Ops = std::vector<std::complex<double>>;
-  // out = in * fx[a] * fz[m] (an empty factor is 1).
-  void apply(const Spectrum& in, const Ops& fx, const Ops& fz, std::complex<double>* out) const;
+  // out = the inverse transform of in * fx[a] * fz[m] (an empty factor is 1).
   void to_physical(const Spectrum& in, const Ops& fx, const Ops& fz, Field3& out);
   void divergence_spectrum(double scale, Spectrum& out) const;
   void truncate(Spectrum& s) const;

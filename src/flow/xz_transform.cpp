@@ -12,130 +12,163 @@ XzTransform::XzTransform(const ChannelGrid& grid, MPI_Comm comm)
   kx0_ = kx_starts_[grid.rank];
   nkxl_ = kx_sizes_[grid.rank];
 
-  real_lines_.resize(static_cast<std::size_t>(nx) * ny * nzl);
-  slab_modes_.resize(static_cast<std::size_t>(nkx_) * ny * nzl);
-  // With one rank the slab layout is already [m][j][a]: no transpose.
-  if (nranks > 1) z_lines_.resize(static_cast<std::size_t>(std::max(nkxl_, 1)) * ny * nz);
-  send_.resize(slab_modes_.size());
-  recv_.resize(z_lines_.size());
-  send_counts_.resize(nranks);
-  send_displs_.resize(nranks);
-  recv_counts_.resize(nranks);
-  recv_displs_.resize(nranks);
-  for (int r = 0, s_off = 0, r_off = 0; r < nranks; ++r) {
-    send_counts_[r] = nzl * ny * kx_sizes_[r];
-    recv_counts_[r] = grid.slab_sizes[r] * ny * nkxl_;
-    send_displs_[r] = s_off;
-    recv_displs_[r] = r_off;
-    s_off += send_counts_[r];
-    r_off += recv_counts_[r];
+  real_plane_.resize(static_cast<std::size_t>(nx) * nzl);
+  x_modes_.resize(static_cast<std::size_t>(nkx_) * nzl);
+  // With one rank x_modes_ is already [m][a]: no transpose.
+  if (nranks > 1) {
+    z_plane_.resize(static_cast<std::size_t>(std::max(nkxl_, 1)) * nz);
+    slabs_.resize(static_cast<std::size_t>(nkx_) * ny * nzl);
+    lines_.resize(static_cast<std::size_t>(nkxl_) * ny * nz);
+  }
+  slab_counts_.resize(nranks);
+  slab_displs_.resize(nranks);
+  line_counts_.resize(nranks);
+  line_displs_.resize(nranks);
+  for (int r = 0, s_off = 0, l_off = 0; r < nranks; ++r) {
+    slab_counts_[r] = ny * nzl * kx_sizes_[r];
+    line_counts_[r] = ny * grid.slab_sizes[r] * nkxl_;
+    slab_displs_[r] = s_off;
+    line_displs_[r] = l_off;
+    s_off += slab_counts_[r];
+    l_off += line_counts_[r];
   }
 
-  auto* modes = reinterpret_cast<fftw_complex*>(slab_modes_.data());
-  auto* zl = reinterpret_cast<fftw_complex*>(z_line_data());
-  const int lines_x = ny * nzl;
+  auto* modes = reinterpret_cast<fftw_complex*>(x_modes_.data());
+  auto* zp = reinterpret_cast<fftw_complex*>(z_data());
   // Estimated plans, not measured: a measured plan is chosen by timing, so
   // two runs of one case could take different plans and differ by 1e-14
   // after a few steps, and a continued run would not be the run it
-  // continues. On SIMD-aligned buffers the estimated plans are as fast
-  // (thesis grid, 2 ranks: pressure solve 1.06 / 1.03 s against 1.09 / 0.99 s
-  // measured, 30 steps; docs/performance.md).
+  // continues. The plans are made on FFTW-aligned buffers, so they take
+  // the SIMD kernels.
   const unsigned flags = FFTW_ESTIMATE;
-  forward_x_.reset(fftw_plan_many_dft_r2c(1, &nx, lines_x, real_lines_.data(), nullptr, 1, nx,
-                                          modes, nullptr, 1, nkx_, flags));
-  backward_x_.reset(fftw_plan_many_dft_c2r(1, &nx, lines_x, modes, nullptr, 1, nkx_,
-                                           real_lines_.data(), nullptr, 1, nx, flags));
-  // z transforms along the slowest index: stride ny * nkxl, lines side by side.
-  const int lines_z = std::max(nkxl_, 1) * ny;
-  forward_z_.reset(fftw_plan_many_dft(1, &nz, lines_z, zl, nullptr, lines_z, 1, zl, nullptr,
+  forward_x_.reset(fftw_plan_many_dft_r2c(1, &nx, nzl, real_plane_.data(), nullptr, 1, nx, modes,
+                                          nullptr, 1, nkx_, flags));
+  backward_x_.reset(fftw_plan_many_dft_c2r(1, &nx, nzl, modes, nullptr, 1, nkx_, real_plane_.data(),
+                                           nullptr, 1, nx, flags));
+  // z transforms along the plane's slow index: stride nkxl, lines side by side.
+  const int lines_z = std::max(nkxl_, 1);
+  forward_z_.reset(fftw_plan_many_dft(1, &nz, lines_z, zp, nullptr, lines_z, 1, zp, nullptr,
                                       lines_z, 1, FFTW_FORWARD, flags));
-  backward_z_.reset(fftw_plan_many_dft(1, &nz, lines_z, zl, nullptr, lines_z, 1, zl, nullptr,
+  backward_z_.reset(fftw_plan_many_dft(1, &nz, lines_z, zp, nullptr, lines_z, 1, zp, nullptr,
                                        lines_z, 1, FFTW_BACKWARD, flags));
 }
 
-void XzTransform::transpose_to_z_lines() {
-  const int ny = grid_.ny, nzl = grid_.nz_local;
-  for (int r = 0; r < grid_.nranks; ++r) {
-    std::complex<double>* out = send_.data() + send_displs_[r];
-    for (int k = 0; k < nzl; ++k)
-      for (int j = 0; j < ny; ++j) {
-        const auto* row = slab_modes_.data() + (static_cast<std::size_t>(k) * ny + j) * nkx_;
-        out = std::copy(row + kx_starts_[r], row + kx_starts_[r] + kx_sizes_[r], out);
-      }
+void XzTransform::forward_x(const Field3& field, int j) {
+  const int nx = grid_.nx;
+  for (int k = 0; k < grid_.nz_local; ++k) {
+    const double* src = field.data() + field.index(0, j, k);
+    std::copy(src, src + nx, real_plane_.data() + static_cast<std::size_t>(k) * nx);
   }
-  MPI_Alltoallv(send_.data(), send_counts_.data(), send_displs_.data(), MPI_C_DOUBLE_COMPLEX,
-                recv_.data(), recv_counts_.data(), recv_displs_.data(), MPI_C_DOUBLE_COMPLEX,
-                comm_);
-  for (int r = 0; r < grid_.nranks; ++r) {
-    const std::complex<double>* in = recv_.data() + recv_displs_[r];
-    for (int k = 0; k < grid_.slab_sizes[r]; ++k)
-      for (int j = 0; j < ny; ++j, in += nkxl_)
-        std::copy(in, in + nkxl_,
-                  z_lines_.data() +
-                      (static_cast<std::size_t>(grid_.slab_starts[r] + k) * ny + j) * nkxl_);
+  fftw_execute(forward_x_.get());
+}
+
+void XzTransform::inverse_x(int j, Field3& field) {
+  const int nx = grid_.nx;
+  fftw_execute(backward_x_.get());
+  const double norm = 1.0 / (static_cast<double>(nx) * grid_.nz);
+  for (int k = 0; k < grid_.nz_local; ++k) {
+    const double* src = real_plane_.data() + static_cast<std::size_t>(k) * nx;
+    double* dst = field.data() + field.index(0, j, k);
+    for (int i = 0; i < nx; ++i)
+      dst[i] = src[i] * norm;
   }
 }
 
-void XzTransform::transpose_to_slabs() {
-  const int ny = grid_.ny, nzl = grid_.nz_local;
+void XzTransform::pack_x_modes(int j) {
+  const int nzl = grid_.nz_local;
   for (int r = 0; r < grid_.nranks; ++r) {
-    std::complex<double>* out = recv_.data() + recv_displs_[r];
-    for (int k = 0; k < grid_.slab_sizes[r]; ++k)
-      for (int j = 0; j < ny; ++j) {
-        const auto* line =
-            z_lines_.data() + (static_cast<std::size_t>(grid_.slab_starts[r] + k) * ny + j) * nkxl_;
-        out = std::copy(line, line + nkxl_, out);
-      }
+    const int n = kx_sizes_[r];
+    auto* out = slabs_.data() + slab_displs_[r] + static_cast<std::size_t>(j) * nzl * n;
+    for (int k = 0; k < nzl; ++k) {
+      const auto* row = x_modes_.data() + static_cast<std::size_t>(k) * nkx_ + kx_starts_[r];
+      out = std::copy(row, row + n, out);
+    }
   }
-  MPI_Alltoallv(recv_.data(), recv_counts_.data(), recv_displs_.data(), MPI_C_DOUBLE_COMPLEX,
-                send_.data(), send_counts_.data(), send_displs_.data(), MPI_C_DOUBLE_COMPLEX,
-                comm_);
+}
+
+void XzTransform::unpack_x_modes(int j) {
+  const int nzl = grid_.nz_local;
   for (int r = 0; r < grid_.nranks; ++r) {
-    const std::complex<double>* in = send_.data() + send_displs_[r];
-    for (int k = 0; k < nzl; ++k)
-      for (int j = 0; j < ny; ++j, in += kx_sizes_[r])
-        std::copy(in, in + kx_sizes_[r],
-                  slab_modes_.data() + (static_cast<std::size_t>(k) * ny + j) * nkx_ +
-                      kx_starts_[r]);
+    const int n = kx_sizes_[r];
+    const auto* in = slabs_.data() + slab_displs_[r] + static_cast<std::size_t>(j) * nzl * n;
+    for (int k = 0; k < nzl; ++k, in += n)
+      std::copy(in, in + n, x_modes_.data() + static_cast<std::size_t>(k) * nkx_ + kx_starts_[r]);
   }
+}
+
+void XzTransform::unpack_z_plane(int j) {
+  for (int r = 0; r < grid_.nranks; ++r) {
+    const std::size_t n = static_cast<std::size_t>(grid_.slab_sizes[r]) * nkxl_;
+    const auto* in = lines_.data() + line_displs_[r] + j * n;
+    std::copy(in, in + n, z_plane_.data() + static_cast<std::size_t>(grid_.slab_starts[r]) * nkxl_);
+  }
+}
+
+void XzTransform::pack_z_plane(int j) {
+  for (int r = 0; r < grid_.nranks; ++r) {
+    const std::size_t n = static_cast<std::size_t>(grid_.slab_sizes[r]) * nkxl_;
+    const auto* in = z_plane_.data() + static_cast<std::size_t>(grid_.slab_starts[r]) * nkxl_;
+    std::copy(in, in + n, lines_.data() + line_displs_[r] + j * n);
+  }
+}
+
+void XzTransform::forward_z(int j, Spectrum& out) {
+  if (nkxl_ > 0) fftw_execute(forward_z_.get());
+  const std::complex<double>* z = z_data();
+  std::copy(z, z + plane_size(), out.data() + j * plane_size());
 }
 
 void XzTransform::forward(const Field3& field, Spectrum& out) {
-  forward_in_place(field);
-  const std::complex<double>* z = z_line_data();
-  out.assign(z, z + spectrum_size());
+  const int ny = grid_.ny;
+  out.resize(spectrum_size());
+  if (grid_.nranks == 1) {
+    for (int j = 0; j < ny; ++j) {
+      forward_x(field, j);
+      forward_z(j, out);
+    }
+    return;
+  }
+  for (int j = 0; j < ny; ++j) {
+    forward_x(field, j);
+    pack_x_modes(j);
+  }
+  MPI_Alltoallv(slabs_.data(), slab_counts_.data(), slab_displs_.data(), MPI_C_DOUBLE_COMPLEX,
+                lines_.data(), line_counts_.data(), line_displs_.data(), MPI_C_DOUBLE_COMPLEX,
+                comm_);
+  for (int j = 0; j < ny; ++j) {
+    unpack_z_plane(j);
+    forward_z(j, out);
+  }
 }
 
 void XzTransform::inverse(const Spectrum& in, Field3& field) {
-  std::copy(in.begin(), in.begin() + static_cast<std::ptrdiff_t>(spectrum_size()), z_line_data());
-  inverse_in_place(field);
+  const std::size_t n = plane_size();
+  inverse_from(
+      [&](int j, std::complex<double>* plane) {
+        std::copy(in.begin() + static_cast<std::ptrdiff_t>(j * n),
+                  in.begin() + static_cast<std::ptrdiff_t>((j + 1) * n), plane);
+      },
+      field);
 }
 
-void XzTransform::forward_in_place(const Field3& field) {
-  const int nx = grid_.nx, ny = grid_.ny, nzl = grid_.nz_local;
-  for (int k = 0; k < nzl; ++k)
-    for (int j = 0; j < ny; ++j) {
-      const double* src = field.data() + field.index(0, j, k);
-      std::copy(src, src + nx, real_lines_.data() + (static_cast<std::size_t>(k) * ny + j) * nx);
-    }
-  fftw_execute(forward_x_.get());
-  if (grid_.nranks > 1) transpose_to_z_lines();
-  if (nkxl_ > 0) fftw_execute(forward_z_.get());
-}
-
-void XzTransform::inverse_in_place(Field3& field) {
-  const int nx = grid_.nx, ny = grid_.ny, nzl = grid_.nz_local;
-  if (nkxl_ > 0) fftw_execute(backward_z_.get());
-  if (grid_.nranks > 1) transpose_to_slabs();
-  fftw_execute(backward_x_.get());
-  const double norm = 1.0 / (static_cast<double>(nx) * grid_.nz);
-  for (int k = 0; k < nzl; ++k)
-    for (int j = 0; j < ny; ++j) {
-      const double* src = real_lines_.data() + (static_cast<std::size_t>(k) * ny + j) * nx;
-      double* dst = field.data() + field.index(0, j, k);
-      for (int i = 0; i < nx; ++i)
-        dst[i] = src[i] * norm;
-    }
+void XzTransform::inverse_from(const PlaneFill& fill, Field3& field) {
+  const int ny = grid_.ny;
+  for (int j = 0; j < ny; ++j) {
+    fill(j, z_data());
+    if (nkxl_ > 0) fftw_execute(backward_z_.get());
+    if (grid_.nranks == 1)
+      inverse_x(j, field);
+    else
+      pack_z_plane(j);
+  }
+  if (grid_.nranks == 1) return;
+  MPI_Alltoallv(lines_.data(), line_counts_.data(), line_displs_.data(), MPI_C_DOUBLE_COMPLEX,
+                slabs_.data(), slab_counts_.data(), slab_displs_.data(), MPI_C_DOUBLE_COMPLEX,
+                comm_);
+  for (int j = 0; j < ny; ++j) {
+    unpack_x_modes(j);
+    inverse_x(j, field);
+  }
 }
 
 } // namespace salto

@@ -1,13 +1,20 @@
 #pragma once
 // The Fourier transform of a field over the periodic directions x and z: a
 // real FFT along x, an MPI transpose from z-slabs to x-wavenumber slabs, a
-// complex FFT along z. The spectrum is laid out [m][j][a]: z wavenumber index
-// m = 0..nz-1, cell row j = 0..ny-1, local x wavenumber a (kx = kx_start + a).
-// The pressure solve and the high-order x-z operators share it.
+// complex FFT along z. The spectrum is laid out [j][m][a]: cell row
+// j = 0..ny-1, z wavenumber index m = 0..nz-1, local x wavenumber a
+// (kx = kx_start + a). The pressure solve and the high-order x-z operators
+// share it.
+//
+// The transforms run one x-z plane (one row j) at a time in plane-sized
+// buffers that stay in cache: a whole-field transform reads the field and
+// writes the spectrum once (or the reverse), where a transform of the whole
+// field per direction streamed it through memory four times.
 #include <fftw3.h>
 #include <mpi.h>
 
 #include <complex>
+#include <functional>
 #include <memory>
 #include <new>
 #include <vector>
@@ -44,44 +51,52 @@ template <class T> using FftwBuffer = std::vector<T, FftwAllocator<T>>;
 
 class XzTransform {
 public:
+  // Writes the nz * nkx_local() modes of row j, [m][a], into `plane`.
+  using PlaneFill = std::function<void(int j, std::complex<double>* plane)>;
+
   XzTransform(const ChannelGrid& grid, MPI_Comm comm);
   // Rows 0..ny-1 of the local slab's interior into `out` (resized).
   void forward(const Field3& field, Spectrum& out);
   // The inverse, normalised: rows 0..ny-1 of `field`'s interior; ghosts untouched.
   void inverse(const Spectrum& in, Field3& field);
-  // The same without a copy of the spectrum: forward_in_place leaves it in
-  // buffer(); inverse_in_place transforms what was written there.
-  void forward_in_place(const Field3& field);
-  void inverse_in_place(Field3& field);
-  std::complex<double>* buffer() { return z_line_data(); }
+  // The inverse of a spectrum that `fill` forms plane by plane, so a
+  // spectrum that is a product of others never exists whole.
+  void inverse_from(const PlaneFill& fill, Field3& field);
 
-  [[nodiscard]] std::size_t spectrum_size() const {
-    return static_cast<std::size_t>(nkxl_) * grid_.ny * grid_.nz;
+  [[nodiscard]] std::size_t plane_size() const {
+    return static_cast<std::size_t>(nkxl_) * grid_.nz;
   }
+  [[nodiscard]] std::size_t spectrum_size() const { return plane_size() * grid_.ny; }
   [[nodiscard]] int nkx() const { return nkx_; }        // nx/2 + 1
   [[nodiscard]] int nkx_local() const { return nkxl_; } // this rank's x wavenumbers
   [[nodiscard]] int kx_start() const { return kx0_; }   // the first of them
   [[nodiscard]] const ChannelGrid& grid() const { return grid_; }
 
 private:
-  void transpose_to_z_lines();
-  void transpose_to_slabs();
-  // The [m][j][a] layout of the z transforms: the slab buffer itself on one rank.
-  std::complex<double>* z_line_data() {
-    return grid_.nranks > 1 ? z_lines_.data() : slab_modes_.data();
-  }
+  // Row j of the field into x_modes_ ([k][kx]), and the reverse.
+  void forward_x(const Field3& field, int j);
+  void inverse_x(int j, Field3& field);
+  // Row j's share of x_modes_ into the send buffer, z_plane_ from the
+  // receive buffer (and the reverse, for the inverse transform).
+  void pack_x_modes(int j);
+  void unpack_z_plane(int j);
+  void pack_z_plane(int j);
+  void unpack_x_modes(int j);
+  void forward_z(int j, Spectrum& out);
 
   const ChannelGrid& grid_;
   MPI_Comm comm_;
   int nkx_;
   int kx0_ = 0, nkxl_ = 0;
   std::vector<int> kx_starts_, kx_sizes_;
-  FftwBuffer<double> real_lines_;               // [k][j][i]
-  FftwBuffer<std::complex<double>> slab_modes_; // [k][j][kx]
-  FftwBuffer<std::complex<double>> z_lines_;    // [m][j][a], several ranks only
-  Spectrum send_, recv_;
-  std::vector<int> send_counts_, send_displs_, recv_counts_, recv_displs_;
+  FftwBuffer<double> real_plane_;            // [k][i] of one row j
+  FftwBuffer<std::complex<double>> x_modes_; // [k][kx] of one row j
+  FftwBuffer<std::complex<double>> z_plane_; // [m][a] of one row j, several ranks only
+  Spectrum slabs_, lines_; // [rank][j][k][a] and [rank][j][m][a]: the transpose's two sides
+  std::vector<int> slab_counts_, slab_displs_, line_counts_, line_displs_;
   FftwPlan forward_x_, backward_x_, forward_z_, backward_z_;
+  // z_plane_ or, on one rank, x_modes_ itself.
+  std::complex<double>* z_data() { return grid_.nranks > 1 ? z_plane_.data() : x_modes_.data(); }
 };
 
 } // namespace salto
