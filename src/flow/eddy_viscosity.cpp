@@ -7,6 +7,7 @@
 
 #include "core/halo.hpp"
 #include "core/mpi_comm.hpp"
+#include "flow/germano_identity.hpp"
 
 namespace salto {
 
@@ -286,54 +287,6 @@ void EddyViscosity::wale_row(const FlowState& s, int j, int k, double* nu_t_row,
   }
 }
 
-namespace {
-
-// The Germano identity's contractions L:M and M:M at cell (i, j, k) (Lilly
-// 1992): the resolved stress L of the velocity u at the test filter (weights
-// [1/4 1/2 1/4] in x and z) against M, the Smagorinsky stresses' difference
-// between the test and the grid scale; strain s, |S| in mag, delta2 the grid
-// width squared, a2 (test width / grid width)^2.
-std::pair<double, double> germano_contractions(const std::array<Field3, 3>& u,
-                                               const std::array<Field3, 6>& s,
-                                               const Field3& mag_field, int i, int j, int k,
-                                               double delta2, double a2) {
-  constexpr double w[3] = {0.25, 0.5, 0.25};
-  constexpr int pair[6][2] = {{0, 0}, {1, 1}, {2, 2}, {0, 1}, {0, 2}, {1, 2}};
-  constexpr double weight[6] = {1, 1, 1, 2, 2, 2}; // off-diagonals count twice in L:M
-  double uf[3] = {0, 0, 0}, uuf[6] = {0, 0, 0, 0, 0, 0}, sf[6] = {0, 0, 0, 0, 0, 0},
-         ssf[6] = {0, 0, 0, 0, 0, 0};
-  for (int b = -1; b <= 1; ++b)
-    for (int a = -1; a <= 1; ++a) {
-      const double q = w[a + 1] * w[b + 1];
-      const double mag = mag_field(i + a, j, k + b);
-      double uc[3];
-      for (int c = 0; c < 3; ++c) {
-        uc[c] = u[c](i + a, j, k + b);
-        uf[c] += q * uc[c];
-      }
-      for (int c = 0; c < 6; ++c) {
-        const double sc = s[c](i + a, j, k + b);
-        uuf[c] += q * uc[pair[c][0]] * uc[pair[c][1]];
-        sf[c] += q * sc;
-        ssf[c] += q * mag * sc;
-      }
-    }
-  double sf2 = 0.0;
-  for (int c = 0; c < 6; ++c)
-    sf2 += weight[c] * sf[c] * sf[c];
-  const double mag_f = std::sqrt(2.0 * sf2);
-  double lm = 0.0, mm = 0.0;
-  for (int c = 0; c < 6; ++c) {
-    const double l = uuf[c] - uf[pair[c][0]] * uf[pair[c][1]];
-    const double m = 2.0 * delta2 * (ssf[c] - a2 * mag_f * sf[c]);
-    lm += weight[c] * l * m;
-    mm += weight[c] * m * m;
-  }
-  return {lm, mm};
-}
-
-} // namespace
-
 void EddyViscosity::apply_dynamic_coefficient(const FlowState& s, MPI_Comm comm) {
   const int nx = g_.nx, ny = g_.ny, nzl = g_.nz_local;
   DynamicWork& d = *dyn_;
@@ -354,15 +307,7 @@ void EddyViscosity::apply_dynamic_coefficient(const FlowState& s, MPI_Comm comm)
   // moment of a box sqrt(6) cells wide (Lund 1997), in x and z only.
   const double a2 = std::cbrt(36.0);
   std::vector<double> sums(2 * static_cast<std::size_t>(ny), 0.0); // <L M>, <M M> per row
-  for (int k = 0; k < nzl; ++k)
-    for (int j = 0; j < ny; ++j) {
-      const double delta2 = std::pow(g_.dx * g_.dyc(j) * g_.dz, 2.0 / 3.0);
-      for (int i = 0; i < nx; ++i) {
-        const auto [lm, mm] = germano_contractions(d.u, d.s, nu_t_, i, j, k, delta2, a2);
-        sums[2 * j] += lm;
-        sums[2 * j + 1] += mm;
-      }
-    }
+  germano_plane_sums(g_, d.u, d.s, nu_t_, a2, sums);
   Comm(comm).sum_in_place(sums);
   coefficient_.assign(ny, 0.0);
   for (int j = 0; j < ny; ++j) {
