@@ -30,7 +30,7 @@ FftPoissonSolver::FftPoissonSolver(const ChannelGrid& grid, MPI_Comm comm, XzSch
       const bool singular = (kx0 + a == 0 && m == 0);
       double prev_upper = 0.0;
       for (int j = 0; j < ny; ++j) {
-        const std::size_t idx = (static_cast<std::size_t>(j) * nz + m) * nkxl + a;
+        const std::size_t idx = (static_cast<std::size_t>(j) * nkxl + a) * nz + m;
         // The mean mode is fixed by pinning phi at the first row.
         const double d = singular && j == 0 ? 1.0 : diag0[j] - lambda;
         const double up = singular && j == 0 ? 0.0 : upper[j];

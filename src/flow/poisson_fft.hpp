@@ -19,7 +19,7 @@ public:
   void solve(const Field3& rhs, Field3& phi) override;
   // The same solve on a spectrum in place (rhs in, phi out).
   void solve_spectrum(Spectrum& modes) const;
-  // The same on spectrum_size() modes in the [j][m][a] layout.
+  // The same on spectrum_size() modes in the [j][a][m] layout.
   void solve_modes(std::complex<double>* modes) const;
   [[nodiscard]] std::string name() const override { return "fft"; }
   XzTransform& transform() { return transform_; }
@@ -27,7 +27,7 @@ public:
 private:
   const ChannelGrid& grid_;
   XzTransform transform_;
-  // LU factors of the y operator for every (m, a): [j][m][a].
+  // LU factors of the y operator for every (m, a): [j][a][m].
   std::vector<double> lower_, inv_pivot_, upper_prime_;
   Spectrum modes_; // solve's right-hand side, then its solution
 };

@@ -38,15 +38,15 @@ void XzTerms::to_physical(const Spectrum& in, const Ops& fx, const Ops& fz, Fiel
   fft_.inverse_from(
       [&](int j, std::complex<double>* plane) {
         const std::complex<double>* row = in.data() + j * plane_size;
-        for (int m = 0; m < nz; ++m) {
-          const std::complex<double> cz = fz.empty() ? 1.0 : fz[m];
-          const std::size_t o = static_cast<std::size_t>(m) * na;
-          if (fx.empty())
-            for (int a = 0; a < na; ++a)
-              plane[o + a] = row[o + a] * cz;
+        for (int a = 0; a < na; ++a) {
+          const std::complex<double> cx = fx.empty() ? 1.0 : fx[a];
+          const std::size_t o = static_cast<std::size_t>(a) * nz;
+          if (fz.empty())
+            for (int m = 0; m < nz; ++m)
+              plane[o + m] = row[o + m] * cx;
           else
-            for (int a = 0; a < na; ++a)
-              plane[o + a] = row[o + a] * (fx[a] * cz);
+            for (int m = 0; m < nz; ++m)
+              plane[o + m] = row[o + m] * (cx * fz[m]);
         }
       },
       out);
@@ -56,10 +56,10 @@ void XzTerms::truncate(Spectrum& s) const {
   if (!xz_scheme_traits(scheme_).two_thirds_rule) return;
   const int na = fft_.nkx_local();
   for (int j = 0; j < g_.ny; ++j)
-    for (int m = 0; m < g_.nz; ++m) {
-      const std::size_t o = (static_cast<std::size_t>(j) * g_.nz + m) * na;
-      for (int a = 0; a < na; ++a)
-        if (!oz_.kept[m] || !ox_.kept[a]) s[o + a] = 0.0;
+    for (int a = 0; a < na; ++a) {
+      const std::size_t o = (static_cast<std::size_t>(j) * na + a) * g_.nz;
+      for (int m = 0; m < g_.nz; ++m)
+        if (!oz_.kept[m] || !ox_.kept[a]) s[o + m] = 0.0;
     }
 }
 
@@ -190,11 +190,11 @@ void XzTerms::convection_and_diffusion(const FlowState& s, double nu, bool inclu
   auto combine = [&](auto term, Field3& target) {
     fft_.inverse_from(
         [&](int j, std::complex<double>* plane) {
-          for (int m = 0; m < nz; ++m) {
-            const std::size_t o = static_cast<std::size_t>(m) * na;
+          for (int a = 0; a < na; ++a) {
+            const std::size_t o = static_cast<std::size_t>(a) * nz;
             const std::size_t q = j * plane_size + o;
-            for (int a = 0; a < na; ++a)
-              plane[o + a] = term(m, a, q + a);
+            for (int m = 0; m < nz; ++m)
+              plane[o + m] = term(m, a, q + m);
           }
         },
         target);
@@ -223,15 +223,15 @@ void XzTerms::divergence_spectrum(double scale, Spectrum& out) const {
   const std::size_t plane_size = fft_.plane_size();
   out.resize(u_hat_.size());
   for (int j = 0; j < ny; ++j)
-    for (int m = 0; m < g_.nz; ++m) {
-      const std::size_t o = j * plane_size + static_cast<std::size_t>(m) * na;
+    for (int a = 0; a < na; ++a) {
+      const std::size_t o = j * plane_size + static_cast<std::size_t>(a) * g_.nz;
       const double idy = scale / g_.dyc(j);
-      for (int a = 0; a < na; ++a) {
+      for (int m = 0; m < g_.nz; ++m) {
         // v on the top wall (face ny) is zero.
-        const std::complex<double> v_top = j + 1 < ny ? v_hat_[o + plane_size + a] : 0.0;
-        out[o + a] =
-            scale * (ox_.d_to_centre[a] * u_hat_[o + a] + oz_.d_to_centre[m] * w_hat_[o + a]) +
-            idy * (v_top - v_hat_[o + a]);
+        const std::complex<double> v_top = j + 1 < ny ? v_hat_[o + plane_size + m] : 0.0;
+        out[o + m] =
+            scale * (ox_.d_to_centre[a] * u_hat_[o + m] + oz_.d_to_centre[m] * w_hat_[o + m]) +
+            idy * (v_top - v_hat_[o + m]);
       }
     }
 }
@@ -239,7 +239,7 @@ void XzTerms::divergence_spectrum(double scale, Spectrum& out) const {
 void XzTerms::shift_mean_u(double shift) {
   if (fft_.kx_start() != 0 || fft_.nkx_local() == 0) return;
   for (int j = 0; j < g_.ny; ++j)
-    u_hat_[j * fft_.plane_size()] += shift * g_.nx * g_.nz; // m = 0, kx = 0
+    u_hat_[j * fft_.plane_size()] += shift * g_.nx * g_.nz; // kx = 0, m = 0
 }
 
 void XzTerms::project(double dt, FlowState& s, bool write_pressure) {
@@ -250,13 +250,13 @@ void XzTerms::project(double dt, FlowState& s, bool write_pressure) {
   const int na = fft_.nkx_local();
   const std::size_t plane_size = fft_.plane_size();
   for (int j = 0; j < g_.ny; ++j)
-    for (int m = 0; m < g_.nz; ++m) {
-      const std::size_t o = j * plane_size + static_cast<std::size_t>(m) * na;
+    for (int a = 0; a < na; ++a) {
+      const std::size_t o = j * plane_size + static_cast<std::size_t>(a) * g_.nz;
       const double cy = j > 0 ? dt / g_.dyf(j) : 0.0;
-      for (int a = 0; a < na; ++a) {
-        u_hat_[o + a] -= dt * ox_.d_to_face[a] * phi[o + a];
-        w_hat_[o + a] -= dt * oz_.d_to_face[m] * phi[o + a];
-        if (j > 0) v_hat_[o + a] -= cy * (phi[o + a] - phi[o - plane_size + a]);
+      for (int m = 0; m < g_.nz; ++m) {
+        u_hat_[o + m] -= dt * ox_.d_to_face[a] * phi[o + m];
+        w_hat_[o + m] -= dt * oz_.d_to_face[m] * phi[o + m];
+        if (j > 0) v_hat_[o + m] -= cy * (phi[o + m] - phi[o - plane_size + m]);
       }
     }
   truncate(u_hat_);

@@ -14,7 +14,7 @@ XzTransform::XzTransform(const ChannelGrid& grid, MPI_Comm comm)
 
   real_plane_.resize(static_cast<std::size_t>(nx) * nzl);
   x_modes_.resize(static_cast<std::size_t>(nkx_) * nzl);
-  // With one rank x_modes_ is already [m][a]: no transpose.
+  // With one rank x_modes_ is already [a][m]: no transpose.
   if (nranks > 1) {
     z_plane_.resize(static_cast<std::size_t>(std::max(nkxl_, 1)) * nz);
     slabs_.resize(static_cast<std::size_t>(nkx_) * ny * nzl);
@@ -41,16 +41,19 @@ XzTransform::XzTransform(const ChannelGrid& grid, MPI_Comm comm)
   // continues. The plans are made on FFTW-aligned buffers, so they take
   // the SIMD kernels.
   const unsigned flags = FFTW_ESTIMATE;
+  // The x transforms write and read x_modes_ as [kx][k], so every z line of
+  // a plane is contiguous: FFTW's estimated plans for contiguous z lines ran
+  // the inverse z transform 1.9x faster than for lines side by side (thesis
+  // plane, 120 x 100), and the transpose moves whole blocks of kx.
   forward_x_.reset(fftw_plan_many_dft_r2c(1, &nx, nzl, real_plane_.data(), nullptr, 1, nx, modes,
-                                          nullptr, 1, nkx_, flags));
-  backward_x_.reset(fftw_plan_many_dft_c2r(1, &nx, nzl, modes, nullptr, 1, nkx_, real_plane_.data(),
+                                          nullptr, nzl, 1, flags));
+  backward_x_.reset(fftw_plan_many_dft_c2r(1, &nx, nzl, modes, nullptr, nzl, 1, real_plane_.data(),
                                            nullptr, 1, nx, flags));
-  // z transforms along the plane's slow index: stride nkxl, lines side by side.
   const int lines_z = std::max(nkxl_, 1);
-  forward_z_.reset(fftw_plan_many_dft(1, &nz, lines_z, zp, nullptr, lines_z, 1, zp, nullptr,
-                                      lines_z, 1, FFTW_FORWARD, flags));
-  backward_z_.reset(fftw_plan_many_dft(1, &nz, lines_z, zp, nullptr, lines_z, 1, zp, nullptr,
-                                       lines_z, 1, FFTW_BACKWARD, flags));
+  forward_z_.reset(fftw_plan_many_dft(1, &nz, lines_z, zp, nullptr, 1, nz, zp, nullptr, 1, nz,
+                                      FFTW_FORWARD, flags));
+  backward_z_.reset(fftw_plan_many_dft(1, &nz, lines_z, zp, nullptr, 1, nz, zp, nullptr, 1, nz,
+                                       FFTW_BACKWARD, flags));
 }
 
 void XzTransform::forward_x(const Field3& field, int j) {
@@ -75,40 +78,43 @@ void XzTransform::inverse_x(int j, Field3& field) {
 }
 
 void XzTransform::pack_x_modes(int j) {
-  const int nzl = grid_.nz_local;
+  const std::size_t nzl = grid_.nz_local;
   for (int r = 0; r < grid_.nranks; ++r) {
-    const int n = kx_sizes_[r];
-    auto* out = slabs_.data() + slab_displs_[r] + static_cast<std::size_t>(j) * nzl * n;
-    for (int k = 0; k < nzl; ++k) {
-      const auto* row = x_modes_.data() + static_cast<std::size_t>(k) * nkx_ + kx_starts_[r];
-      out = std::copy(row, row + n, out);
-    }
+    const std::size_t n = kx_sizes_[r] * nzl;
+    const auto* block = x_modes_.data() + kx_starts_[r] * nzl;
+    std::copy(block, block + n, slabs_.data() + slab_displs_[r] + j * n);
   }
 }
 
 void XzTransform::unpack_x_modes(int j) {
-  const int nzl = grid_.nz_local;
+  const std::size_t nzl = grid_.nz_local;
   for (int r = 0; r < grid_.nranks; ++r) {
-    const int n = kx_sizes_[r];
-    const auto* in = slabs_.data() + slab_displs_[r] + static_cast<std::size_t>(j) * nzl * n;
-    for (int k = 0; k < nzl; ++k, in += n)
-      std::copy(in, in + n, x_modes_.data() + static_cast<std::size_t>(k) * nkx_ + kx_starts_[r]);
+    const std::size_t n = kx_sizes_[r] * nzl;
+    const auto* in = slabs_.data() + slab_displs_[r] + j * n;
+    std::copy(in, in + n, x_modes_.data() + kx_starts_[r] * nzl);
   }
 }
 
 void XzTransform::unpack_z_plane(int j) {
+  const int nz = grid_.nz;
   for (int r = 0; r < grid_.nranks; ++r) {
-    const std::size_t n = static_cast<std::size_t>(grid_.slab_sizes[r]) * nkxl_;
-    const auto* in = lines_.data() + line_displs_[r] + j * n;
-    std::copy(in, in + n, z_plane_.data() + static_cast<std::size_t>(grid_.slab_starts[r]) * nkxl_);
+    const int nk = grid_.slab_sizes[r];
+    const auto* in = lines_.data() + line_displs_[r] + static_cast<std::size_t>(j) * nk * nkxl_;
+    for (int a = 0; a < nkxl_; ++a, in += nk)
+      std::copy(in, in + nk,
+                z_plane_.data() + static_cast<std::size_t>(a) * nz + grid_.slab_starts[r]);
   }
 }
 
 void XzTransform::pack_z_plane(int j) {
+  const int nz = grid_.nz;
   for (int r = 0; r < grid_.nranks; ++r) {
-    const std::size_t n = static_cast<std::size_t>(grid_.slab_sizes[r]) * nkxl_;
-    const auto* in = z_plane_.data() + static_cast<std::size_t>(grid_.slab_starts[r]) * nkxl_;
-    std::copy(in, in + n, lines_.data() + line_displs_[r] + j * n);
+    const int nk = grid_.slab_sizes[r];
+    auto* out = lines_.data() + line_displs_[r] + static_cast<std::size_t>(j) * nk * nkxl_;
+    for (int a = 0; a < nkxl_; ++a) {
+      const auto* line = z_plane_.data() + static_cast<std::size_t>(a) * nz + grid_.slab_starts[r];
+      out = std::copy(line, line + nk, out);
+    }
   }
 }
 

@@ -1,10 +1,9 @@
 #pragma once
 // The Fourier transform of a field over the periodic directions x and z: a
 // real FFT along x, an MPI transpose from z-slabs to x-wavenumber slabs, a
-// complex FFT along z. The spectrum is laid out [j][m][a]: cell row
-// j = 0..ny-1, z wavenumber index m = 0..nz-1, local x wavenumber a
-// (kx = kx_start + a). The pressure solve and the high-order x-z operators
-// share it.
+// complex FFT along z. The spectrum is laid out [j][a][m]: cell row
+// j = 0..ny-1, local x wavenumber a (kx = kx_start + a), z wavenumber index
+// m = 0..nz-1. The pressure solve and the high-order x-z operators share it.
 //
 // The transforms run one x-z plane (one row j) at a time in plane-sized
 // buffers that stay in cache: a whole-field transform reads the field and
@@ -51,7 +50,7 @@ template <class T> using FftwBuffer = std::vector<T, FftwAllocator<T>>;
 
 class XzTransform {
 public:
-  // Writes the nz * nkx_local() modes of row j, [m][a], into `plane`.
+  // Writes the nkx_local() * nz modes of row j, [a][m], into `plane`.
   using PlaneFill = std::function<void(int j, std::complex<double>* plane)>;
 
   XzTransform(const ChannelGrid& grid, MPI_Comm comm);
@@ -73,7 +72,7 @@ public:
   [[nodiscard]] const ChannelGrid& grid() const { return grid_; }
 
 private:
-  // Row j of the field into x_modes_ ([k][kx]), and the reverse.
+  // Row j of the field into x_modes_ ([kx][k]), and the reverse.
   void forward_x(const Field3& field, int j);
   void inverse_x(int j, Field3& field);
   // Row j's share of x_modes_ into the send buffer, z_plane_ from the
