@@ -5,6 +5,7 @@
 
 #include "flow/eddy_viscosity.hpp"
 #include "flow/roughness_forcing.hpp"
+#include "flow/wall_normal_stencil.hpp"
 
 namespace salto {
 
@@ -44,27 +45,29 @@ void u_and_w_terms(const ChannelGrid& g, const MomentumRow& r, double ydiff, int
   const double* w = r.w;
   double* ru = r.ru;
   double* rw = r.rw;
-  const double yn = ydiff / (g.dyf(j + 1) * g.dyc(j)), ys = ydiff / (g.dyf(j) * g.dyc(j));
+  const double yn = wall_normal::centre_north(g, j, ydiff),
+               ys = wall_normal::centre_south(g, j, ydiff);
   // The rows written are not the rows read: no dependence to check.
 #pragma GCC ivdep
   for (int i = 0; i < g.nx; ++i) {
     // u at (x face i, y_c j, z_c k)
     const double ue = 0.5 * (u[i + 1] + u[i]), uw = 0.5 * (u[i] + u[i - 1]);
     const double vn = 0.5 * (v[i + sy] + v[i - 1 + sy]), vs = 0.5 * (v[i] + v[i - 1]);
-    const double un = 0.5 * (u[i + sy] + u[i]), us = 0.5 * (u[i] + u[i - sy]);
     const double wt = 0.5 * (w[i + sz] + w[i - 1 + sz]), wb = 0.5 * (w[i] + w[i - 1]);
     const double ut = 0.5 * (u[i + sz] + u[i]), ub = 0.5 * (u[i] + u[i - sz]);
-    const double conv_u =
-        (ue * ue - uw * uw) * idx + (vn * un - vs * us) * idyc + (wt * ut - wb * ub) * idz;
+    const double fn = wall_normal::centre_flux(u[i], u[i + sy], vn);
+    const double fs = wall_normal::centre_flux(u[i - sy], u[i], vs);
+    const double conv_u = (ue * ue - uw * uw) * idx + (fn - fs) * idyc + (wt * ut - wb * ub) * idz;
     ru[i] = r.diffusion(u, i, yn, ys) - conv_u;
     // w at (x_c i, y_c j, z face k)
     const double we = 0.5 * (w[i + 1] + w[i]), ww = 0.5 * (w[i] + w[i - 1]);
     const double ue2 = 0.5 * (u[i + 1] + u[i + 1 - sz]), uw2 = 0.5 * (u[i] + u[i - sz]);
     const double vn2 = 0.5 * (v[i + sy] + v[i + sy - sz]), vs2 = 0.5 * (v[i] + v[i - sz]);
-    const double wn = 0.5 * (w[i + sy] + w[i]), ws = 0.5 * (w[i] + w[i - sy]);
     const double wt2 = 0.5 * (w[i + sz] + w[i]), wb2 = 0.5 * (w[i] + w[i - sz]);
+    const double gn = wall_normal::centre_flux(w[i], w[i + sy], vn2);
+    const double gs = wall_normal::centre_flux(w[i - sy], w[i], vs2);
     const double conv_w =
-        (ue2 * we - uw2 * ww) * idx + (vn2 * wn - vs2 * ws) * idyc + (wt2 * wt2 - wb2 * wb2) * idz;
+        (ue2 * we - uw2 * ww) * idx + (gn - gs) * idyc + (wt2 * wt2 - wb2 * wb2) * idz;
     rw[i] = r.diffusion(w, i, yn, ys) - conv_w;
   }
 }
@@ -78,15 +81,17 @@ void v_terms(const ChannelGrid& g, const MomentumRow& r, double ydiff, int j) {
   const double* w = r.w;
   double* rv = r.rv;
   const double a_lo = g.dyc(j - 1) * 0.5 * idyf, a_hi = g.dyc(j) * 0.5 * idyf;
-  const double vnorth = ydiff / (g.dyc(j) * g.dyf(j)), vsouth = ydiff / (g.dyc(j - 1) * g.dyf(j));
+  const double vnorth = wall_normal::face_north(g, j, ydiff),
+               vsouth = wall_normal::face_south(g, j, ydiff);
 #pragma GCC ivdep
   for (int i = 0; i < g.nx; ++i) {
     const double fe = (a_lo * u[i + 1 - sy] + a_hi * u[i + 1]) * 0.5 * (v[i + 1] + v[i]);
     const double fw = (a_lo * u[i - sy] + a_hi * u[i]) * 0.5 * (v[i] + v[i - 1]);
-    const double vcn = 0.5 * (v[i + sy] + v[i]), vcs = 0.5 * (v[i] + v[i - sy]);
+    const double fn = wall_normal::face_flux(v[i], v[i + sy]);
+    const double fs = wall_normal::face_flux(v[i - sy], v[i]);
     const double ft = (a_lo * w[i + sz - sy] + a_hi * w[i + sz]) * 0.5 * (v[i + sz] + v[i]);
     const double fb = (a_lo * w[i - sy] + a_hi * w[i]) * 0.5 * (v[i] + v[i - sz]);
-    const double conv_v = (fe - fw) * idx + (vcn * vcn - vcs * vcs) * idyf + (ft - fb) * idz;
+    const double conv_v = (fe - fw) * idx + (fn - fs) * idyf + (ft - fb) * idz;
     rv[i] = r.diffusion(v, i, vnorth, vsouth) - conv_v;
   }
 }
@@ -149,7 +154,7 @@ void rk_explicit_update(const ChannelGrid& g, const RkUpdate& c, const MomentumR
       const double* au = top_row ? u + sy : old_u.data();
       const double* aw = top_row ? w + sy : old_w.data();
       const double* av = top_row ? v + sy : old_v.data();
-      const double yn = a / (g.dyf(j + 1) * g.dyc(j)), ys = a / (g.dyf(j) * g.dyc(j));
+      const double yn = wall_normal::centre_north(g, j, a), ys = wall_normal::centre_south(g, j, a);
       for (int i = 0; i < nx; ++i) {
         const double uo = u[i], wo = w[i];
         const double du = rk_increment(c, nu_[i], pu[i], c.drive, yn, ys, au[i], uo, u[i - sy]);
@@ -160,7 +165,7 @@ void rk_explicit_update(const ChannelGrid& g, const RkUpdate& c, const MomentumR
         w[i] = wo + c.dt * dw;
       }
       if (j == 0) continue;
-      const double vn = a / (g.dyc(j) * g.dyf(j)), vs = a / (g.dyc(j - 1) * g.dyf(j));
+      const double vn = wall_normal::face_north(g, j, a), vs = wall_normal::face_south(g, j, a);
       for (int i = 0; i < nx; ++i) {
         const double vo = v[i];
         const double dv = rk_increment(c, nv[i], pv[i], 0.0, vn, vs, av[i], vo, v[i - sy]);
@@ -192,7 +197,7 @@ void fused_explicit_substep(const ChannelGrid& g, const FlowState& s, const Expl
       const double* w = s.w.data() + o;
       const double *n_u = n.u.data() + o, *n_v = n.v.data() + o, *n_w = n.w.data() + o;
       double *u_next = next.u.data() + o, *v_next = next.v.data() + o, *w_next = next.w.data() + o;
-      const double yn = a / (g.dyf(j + 1) * g.dyc(j)), ys = a / (g.dyf(j) * g.dyc(j));
+      const double yn = wall_normal::centre_north(g, j, a), ys = wall_normal::centre_south(g, j, a);
 #pragma GCC ivdep
       for (int i = 0; i < nx; ++i) {
         u_next[i] = u[i] + c.dt * rk_increment(c, n_u[i], prev_u[i], c.drive, yn, ys, u[i + sy],
@@ -204,7 +209,7 @@ void fused_explicit_substep(const ChannelGrid& g, const FlowState& s, const Expl
         std::copy_n(v, nx, v_next); // the bottom wall's v, not an unknown
         continue;
       }
-      const double vn = a / (g.dyc(j) * g.dyf(j)), vs = a / (g.dyc(j - 1) * g.dyf(j));
+      const double vn = wall_normal::face_north(g, j, a), vs = wall_normal::face_south(g, j, a);
 #pragma GCC ivdep
       for (int i = 0; i < nx; ++i)
         v_next[i] = v[i] + c.dt * rk_increment(c, n_v[i], prev_v[i], 0.0, vn, vs, v[i + sy], v[i],

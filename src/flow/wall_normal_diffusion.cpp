@@ -1,5 +1,7 @@
 #include "flow/wall_normal_diffusion.hpp"
 
+#include "flow/wall_normal_stencil.hpp"
+
 namespace salto {
 
 WallNormalDiffusion::WallNormalDiffusion(const ChannelGrid& g, WallCondition bottom,
@@ -10,8 +12,8 @@ void WallNormalDiffusion::factorise(double c_nu) {
   const int ny = g_.ny;
   std::vector<double> lo(ny), di(ny), up(ny);
   for (int j = 0; j < ny; ++j) {
-    const double n = c_nu / (g_.dyf(j + 1) * g_.dyc(j));
-    const double s = c_nu / (g_.dyf(j) * g_.dyc(j));
+    const double n = wall_normal::centre_north(g_, j, c_nu);
+    const double s = wall_normal::centre_south(g_, j, c_nu);
     lo[j] = -s;
     up[j] = -n;
     di[j] = 1.0 + n + s;
@@ -25,8 +27,8 @@ void WallNormalDiffusion::factorise(double c_nu) {
   std::vector<double> flo(nf), fdi(nf), fup(nf);
   for (int r = 0; r < nf; ++r) {
     const int j = r + 1;
-    const double n = c_nu / (g_.dyc(j) * g_.dyf(j));
-    const double s = c_nu / (g_.dyc(j - 1) * g_.dyf(j));
+    const double n = wall_normal::face_north(g_, j, c_nu);
+    const double s = wall_normal::face_south(g_, j, c_nu);
     flo[r] = -s;
     fup[r] = -n;
     fdi[r] = 1.0 + n + s;

@@ -8,6 +8,7 @@
 #include "core/halo.hpp"
 #include "flow/eddy_viscosity.hpp"
 #include "flow/projection.hpp"
+#include "flow/wall_normal_stencil.hpp"
 
 namespace salto {
 
@@ -139,11 +140,14 @@ void XzTerms::add_wall_normal_terms(const FlowState& s, double nu, bool include_
       const double* t23 = sgs ? sgs->stress23().data() + o + sy : nullptr;
       double *ru = out.u.data() + o, *rv = out.v.data() + o, *rw = out.w.data() + o;
       const double idyc = 1.0 / g_.dyc(j);
-      const double yn = ydiff / (g_.dyf(j + 1) * g_.dyc(j)), ys = ydiff / (g_.dyf(j) * g_.dyc(j));
+      const double yn = wall_normal::centre_north(g_, j, ydiff),
+                   ys = wall_normal::centre_south(g_, j, ydiff);
       const bool top = (j == ny - 1);
       for (int i = 0; i < nx; ++i) {
-        const double fu = top ? 0.0 : 0.5 * (u[i + sy] + u[i]) * vx[i] - (t12 ? t12[i] : 0.0);
-        const double fw = top ? 0.0 : 0.5 * (w[i + sy] + w[i]) * vz[i] - (t23 ? t23[i] : 0.0);
+        const double fu =
+            top ? 0.0 : wall_normal::centre_flux(u[i], u[i + sy], vx[i]) - (t12 ? t12[i] : 0.0);
+        const double fw =
+            top ? 0.0 : wall_normal::centre_flux(w[i], w[i + sy], vz[i]) - (t23 ? t23[i] : 0.0);
         ru[i] += -(fu - flux_u[i]) * idyc + yn * (u[i + sy] - u[i]) - ys * (u[i] - u[i - sy]);
         rw[i] += -(fw - flux_w[i]) * idyc + yn * (w[i + sy] - w[i]) - ys * (w[i] - w[i - sy]);
         flux_u[i] = fu;
@@ -154,15 +158,15 @@ void XzTerms::add_wall_normal_terms(const FlowState& s, double nu, bool include_
         continue;
       }
       const double idyf = 1.0 / g_.dyf(j);
-      const double vnorth = ydiff / (g_.dyc(j) * g_.dyf(j)),
-                   vsouth = ydiff / (g_.dyc(j - 1) * g_.dyf(j));
+      const double vnorth = wall_normal::face_north(g_, j, ydiff),
+                   vsouth = wall_normal::face_south(g_, j, ydiff);
       const double c_hi = 2.0 / g_.dyc(j), c_lo = 2.0 / g_.dyc(j - 1);
       const double* n = sgs ? sgs->nu_t().data() + o : nullptr;
       for (int i = 0; i < nx; ++i) {
         const double v0 = v[i], vn = v[i + sy], vs = v[i - sy];
-        const double vcn = 0.5 * (vn + v0), vcs = 0.5 * (v0 + vs);
+        const double fn = wall_normal::face_flux(v0, vn), fs = wall_normal::face_flux(vs, v0);
         const double t22 = n ? n[i] * (vn - v0) * c_hi - n[i - sy] * (v0 - vs) * c_lo : 0.0;
-        rv[i] += -(vcn * vcn - vcs * vcs - t22) * idyf + vnorth * (vn - v0) - vsouth * (v0 - vs);
+        rv[i] += -(fn - fs - t22) * idyf + vnorth * (vn - v0) - vsouth * (v0 - vs);
       }
     }
   }
