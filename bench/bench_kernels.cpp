@@ -13,6 +13,7 @@
 #include "flow/poisson_petsc.hpp"
 #include "particles/particle_system.hpp"
 
+#include <cmath>
 #include <memory>
 
 namespace {
@@ -40,6 +41,27 @@ void BM_FftPoisson(benchmark::State& state) {
                                                          benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_FftPoisson)->Unit(benchmark::kMillisecond);
+
+// One forward and one inverse x-z transform of a whole field (the unit the
+// Fourier path's step is counted in): ns per cell for the pair.
+void BM_XzTransformPair(benchmark::State& state) {
+  const salto::ChannelGrid g(thesis_grid(), 0, 1);
+  salto::XzTransform transform(g, MPI_COMM_WORLD);
+  salto::Field3 field(g.nx, g.ny, g.nz_local);
+  for (int k = 0; k < g.nz; ++k)
+    for (int j = 0; j < g.ny; ++j)
+      for (int i = 0; i < g.nx; ++i)
+        field(i, j, k) = std::sin(0.1 * i + 0.2 * j + 0.3 * k);
+  salto::Spectrum modes;
+  for (auto _ : state) {
+    transform.forward(field, modes);
+    transform.inverse(modes, field);
+  }
+  state.counters["ns_per_cell"] = benchmark::Counter(static_cast<double>(g.cells()),
+                                                     benchmark::Counter::kIsIterationInvariantRate |
+                                                         benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_XzTransformPair)->Unit(benchmark::kMillisecond);
 
 void BM_Rk3Step(benchmark::State& state) {
   const salto::ChannelGrid g(thesis_grid(), 0, 1);
