@@ -43,10 +43,12 @@ void BM_FftPoisson(benchmark::State& state) {
 BENCHMARK(BM_FftPoisson)->Unit(benchmark::kMillisecond);
 
 // One forward and one inverse x-z transform of a whole field (the unit the
-// Fourier path's step is counted in): ns per cell for the pair.
+// Fourier path's step is counted in): ns per cell for the pair, with the
+// plans salto runs take (0: FFTW_ESTIMATE) and measured ones (1: FFTW_MEASURE).
 void BM_XzTransformPair(benchmark::State& state) {
   const salto::ChannelGrid g(thesis_grid(), 0, 1);
-  salto::XzTransform transform(g, MPI_COMM_WORLD);
+  salto::XzTransform transform(g, MPI_COMM_WORLD,
+                               state.range(0) == 0 ? FFTW_ESTIMATE : FFTW_MEASURE);
   salto::Field3 field(g.nx, g.ny, g.nz_local);
   for (int k = 0; k < g.nz; ++k)
     for (int j = 0; j < g.ny; ++j)
@@ -61,7 +63,7 @@ void BM_XzTransformPair(benchmark::State& state) {
                                                      benchmark::Counter::kIsIterationInvariantRate |
                                                          benchmark::Counter::kInvert);
 }
-BENCHMARK(BM_XzTransformPair)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_XzTransformPair)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 void BM_Rk3Step(benchmark::State& state) {
   const salto::ChannelGrid g(thesis_grid(), 0, 1);

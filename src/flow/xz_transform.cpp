@@ -4,7 +4,7 @@
 
 namespace salto {
 
-XzTransform::XzTransform(const ChannelGrid& grid, MPI_Comm comm)
+XzTransform::XzTransform(const ChannelGrid& grid, MPI_Comm comm, unsigned planner)
     : grid_(grid), comm_(comm), nkx_(grid.nx / 2 + 1) {
   const int nx = grid.nx, ny = grid.ny, nz = grid.nz, nzl = grid.nz_local;
   const int nranks = grid.nranks;
@@ -35,12 +35,13 @@ XzTransform::XzTransform(const ChannelGrid& grid, MPI_Comm comm)
 
   auto* modes = reinterpret_cast<fftw_complex*>(x_modes_.data());
   auto* zp = reinterpret_cast<fftw_complex*>(z_data());
-  // Estimated plans, not measured: a measured plan is chosen by timing, so
-  // two runs of one case could take different plans and differ by 1e-14
-  // after a few steps, and a continued run would not be the run it
+  // Estimated plans in runs, not measured: a measured plan is chosen by
+  // timing, so two runs of one case could take different plans and differ
+  // by 1e-14 after a few steps, and a continued run would not be the run it
   // continues. The plans are made on FFTW-aligned buffers, so they take
-  // the SIMD kernels.
-  const unsigned flags = FFTW_ESTIMATE;
+  // the SIMD kernels. (FFTW_MEASURE may overwrite the buffers: nothing is
+  // in them yet.)
+  const unsigned flags = planner;
   // The x transforms write and read x_modes_ as [kx][k], so every z line of
   // a plane is contiguous: FFTW's estimated plans for contiguous z lines ran
   // the inverse z transform 1.9x faster than for lines side by side (thesis

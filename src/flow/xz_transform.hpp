@@ -53,7 +53,10 @@ public:
   // Writes the nkx_local() * nz modes of row j, [a][m], into `plane`.
   using PlaneFill = std::function<void(int j, std::complex<double>* plane)>;
 
-  XzTransform(const ChannelGrid& grid, MPI_Comm comm);
+  // `planner`: FFTW's planner rigour; salto runs take FFTW_ESTIMATE, whose
+  // plans do not depend on timings, so runs repeat bit for bit (the
+  // benchmarks compare FFTW_MEASURE).
+  XzTransform(const ChannelGrid& grid, MPI_Comm comm, unsigned planner = FFTW_ESTIMATE);
   // Rows 0..ny-1 of the local slab's interior into `out` (resized).
   void forward(const Field3& field, Spectrum& out);
   // The inverse, normalised: rows 0..ny-1 of `field`'s interior; ghosts untouched.
