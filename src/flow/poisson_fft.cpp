@@ -2,6 +2,8 @@
 
 #include <numeric>
 
+#include "flow/wall_normal_stencil.hpp"
+
 namespace salto {
 
 FftPoissonSolver::FftPoissonSolver(const ChannelGrid& grid, MPI_Comm comm, XzScheme scheme)
@@ -20,8 +22,8 @@ FftPoissonSolver::FftPoissonSolver(const ChannelGrid& grid, MPI_Comm comm, XzSch
   upper_prime_.resize(n_lu);
   std::vector<double> upper(ny), diag0(ny);
   for (int j = 0; j < ny; ++j) {
-    lower_[j] = j > 0 ? 1.0 / (grid.dyf(j) * grid.dyc(j)) : 0.0;
-    upper[j] = j < ny - 1 ? 1.0 / (grid.dyf(j + 1) * grid.dyc(j)) : 0.0;
+    lower_[j] = j > 0 ? wall_normal::centre_south(grid, j, 1.0) : 0.0;
+    upper[j] = j < ny - 1 ? wall_normal::centre_north(grid, j, 1.0) : 0.0;
     diag0[j] = -(lower_[j] + upper[j]);
   }
   for (int m = 0; m < nz; ++m) {

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/halo.hpp"
+#include "flow/wall_normal_stencil.hpp"
 
 namespace salto {
 
@@ -102,8 +103,8 @@ assemble_pressure_operator(const ChannelGrid& g, const PressureLevel& lv, MPI_Co
     for (int i = 0; i < lv.nx; ++i)
       for (int j = 0; j < g.ny; ++j) {
         const double vol = lv.dx * g.dyc(j) * lv.dz;
-        const double south = j > 0 ? 1.0 / (g.dyf(j) * g.dyc(j)) : 0.0;
-        const double north = j < g.ny - 1 ? 1.0 / (g.dyf(j + 1) * g.dyc(j)) : 0.0;
+        const double south = j > 0 ? wall_normal::centre_south(g, j, 1.0) : 0.0;
+        const double north = j < g.ny - 1 ? wall_normal::centre_north(g, j, 1.0) : 0.0;
         const PetscInt row = level_index(g, lv, i, j, k);
         PetscInt cols[7];
         PetscScalar vals[7];

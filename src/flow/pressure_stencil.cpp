@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "flow/wall_normal_stencil.hpp"
+
 namespace salto {
 
 PressureStencil::PressureStencil(const ChannelGrid& g, const PressureLevel& level, MPI_Comm comm)
@@ -13,8 +15,8 @@ PressureStencil::PressureStencil(const ChannelGrid& g, const PressureLevel& leve
   double previous_upper = 0.0;
   for (int j = 0; j < g.ny; ++j) {
     const double vol = level.dx * g.dyc(j) * level.dz;
-    const double south = j > 0 ? vol / (g.dyf(j) * g.dyc(j)) : 0.0;
-    const double north = j < g.ny - 1 ? vol / (g.dyf(j + 1) * g.dyc(j)) : 0.0;
+    const double south = j > 0 ? wall_normal::centre_south(g, j, vol) : 0.0;
+    const double north = j < g.ny - 1 ? wall_normal::centre_north(g, j, vol) : 0.0;
     couple_x_[j] = vol * dx2;
     couple_z_[j] = vol * dz2;
     // Row j of the line operator: -south, diag, -north (as in the assembled matrix).

@@ -1,9 +1,10 @@
 #pragma once
 // The wall-normal differences of the stretched staggered grid, the one
-// definition every momentum path reads (fd2's fused pass, the x-z schemes'
-// terms, the RK update's explicit half of Crank-Nicolson and the implicit
-// solve): u and w live at the cell centres y_c(j), v on the faces y_f(j),
-// dyf(j) = y_c(j) - y_c(j-1) the spacing across face j, dyc(j) cell j's height.
+// definition every path reads (fd2's fused pass, the x-z schemes' terms, the
+// RK update's explicit half of Crank-Nicolson, the implicit solve, and the
+// y part of the pressure Laplacian in the fft, stencil and multigrid solvers): u and w live at the
+// cell centres y_c(j), v on the faces y_f(j), dyf(j) = y_c(j) - y_c(j-1) the spacing across face j,
+// dyc(j) cell j's height.
 #include "core/grid.hpp"
 
 namespace salto::wall_normal {
