@@ -144,18 +144,14 @@ Pairs pairs_in_half_shells(const CellGrid& g) {
   return pairs;
 }
 
-} // namespace
-
-std::vector<std::pair<int, int>> neighbour_pairs(const std::vector<Vec3>& positions,
-                                                 const PeriodicBox& box, double cutoff,
-                                                 const std::vector<char>* active) {
+// The grid for a search within `cutoff`, sized as neighbour_pairs explains;
+// false where the box is under three cells across (a search checks every pair).
+bool size_grid(const std::vector<Vec3>& positions, const PeriodicBox& box, double cutoff,
+               bool few_active, CellGrid& grid) {
   const int n = static_cast<int>(positions.size());
-  if (n < 2) return {};
   double y_min = positions[0].y(), y_max = y_min;
   for (const auto& p : positions)
     y_min = std::min(y_min, p.y()), y_max = std::max(y_max, p.y());
-  // Every particle active is the full search, which takes each pair of cells once.
-  if (active && std::find(active->begin(), active->end(), 0) == active->end()) active = nullptr;
   // At least 3 cells per periodic direction so the 27 neighbours are distinct.
   int ncx = std::max(1, static_cast<int>(box.lx / cutoff));
   int ncz = std::max(1, static_cast<int>(box.lz / cutoff));
@@ -170,19 +166,69 @@ std::vector<std::pair<int, int>> neighbour_pairs(const std::vector<Vec3>& positi
   // A search from a few active particles would spend its time building a table
   // of mostly empty cells: there, cells grow in x and z until there are no more
   // of them than particles (still at least 3 a direction).
-  if (active)
+  if (few_active)
     while (static_cast<long long>(ncx) * ncy * ncz > n && ncx >= 6 && ncz >= 6)
       ncx /= 2, ncz /= 2;
-  if (ncx < 3 || ncz < 3) {
+  if (ncx < 3 || ncz < 3) return false;
+  grid = CellGrid{ncx, ncy, ncz, box.lx / ncx, box.lz / ncz, y_min, cutoff, box, {}, {}, {}};
+  fill_cells(grid, positions);
+  return true;
+}
+
+} // namespace
+
+std::vector<std::pair<int, int>> neighbour_pairs(const std::vector<Vec3>& positions,
+                                                 const PeriodicBox& box, double cutoff,
+                                                 const std::vector<char>* active) {
+  if (positions.size() < 2) return {};
+  // Every particle active is the full search, which takes each pair of cells once.
+  if (active && std::find(active->begin(), active->end(), 0) == active->end()) active = nullptr;
+  CellGrid grid;
+  if (!size_grid(positions, box, cutoff, active != nullptr, grid)) {
     auto all = neighbour_pairs_brute_force(positions, box, cutoff);
     if (active)
       std::erase_if(all,
                     [&](const auto& q) { return !(*active)[q.first] && !(*active)[q.second]; });
     return all;
   }
-  CellGrid grid{ncx, ncy, ncz, box.lx / ncx, box.lz / ncz, y_min, cutoff, box, {}, {}, {}};
-  fill_cells(grid, positions);
   return active ? pairs_around_active(grid, positions, *active) : pairs_in_half_shells(grid);
+}
+
+struct CellTable::Grid : CellGrid {};
+
+CellTable::CellTable(const std::vector<Vec3>& positions, const PeriodicBox& box, double reach)
+    : positions_(positions), box_(box), reach_(reach) {
+  auto grid = std::make_unique<Grid>();
+  if (positions.size() >= 2 && size_grid(positions, box, reach, false, *grid))
+    grid_ = std::move(grid);
+}
+
+CellTable::~CellTable() = default;
+
+std::vector<std::pair<int, int>> CellTable::pairs() const {
+  if (positions_.size() < 2) return {};
+  return grid_ ? pairs_in_half_shells(*grid_)
+               : neighbour_pairs_brute_force(positions_, box_, reach_);
+}
+
+void CellTable::near(const Vec3& x, std::vector<int>& out) const {
+  const CloseEnough close{box_, reach_ * reach_};
+  if (!grid_) {
+    for (int j = 0; j < static_cast<int>(positions_.size()); ++j)
+      if (close(x, positions_[static_cast<std::size_t>(j)])) out.push_back(j);
+    return;
+  }
+  const CellGrid& g = *grid_;
+  int ix, iy, iz;
+  g.cell_of(x, ix, iy, iz);
+  for (int dz = -1; dz <= 1; ++dz)
+    for (int dy = -1; dy <= 1; ++dy) {
+      const int jy = iy + dy;
+      if (jy < 0 || jy >= g.ncy) continue;
+      g.for_each_in_row(ix - 1, ix + 1, jy, CellGrid::wrap(iz + dz, g.ncz), [&](int b) {
+        if (close(x, g.sorted[static_cast<std::size_t>(b)])) out.push_back(g.order[b]);
+      });
+    }
 }
 
 std::vector<std::pair<int, int>> neighbour_pairs_brute_force(const std::vector<Vec3>& positions,

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <tuple>
 
 #include "core/mpi_comm.hpp"
@@ -21,12 +22,12 @@ GrainCollisions::copies_near_faces(const std::vector<Candidate>& own, double ban
   std::vector<Candidate> copies;
   if (g_.nranks_ == 1) return copies;
   std::vector<double> records;
-  records.reserve(own.size() * kCandidateRecord);
   for (const Candidate& q : own)
-    records.insert(records.end(),
-                   {q.x0.x(), q.x0.y(), q.x0.z(), q.xbar_velocity.x(), q.xbar_velocity.y(),
-                    q.xbar_velocity.z(), q.u.x(), q.u.y(), q.u.z(), q.spin.x(), q.spin.y(),
-                    q.spin.z(), q.changed ? 1.0 : 0.0, static_cast<double>(q.id)});
+    if (g_.exchange_.near_faces(q.x0.z(), band))
+      records.insert(records.end(),
+                     {q.x0.x(), q.x0.y(), q.x0.z(), q.xbar_velocity.x(), q.xbar_velocity.y(),
+                      q.xbar_velocity.z(), q.u.x(), q.u.y(), q.u.z(), q.spin.x(), q.spin.y(),
+                      q.spin.z(), q.changed ? 1.0 : 0.0, static_cast<double>(q.id)});
   const std::vector<double> in = g_.exchange_.band_copies(records, kCandidateRecord, band);
   for (std::size_t q = 0; q + kCandidateRecord <= in.size(); q += kCandidateRecord) {
     const double* r = in.data() + q;
@@ -36,12 +37,16 @@ GrainCollisions::copies_near_faces(const std::vector<Candidate>& own, double ban
   return copies;
 }
 
-std::vector<GrainCollisions::Candidate>
-GrainCollisions::grains_with_copies(double band, const std::vector<char>* changed) const {
+std::vector<GrainCollisions::Candidate> GrainCollisions::own_grains() const {
   std::vector<Candidate> c(g_.store_.size());
   for (std::size_t p = 0; p < c.size(); ++p)
-    c[p] = {g_.store_.position(p), Vec3::Zero(),    g_.store_.velocity(p),
-            g_.store_.spin(p),     g_.store_.id[p], changed == nullptr || (*changed)[p] != 0};
+    c[p] = {g_.store_.position(p), Vec3::Zero(), g_.store_.velocity(p), g_.store_.spin(p),
+            g_.store_.id[p]};
+  return c;
+}
+
+std::vector<GrainCollisions::Candidate> GrainCollisions::grains_with_copies(double band) const {
+  std::vector<Candidate> c = own_grains();
   const std::vector<Candidate> ghosts = copies_near_faces(c, band);
   c.insert(c.end(), ghosts.begin(), ghosts.end());
   return c;
@@ -101,7 +106,17 @@ void GrainCollisions::collide(const std::vector<Vec3>& start, const std::vector<
   const std::vector<Candidate> ghosts = copies_near_faces(c, 3.0 * cutoff);
   c.insert(c.end(), ghosts.begin(), ghosts.end());
   const PeriodicBox box{g_.setup_.lx, g_.setup_.lz};
-  const auto events = contact_events(c, neighbour_pairs(start_positions(c), box, cutoff), box, h);
+  // The table of the contact search serves the overlaps at the end of the
+  // step as well: a pair within 1 there was within 1 + 2 max_disp at the
+  // start (a hair more, for rounding, changes no contact).
+  NearbyGrains nearby{std::make_unique<CellTable>(start_positions(c), box, cutoff * (1.0 + 1e-12)),
+                      {},
+                      start,
+                      max_disp};
+  const auto pairs = nearby.table->pairs();
+  const auto events = contact_events(c, pairs, box, h);
+  for (const auto& [i, j] : pairs)
+    if (std::max(i, j) < static_cast<int>(n_own)) nearby.own_pairs.emplace_back(i, j);
   std::vector<char> used(c.size(), 0);
   for (const CollisionEvent& ev : events) {
     if (used[ev.a] || used[ev.b]) continue; // one collision per grain per step
@@ -127,7 +142,7 @@ void GrainCollisions::collide(const std::vector<Vec3>& start, const std::vector<
       take_collision(p, s, x_end, approaching);
     }
   }
-  resolve_overlaps();
+  resolve_overlaps(nearby);
 }
 
 void GrainCollisions::take_collision(std::size_t p, const SphereState& s, Vec3 x_end,
@@ -177,7 +192,7 @@ double GrainCollisions::deepest_overlap() const {
   return overlap;
 }
 
-void GrainCollisions::resolve_overlaps() {
+void GrainCollisions::resolve_overlaps(NearbyGrains& nearby) {
   // A grain touching several others takes one collision per step; what is left
   // overlapping at the end of the step is pushed apart here: each grain of a
   // pair moves half the overlap along the line of centres (all of it when the
@@ -186,40 +201,101 @@ void GrainCollisions::resolve_overlaps() {
   // pairs in id order, so every rank count gives the same sums. After the
   // first, a sweep looks only at pairs with a grain the last one changed: a
   // pair of unchanged grains would do again what it did (nothing, or it
-  // would have changed one of them).
+  // would have changed one of them). The pairs come from the contact
+  // search's table while no grain has moved further than it allows.
   const PeriodicBox box{g_.setup_.lx, g_.setup_.lz};
   const std::size_t n_own = g_.store_.size();
   std::vector<char> changed_own(n_own, 1);
+  std::vector<Candidate> c = own_grains();
+  OverlapPushes sums{std::vector<Vec3>(n_own, Vec3::Zero()),
+                     std::vector<Vec3>(n_own, Vec3::Zero()),
+                     std::vector<Vec3>(n_own, Vec3::Zero()),
+                     std::vector<int>(n_own, 0),
+                     {}};
   for (int sweep = 0; sweep < 16; ++sweep) {
-    // Grains migrate after the step: one that flew out of its owner's slab is
-    // met there by grains deeper inside their own slabs than one diameter.
-    double outside = 0.0;
-    for (std::size_t p = 0; p < n_own; ++p)
-      outside = std::max(outside, g_.exchange_.outside_slab(g_.store_.z[p]));
-    const double band = 1.0 + (g_.nranks_ > 1 ? Comm(g_.comm_).max(outside) : 0.0);
-    const std::vector<Candidate> c = grains_with_copies(band, &changed_own);
-    std::vector<char> changed(c.size());
-    for (std::size_t q = 0; q < c.size(); ++q)
-      changed[q] = c[q].changed;
-    auto pairs = neighbour_pairs(start_positions(c), box, 1.0, &changed);
+    c.resize(n_own); // the copies of the last sweep go
+    if (sweep > 0) refresh_changed(c, changed_own);
+    if (moved_too_far(c, changed_own, nearby)) nearby = rebinned(c);
+    if (g_.nranks_ > 1) {
+      // Grains migrate after the step: one that flew out of its owner's slab is
+      // met there by grains deeper inside their own slabs than one diameter.
+      double outside = 0.0;
+      for (std::size_t p = 0; p < n_own; ++p)
+        outside = std::max(outside, g_.exchange_.outside_slab(g_.store_.z[p]));
+      const double band = 1.0 + Comm(g_.comm_).max(outside);
+      const std::vector<Candidate> ghosts = copies_near_faces(c, band);
+      c.insert(c.end(), ghosts.begin(), ghosts.end());
+    }
+    auto pairs = overlapping_pairs(c, n_own, nearby, box);
     const long long found = Comm(g_.comm_).sum(static_cast<long long>(pairs.size()));
     if (found == 0) break;
     std::sort(pairs.begin(), pairs.end(), [&](const auto& a, const auto& b) {
       return std::minmax(c[a.first].id, c[a.second].id) <
              std::minmax(c[b.first].id, c[b.second].id);
     });
-    apply_overlap_pushes(overlap_pushes(c, pairs, box), changed_own);
+    overlap_pushes(c, pairs, box, sums);
+    apply_overlap_pushes(sums, changed_own);
   }
 }
 
-GrainCollisions::OverlapPushes
-GrainCollisions::overlap_pushes(const std::vector<Candidate>& c,
-                                const std::vector<std::pair<int, int>>& pairs,
-                                const PeriodicBox& box) const {
+void GrainCollisions::refresh_changed(std::vector<Candidate>& c,
+                                      const std::vector<char>& changed_own) const {
+  for (std::size_t p = 0; p < changed_own.size(); ++p) {
+    c[p].changed = changed_own[p] != 0;
+    if (!c[p].changed) continue;
+    c[p].x0 = g_.store_.position(p);
+    c[p].u = g_.store_.velocity(p);
+    c[p].spin = g_.store_.spin(p);
+  }
+}
+
+bool GrainCollisions::moved_too_far(const std::vector<Candidate>& c,
+                                    const std::vector<char>& changed_own,
+                                    const NearbyGrains& nearby) {
+  const double allowed = nearby.allowance * nearby.allowance;
+  for (std::size_t p = 0; p < changed_own.size(); ++p)
+    if (changed_own[p] && (c[p].x0 - nearby.binned[p]).squaredNorm() > allowed) return true;
+  return false;
+}
+
+GrainCollisions::NearbyGrains GrainCollisions::rebinned(const std::vector<Candidate>& own) const {
+  // Within 1 + skin when listed, a pair can overlap only after one of its
+  // grains has moved skin / 2.
+  constexpr double kSkin = 0.5; // d
+  NearbyGrains nearby{nullptr, {}, start_positions(own), 0.5 * kSkin};
+  nearby.table = std::make_unique<CellTable>(nearby.binned, PeriodicBox{g_.setup_.lx, g_.setup_.lz},
+                                             1.0 + kSkin);
+  nearby.own_pairs = nearby.table->pairs();
+  return nearby;
+}
+
+std::vector<std::pair<int, int>> GrainCollisions::overlapping_pairs(const std::vector<Candidate>& c,
+                                                                    std::size_t n_own,
+                                                                    const NearbyGrains& nearby,
+                                                                    const PeriodicBox& box) {
+  std::vector<std::pair<int, int>> pairs;
+  auto overlapping = [&](int i, int j) {
+    return (c[i].changed || c[j].changed) &&
+           box.minimum_image(c[j].x0 - c[i].x0).squaredNorm() < 1.0;
+  };
+  for (const auto& [i, j] : nearby.own_pairs)
+    if (overlapping(i, j)) pairs.emplace_back(i, j);
+  std::vector<int> near;
+  const int own = static_cast<int>(n_own);
+  for (int q = own; q < static_cast<int>(c.size()); ++q) {
+    near.clear();
+    nearby.table->near(c[q].x0, near);
+    for (const int p : near)
+      if (p < own && overlapping(p, q)) pairs.emplace_back(p, q);
+  }
+  return pairs;
+}
+
+void GrainCollisions::overlap_pushes(const std::vector<Candidate>& c,
+                                     const std::vector<std::pair<int, int>>& pairs,
+                                     const PeriodicBox& box, OverlapPushes& sums) const {
   const ParticleParams& P = g_.setup_.params;
   const std::size_t n_own = g_.store_.size();
-  OverlapPushes sums{std::vector<Vec3>(n_own, Vec3::Zero()), std::vector<Vec3>(n_own, Vec3::Zero()),
-                     std::vector<Vec3>(n_own, Vec3::Zero()), std::vector<int>(n_own, 0)};
   for (const auto& [i0, j0] : pairs) {
     // Orient each pair by id so both ranks compute it the same way.
     const bool swap = c[i0].id > c[j0].id;
@@ -238,29 +314,34 @@ GrainCollisions::overlap_pushes(const std::vector<Candidate>& c,
     for (auto [q, s, move] :
          {std::tuple{i, si, Vec3(-share_i * push)}, std::tuple{j, sj, Vec3(share_j * push)}}) {
       if (q >= static_cast<int>(n_own)) continue;
+      sums.touched.push_back(static_cast<std::size_t>(q));
       sums.dx[q] += move;
       sums.du[q] += s.velocity - c[q].u;
       sums.dw[q] += s.spin - c[q].spin;
       sums.hits[q] += approaching;
     }
   }
-  return sums;
 }
 
-void GrainCollisions::apply_overlap_pushes(const OverlapPushes& sums,
-                                           std::vector<char>& changed_own) {
-  for (std::size_t p = 0; p < g_.store_.size(); ++p) {
-    changed_own[p] = 0;
-    if (sums.dx[p].isZero(0.0) && sums.hits[p] == 0) continue;
-    Vec3 x = g_.store_.position(p) + sums.dx[p];
-    x.y() = std::max(x.y(), kContactLevel);
-    changed_own[p] = x != g_.store_.position(p) || sums.hits[p] != 0;
-    g_.store_.set_position(p, x);
-    g_.store_.set_velocity(p, g_.store_.velocity(p) + sums.du[p]);
-    g_.store_.set_spin(p, g_.store_.spin(p) + sums.dw[p]);
-    g_.store_.collisions[p] += sums.hits[p];
-    g_.counters_.particle_collisions += sums.hits[p];
+void GrainCollisions::apply_overlap_pushes(OverlapPushes& sums, std::vector<char>& changed_own) {
+  std::fill(changed_own.begin(), changed_own.end(), 0);
+  std::sort(sums.touched.begin(), sums.touched.end());
+  sums.touched.erase(std::unique(sums.touched.begin(), sums.touched.end()), sums.touched.end());
+  for (const std::size_t p : sums.touched) {
+    if (!sums.dx[p].isZero(0.0) || sums.hits[p] != 0) {
+      Vec3 x = g_.store_.position(p) + sums.dx[p];
+      x.y() = std::max(x.y(), kContactLevel);
+      changed_own[p] = x != g_.store_.position(p) || sums.hits[p] != 0;
+      g_.store_.set_position(p, x);
+      g_.store_.set_velocity(p, g_.store_.velocity(p) + sums.du[p]);
+      g_.store_.set_spin(p, g_.store_.spin(p) + sums.dw[p]);
+      g_.store_.collisions[p] += sums.hits[p];
+      g_.counters_.particle_collisions += sums.hits[p];
+    }
+    sums.dx[p].setZero(), sums.du[p].setZero(), sums.dw[p].setZero();
+    sums.hits[p] = 0;
   }
+  sums.touched.clear();
 }
 
 } // namespace salto

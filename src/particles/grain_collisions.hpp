@@ -6,6 +6,7 @@
 // ids, so 1 and N ranks agree bit for bit; grains near the slab faces take
 // part through copies from the neighbours. It holds no state of its own.
 #include <cstdint>
+#include <memory>
 #include <utility>
 #include <vector>
 
@@ -31,7 +32,17 @@ private:
   // What one grain of a collision takes: its new velocity and spin, the end of
   // its step x_end, a rebound where the collision drove it into the bed.
   void take_collision(std::size_t p, const SphereState& s, Vec3 x_end, bool approaching);
-  void resolve_overlaps();
+  // Own grains that may overlap: a table of them (copies too, where the
+  // contact search made it), the pairs of own grains within its reach, and
+  // how far (d) an own grain may move from where it was binned before the
+  // pairs miss one within 1, or the table one within 1 of a copy.
+  struct NearbyGrains {
+    std::unique_ptr<CellTable> table;
+    std::vector<std::pair<int, int>> own_pairs;
+    std::vector<Vec3> binned;
+    double allowance = 0.0;
+  };
+  void resolve_overlaps(NearbyGrains& nearby);
   // A grain in the collision search: its start, mean velocity over the step,
   // end-of-step velocity and spin (own grains first, then other ranks' copies).
   struct Candidate {
@@ -39,12 +50,11 @@ private:
     std::uint64_t id;
     bool changed = true; // by the last sweep of overlap removal
   };
-  // Copies of the other ranks' candidates within `band` of this rank's slab faces.
-  // This rank's grains at their current state (no path), then the copies of
-  // the neighbours' within `band` of the slab faces (collective).
-  // `changed` (per own grain, optional) marks what the last sweep changed.
-  [[nodiscard]] std::vector<Candidate>
-  grains_with_copies(double band, const std::vector<char>* changed = nullptr) const;
+  // This rank's grains at their current state (no path, all changed).
+  [[nodiscard]] std::vector<Candidate> own_grains() const;
+  // Those, then the copies of the neighbours' within `band` of the slab
+  // faces (collective).
+  [[nodiscard]] std::vector<Candidate> grains_with_copies(double band) const;
   [[nodiscard]] static std::vector<Vec3> start_positions(const std::vector<Candidate>& c);
   // A contact of two candidates at tau (d/u*) into the step; a < b by id.
   struct CollisionEvent {
@@ -58,16 +68,32 @@ private:
   contact_events(const std::vector<Candidate>& c, const std::vector<std::pair<int, int>>& pairs,
                  const PeriodicBox& box, double h);
   // One sweep of overlap removal, summed per own grain: displacement,
-  // velocity and spin changes, and the collisions taken.
+  // velocity and spin changes, and the collisions taken; `touched` lists the
+  // grains with a sum (the rest stay zero from sweep to sweep).
   struct OverlapPushes {
     std::vector<Vec3> dx, du, dw;
     std::vector<int> hits;
+    std::vector<std::size_t> touched;
   };
-  [[nodiscard]] OverlapPushes overlap_pushes(const std::vector<Candidate>& c,
-                                             const std::vector<std::pair<int, int>>& pairs,
-                                             const PeriodicBox& box) const;
-  // Applies a sweep's sums; changed_own marks the grains it moved or struck.
-  void apply_overlap_pushes(const OverlapPushes& sums, std::vector<char>& changed_own);
+  // The pairs of a sweep: within 1 of each other now, one of them changed by
+  // the last sweep; own pairs from the list, own grains with copies from the
+  // table around each copy.
+  [[nodiscard]] static std::vector<std::pair<int, int>>
+  overlapping_pairs(const std::vector<Candidate>& c, std::size_t n_own, const NearbyGrains& nearby,
+                    const PeriodicBox& box);
+  [[nodiscard]] static bool moved_too_far(const std::vector<Candidate>& c,
+                                          const std::vector<char>& changed_own,
+                                          const NearbyGrains& nearby);
+  // The own grains binned anew where they are.
+  [[nodiscard]] NearbyGrains rebinned(const std::vector<Candidate>& own) const;
+  void overlap_pushes(const std::vector<Candidate>& c,
+                      const std::vector<std::pair<int, int>>& pairs, const PeriodicBox& box,
+                      OverlapPushes& sums) const;
+  // Applies a sweep's sums and clears them; changed_own marks the grains it
+  // moved or struck (and only those).
+  void apply_overlap_pushes(OverlapPushes& sums, std::vector<char>& changed_own);
+  // The own candidates' states from the grains a sweep changed.
+  void refresh_changed(std::vector<Candidate>& c, const std::vector<char>& changed_own) const;
   [[nodiscard]] std::vector<Candidate> copies_near_faces(const std::vector<Candidate>& own,
                                                          double band) const;
 

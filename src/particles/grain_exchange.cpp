@@ -40,6 +40,12 @@ double GrainExchange::outside_slab(double z) const {
   return std::min(below, above);
 }
 
+bool GrainExchange::near_faces(double z, double band) const {
+  const auto [z_lo, z_hi] = slab_edges();
+  const double zw = z - lz_ * std::floor(z / lz_);
+  return zw - z_lo < band || z_hi - zw < band;
+}
+
 std::vector<double> GrainExchange::band_copies(const std::vector<double>& own_records,
                                                std::size_t width, double band) const {
   std::vector<double> copies;

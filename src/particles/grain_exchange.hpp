@@ -27,6 +27,10 @@ public:
   // has moved so far since the last migration.
   [[nodiscard]] double outside_slab(double z) const;
 
+  // Whether a grain at z is within `band` of this slab's faces (or outside
+  // it): the grains band_copies sends.
+  [[nodiscard]] bool near_faces(double z, double band) const;
+
   // Sends the grains that left this slab to their owners and takes in theirs.
   void migrate(ParticleStore& store, BassetHistory& basset) const;
 

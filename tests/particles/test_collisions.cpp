@@ -186,6 +186,39 @@ TEST(CellList, FindsExactlyTheBruteForcePairs) {
   }
 }
 
+// A table kept across the sweeps of overlap removal: its pairs are the brute
+// force's within its reach, and the grains it finds near a point (inside the
+// box or not, above and below the grains) are exactly those within reach.
+TEST(CellList, TableFindsThePairsAndTheGrainsNearAPoint) {
+  std::mt19937_64 g(7);
+  auto uniform = [&](double a, double b) {
+    return std::uniform_real_distribution<double>(a, b)(g);
+  };
+  for (const PeriodicBox box : {PeriodicBox{40.0, 25.0}, PeriodicBox{3.5, 3.6}}) {
+    std::vector<Vec3> pos(box.lx > 10.0 ? 800 : 40);
+    for (auto& p : pos)
+      p = Vec3(uniform(-box.lx, 2 * box.lx), uniform(0.5, 6), uniform(-box.lz, 2 * box.lz));
+    const double reach = 1.5;
+    const CellTable table(pos, box, reach);
+    auto pairs = table.pairs();
+    std::sort(pairs.begin(), pairs.end());
+    EXPECT_EQ(pairs, neighbour_pairs_brute_force(pos, box, reach)) << "box " << box.lx;
+    int found = 0;
+    for (int trial = 0; trial < 300; ++trial) {
+      const Vec3 x(uniform(-box.lx, 2 * box.lx), uniform(-2, 9), uniform(-box.lz, 2 * box.lz));
+      std::vector<int> near, slow;
+      table.near(x, near);
+      std::sort(near.begin(), near.end());
+      for (int j = 0; j < static_cast<int>(pos.size()); ++j)
+        if (box.minimum_image(pos[static_cast<std::size_t>(j)] - x).squaredNorm() < reach * reach)
+          slow.push_back(j);
+      EXPECT_EQ(near, slow) << "box " << box.lx << ", trial " << trial;
+      found += static_cast<int>(slow.size());
+    }
+    EXPECT_GT(found, 100);
+  }
+}
+
 // Grains far above the rest share the search's top row of cells: the same
 // pairs, with a table of cells bounded by the grain count (a grain 1e12 d
 // up once asked for rows to reach it).
