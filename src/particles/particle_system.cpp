@@ -137,6 +137,9 @@ bool ParticleSystem::wakes(std::size_t p, const Vec3& x, Vec3& u, Vec3& spin) {
 
 void ParticleSystem::advance_particle(std::size_t p) {
   Vec3 x = store_.position(p), u = store_.velocity(p), spin = store_.spin(p);
+  // The history's mean taken for every grain at the start of the step holds
+  // until an impact or a wake restarts the history.
+  bool history_mean_holds = !store_.resting[p];
   if (store_.resting[p] && !wakes(p, x, u, spin)) return;
   double t = time_, h_left = setup_.dt;
   Vec3 slip_end = Vec3::Zero();
@@ -152,8 +155,9 @@ void ParticleSystem::advance_particle(std::size_t p) {
     // restarts the history, and what is left of the step is its first step.
     BassetForce basset;
     if (setup_.params.forces.has(Force::Basset))
-      basset = {basset_coefficient_ * basset_.step_mean(p), basset_.last_slip(p),
-                basset_coefficient_ * basset_.own_step_gain(p)};
+      basset = {basset_coefficient_ * (history_mean_holds ? history_means_[p] : basset_.step_mean(p)),
+                basset_.last_slip(p), basset_coefficient_ * basset_.own_step_gain(p)};
+    history_mean_holds = false;
     const GrainFlight::Result flight = flight_.advance({x, u, spin}, basset, h_left, t);
     const GrainState& f = flight.end;
     slip_end = flight.slip_end;
@@ -225,6 +229,14 @@ void ParticleSystem::step() {
     // Free flight is the advance loop less the bed collisions timed inside it.
     const double bed_before = timers_.slot("bed_collision");
     const auto t0 = std::chrono::steady_clock::now();
+    // The history part of every grain's Basset force over the step, in one
+    // pass: a grain's window sum is one chain of dependent additions, and a
+    // loop of only those lets the core run several grains' chains at once.
+    if (setup_.params.forces.has(Force::Basset)) {
+      history_means_.resize(n);
+      for (std::size_t p = 0; p < n; ++p)
+        history_means_[p] = basset_.step_mean(p);
+    }
     for (std::size_t p = 0; p < n; ++p) {
       if (p + 1 < n) flow_.prefetch(store_.position(p + 1), needs_);
       advance_particle(p);

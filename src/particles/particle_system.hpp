@@ -140,6 +140,7 @@ private:
   GrainExchange exchange_;
   ParticleStore store_;
   BassetHistory basset_;
+  std::vector<Vec3> history_means_; // each grain's BassetHistory::step_mean at the step's start
   CounterRng rng_;
   ImpulseSink impulse_sink_;
   double basset_coefficient_;
