@@ -131,8 +131,9 @@ std::unique_ptr<salto::ChannelFlow> turbulent_590(const salto::ChannelGrid& g) {
 // Grains in the LES as cases/thesis.toml runs them: the thesis grid with a
 // turbulent initial field (two captured levels, every derived field), every
 // force, 0.69 mm sand at tau*/tau*c = 2.67 over the rough layer (crests at
-// y = 0.033 h); Arg: grains, collisions on (1) or off (0). A whole particle
-// step (flight, bed, collisions) per iteration.
+// y = 0.033 h); Arg: grains, collisions on (1) or off (0), the grid, the
+// samples' precision (0 double, 1 single). A whole particle step (flight,
+// bed, collisions) per iteration.
 void BM_GrainsInLes(benchmark::State& state) {
   // Arg 3 (optional, 1): the quickstart grid 32 x 48 x 32, whose fields fit in cache.
   salto::GridSpec spec = thesis_grid();
@@ -154,12 +155,13 @@ void BM_GrainsInLes(benchmark::State& state) {
   const salto::ParticleRunSetup setup = salto::particle_setup_in_channel(scene, g, 590.0);
   const double d_over_h = setup.params.re_star() / 590.0;
   const salto::SampleNeeds all;
-  salto::FlowLevels levels(g, all);
+  const bool single = state.range(3) != 0;
+  salto::FlowLevels levels(g, all, single);
   levels.hold(flow.state(), MPI_COMM_WORLD);
   const double t0 = flow.state().time;
   flow.step();
   levels.push(flow.state(), MPI_COMM_WORLD);
-  salto::SnapshotSampler sampler(g, d_over_h, t0, false, 0.033);
+  salto::SnapshotSampler sampler(g, d_over_h, t0, false, 0.033, single);
   sampler.set_levels(&levels);
   salto::ParticleSystem sys(setup, sampler, MPI_COMM_WORLD);
   sys.seed_particles();
@@ -169,16 +171,19 @@ void BM_GrainsInLes(benchmark::State& state) {
     sys.step();
   state.SetLabel(
       std::string(scene.collisions ? "all forces, collisions" : "all forces, no collisions") +
-      (small ? ", 32 x 48 x 32" : ", thesis grid"));
+      (small ? ", 32 x 48 x 32" : ", thesis grid") + (single ? ", single-precision samples" : ""));
   state.counters["ns_per_grain_step"] = benchmark::Counter(
       static_cast<double>(scene.count),
       benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_GrainsInLes)
-    ->Args({6500, 1, 0})
-    ->Args({6500, 0, 0})
-    ->Args({1000, 0, 0})
-    ->Args({3000, 0, 1})
+    ->Args({6500, 1, 0, 0})
+    ->Args({6500, 0, 0, 0})
+    ->Args({6500, 1, 0, 1})
+    ->Args({6500, 0, 0, 1})
+    ->Args({1000, 0, 0, 0})
+    ->Args({3000, 0, 1, 0})
+    ->Args({3000, 0, 1, 1})
     ->Unit(benchmark::kMillisecond)
     ->MinTime(2.0);
 // What the grains cost the flow side per flow step: the new level into the

@@ -10,8 +10,9 @@
 # (no argument: all five). Parts:
 #   particles      cases/study_particles.toml in the log-law flow: particle dt,
 #                  Basset window, collisions, force set (a salto sweep per knob)
-#   interpolation  trilinear against cubic: two grain groups in one live
-#                  Re_tau = 180 LES (cases/channel180.toml from a developed state)
+#   interpolation  trilinear against cubic, and trilinear from single-precision
+#                  samples: three grain groups in one live Re_tau = 180 LES
+#                  (cases/channel180.toml from a developed state)
 #   flow           the smooth Re_tau = 590 channel (cases/channel590.toml, the
 #                  MKM chan590 case) from a developed state carried onto each
 #                  grid (flow.init.type = "state") at the DNS's flow rate: four
@@ -84,8 +85,10 @@ run_interpolation() {
     printf '\n[particles]\ncount = 500\ncollisions = false\ntau_ratio = 2.43\ntau_c = 0.032\n'
     printf 'rp = 73.0\ndt = 0.02\nseed_height = 3.0\n[particles.stats]\ndiscard_jumps = 5\n'
     printf '[[particles.group]]\nname = "trilinear"\ninterpolation = "trilinear"\n'
+    printf '[[particles.group]]\nname = "single"\ninterpolation = "trilinear"\n'
+    printf 'sample_precision = "single"\n'
     printf '[[particles.group]]\nname = "cubic"\ninterpolation = "cubic"\n'; } > "$scene"
-  echo "accuracy-cost: interpolation, trilinear and cubic grains in one live LES at Re_tau 180"
+  echo "accuracy-cost: interpolation, trilinear (double, single) and cubic grains in one live LES at Re_tau 180"
   "${MPIRUN[@]}" "$SALTO" run "$scene" -o "$out/run" -q --set 'flow.init.type="state"' \
     --set "flow.init.file=\"$state\"" \
     --set run.end_time="$(py -c "print($t0 + 8.0)")" --set flow.stats.start_time="$t0" \

@@ -251,9 +251,10 @@ def particle_rows(base):
     folder = base / "interpolation" / "run" / "groups"
     if (folder / "cubic" / "results.toml").exists():
         import tomllib
+        names = [n for n in ("trilinear", "single", "cubic") if (folder / n / "results.toml").exists()]
         res = {n: {k: str(v) for k, v in tomllib.loads((folder / n / "results.toml").read_text()).items()}
-               for n in ("trilinear", "cubic")}
-        for n in ("trilinear", "cubic"):
+               for n in names}
+        for n in names:
             rows.append(particle_row(base, "interpolation", n, res[n], res["cubic"], 0.02,
                                      folder / n, "live LES 180"))
     return rows

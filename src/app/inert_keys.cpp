@@ -65,9 +65,11 @@ std::string flow_key_left_out(const CaseFile& c, const std::string& key, const s
   if (live_only && !les) return in_mode;
   const bool channel = starts(key, "flow.grid.") || starts(key, "flow.walls.") ||
                        key == "flow.re_tau" || key == "flow.roughness.height" ||
-                       key == "particles.interpolation";
+                       key == "particles.interpolation" || key == "particles.sample_precision";
   if (channel && !les && !replay) return in_mode;
   if (starts(key, "flow.replay.") && !replay) return in_mode;
+  if (key == "particles.sample_precision" && c.text("particles.interpolation") == "cubic")
+    return "with particles.interpolation = \"cubic\" (it reads the double-precision copy)";
   if (key == "flow.walls.top" && replay)
     return in_mode + ": the grains sample the bottom of the stored channel only";
   if (key == "particles.c_l" && mode == "quiescent")

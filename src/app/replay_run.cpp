@@ -246,7 +246,7 @@ int run_replay_case(const PreparedRun& run, const RunOptions& options) {
       make_grain_groups(group_specs(run), grid, fp.re_tau, world.get());
   check_period(groups, stored);
   const SampleNeeds needs = combined_needs(groups);
-  FlowLevels levels(grid, needs);
+  FlowLevels levels(grid, needs, any_single_precision(groups));
   levels.hold(*stored.start(), world.get());
   const std::string& restart = run.settings.restart;
   ReplayPlace place;

@@ -148,6 +148,9 @@ std::vector<KeySpec> grain_keys() {
       boolean("particles.collisions", false, "binary grain-grain collisions"),
       text("particles.interpolation", "trilinear", {"trilinear", "cubic"},
            "how grains read the LES velocity: trilinear, or cubic Lagrange (4th order)"),
+      text("particles.sample_precision", "double", {"double", "single"},
+           "precision of the flow copy grains read: double, or single (half the bytes; "
+           "trilinear interpolation only)"),
       boolean("particles.two_way", false,
               "give the grains' fluid impulses back to a live LES (two-way coupling)"),
       real("particles.tau_ratio", 1.79, 0, 1e3, "bed stress tau*/tau*c"),

@@ -13,10 +13,35 @@ template <int N> void exchange_record_planes(NodeRecords<N>& r, MPI_Comm comm) {
 }
 } // namespace
 
-FlowLevels::FlowLevels(const ChannelGrid& g, const SampleNeeds& needs)
+FlowLevels::FlowLevels(const ChannelGrid& g, const SampleNeeds& needs, bool single_copy)
     : g_(g), needs_(needs), velocity_(g.nx, g.ny, g.nz_local, kVelocityGhosts) {
   if (needs.vorticity || needs.dudt)
     derived_ = NodeRecords<kDerivedValues>(g.nx, g.ny, g.nz_local, 1);
+  if (!single_copy) return;
+  velocity_single_ = NodeRecords<kVelocityValues, float>(g.nx, g.ny, g.nz_local, kVelocityGhosts);
+  if (!derived_.empty())
+    derived_single_ = NodeRecords<kDerivedValues, float>(g.nx, g.ny, g.nz_local, 1);
+}
+
+namespace {
+template <int N>
+void copy_rows_to_single(const NodeRecords<N>& from, NodeRecords<N, float>& to, int slot,
+                         int rows) {
+  if (to.empty()) return;
+  const int last = std::min(rows, from.ny());
+  for (int k = -from.ghosts_z(); k < from.nz_local() + from.ghosts_z(); ++k)
+    for (int j = -1; j <= last; ++j) {
+      const double* in = from.at(-1, j, k);
+      float* out = to.at(-1, j, k);
+      for (std::ptrdiff_t q = slot; q < N * (from.nx() + 2); q += 2)
+        out[q] = static_cast<float>(in[q]);
+    }
+}
+} // namespace
+
+void FlowLevels::copy_single(int slot, int rows) {
+  copy_rows_to_single(velocity_, velocity_single_, slot, rows);
+  copy_rows_to_single(derived_, derived_single_, slot, rows);
 }
 
 void FlowLevels::write_velocity(const Field3& u, const Field3& v, const Field3& w, int slot,
@@ -120,6 +145,7 @@ void FlowLevels::push_fields(const Field3& u, const Field3& v, const Field3& w, 
   const int rows = std::min(std::max(face_row + 4, 4), g_.ny);
   write_velocity(u, v, w, slot, rows, comm);
   compute_derived(slot, rows, comm);
+  copy_single(slot, rows);
   top_row_[slot] = rows >= g_.ny ? g_.ny : rows - 3;
   time_[slot] = time;
   later_ = slot;

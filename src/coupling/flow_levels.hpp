@@ -7,7 +7,8 @@
 // (i, j, k): u on its x face, v on its y face, w on its z face (the staggered
 // fields' own indices), and at the centre of cell (i, j, k) the vorticity
 // (wx, wy, wz) and the convective acceleration (u . grad) u (cx, cy, cz).
-// Channel units.
+// Channel units. With a single-precision copy, the rows written are also
+// held as floats (half the bytes a grain's reads bring in).
 #include <mpi.h>
 
 #include <algorithm>
@@ -22,7 +23,7 @@ namespace salto {
 
 class FlowLevels {
 public:
-  FlowLevels(const ChannelGrid& g, const SampleNeeds& needs);
+  FlowLevels(const ChannelGrid& g, const SampleNeeds& needs, bool single_copy = false);
   static constexpr int kVelocityGhosts = FlowSnapshot::kVelocityGhosts;
   // value q (0..2) of both slots: u0 u1 v0 v1 w0 w1.
   static constexpr int kVelocityValues = 6;
@@ -53,6 +54,14 @@ public:
   [[nodiscard]] int later_slot() const { return later_; }
   [[nodiscard]] const NodeRecords<kVelocityValues>& velocity() const { return velocity_; }
   [[nodiscard]] const NodeRecords<kDerivedValues>& derived() const { return derived_; }
+  // The same as floats (empty unless asked for).
+  [[nodiscard]] bool has_single_copy() const { return !velocity_single_.empty(); }
+  [[nodiscard]] const NodeRecords<kVelocityValues, float>& velocity_single() const {
+    return velocity_single_;
+  }
+  [[nodiscard]] const NodeRecords<kDerivedValues, float>& derived_single() const {
+    return derived_single_;
+  }
   // The highest stencil row (a centre or face row j, read with j + 1) that
   // both levels hold.
   [[nodiscard]] int top_row() const {
@@ -75,6 +84,8 @@ private:
   // The derived fields of slot `slot` on rows 0..rows-2 (all rows and both
   // wall ghosts when rows reaches ny).
   void compute_derived(int slot, int rows, MPI_Comm comm);
+  // Slot `slot` of rows -1..rows (every plane, ghosts included) into the floats.
+  void copy_single(int slot, int rows);
   // The derived records' wall ghost rows (extrapolated) and x ghosts (periodic)
   // of rows -1..last (all rows with all_rows).
   void fill_derived_ghosts(int slot, int last, bool all_rows);
@@ -83,6 +94,8 @@ private:
   SampleNeeds needs_;
   NodeRecords<kVelocityValues> velocity_;
   NodeRecords<kDerivedValues> derived_; // empty unless vorticity or dudt is needed
+  NodeRecords<kVelocityValues, float> velocity_single_;
+  NodeRecords<kDerivedValues, float> derived_single_;
   double time_[2] = {0.0, 0.0};
   int top_row_[2] = {0, 0};
   int later_ = 0;

@@ -18,6 +18,8 @@ CouplingParams coupling_params_from_case(const CaseFile& scene) {
   CouplingParams c;
   c.release_time = scene.real("particles.release_time");
   c.cubic = scene.text("particles.interpolation") == "cubic";
+  // The cubic stencil reads the double-precision levels (the key is then inert).
+  c.single_precision = scene.text("particles.sample_precision") == "single" && !c.cubic;
   c.two_way = scene.boolean("particles.two_way");
   return c;
 }
@@ -54,8 +56,8 @@ void GrainGroup::release(const FlowLevels* levels, double time, double crest_hei
 }
 
 void GrainGroup::make_system(const FlowLevels* levels, double time, double crest_height) {
-  sampler_ =
-      std::make_unique<SnapshotSampler>(grid_, d_over_h_, time, coupling_.cubic, crest_height);
+  sampler_ = std::make_unique<SnapshotSampler>(grid_, d_over_h_, time, coupling_.cubic,
+                                               crest_height, coupling_.single_precision);
   sampler_->set_levels(levels);
   system_ = std::make_unique<ParticleSystem>(setup_, *sampler_, comm_);
   if (coupling_.two_way) {
@@ -117,6 +119,11 @@ SampleNeeds combined_needs(const std::vector<GrainGroup>& groups) {
   return all;
 }
 
+bool any_single_precision(const std::vector<GrainGroup>& groups) {
+  return std::any_of(groups.begin(), groups.end(),
+                     [](const GrainGroup& g) { return g.coupling().single_precision; });
+}
+
 std::vector<GrainGroup> make_grain_groups(const std::vector<GrainGroupSpec>& specs,
                                           const ChannelGrid& grid, double re_tau, MPI_Comm comm) {
   std::vector<GrainGroup> groups;
@@ -129,7 +136,7 @@ std::vector<GrainGroup> make_grain_groups(const std::vector<GrainGroupSpec>& spe
 GrainsInFlow::GrainsInFlow(const std::vector<GrainGroupSpec>& groups, const ChannelGrid& grid,
                            double re_tau, MPI_Comm comm)
     : grid_(grid), comm_(comm), groups_(make_grain_groups(groups, grid, re_tau, comm)),
-      needs_(combined_needs(groups_)), levels_(grid, needs_) {}
+      needs_(combined_needs(groups_)), levels_(grid, needs_, any_single_precision(groups_)) {}
 
 GrainsInFlow::GrainsInFlow(const CaseFile& scene, const ChannelGrid& grid, double re_tau,
                            MPI_Comm comm)

@@ -31,8 +31,9 @@ namespace salto {
 
 // The coupling's own keys (particles.release_time, .interpolation, .two_way).
 struct CouplingParams {
-  double release_time = 0.0; // h/u_tau
-  bool cubic = false;        // cubic Lagrange velocity interpolation, else trilinear
+  double release_time = 0.0;     // h/u_tau
+  bool cubic = false;            // cubic Lagrange velocity interpolation, else trilinear
+  bool single_precision = false; // read a float copy of the levels (trilinear only)
   bool two_way = false;
 };
 CouplingParams coupling_params_from_case(const CaseFile& scene);
@@ -59,6 +60,7 @@ public:
   [[nodiscard]] bool released() const { return system_ != nullptr; }
   [[nodiscard]] double release_time() const { return coupling_.release_time; }
   [[nodiscard]] const SampleNeeds& needs() const { return needs_; }
+  [[nodiscard]] const CouplingParams& coupling() const { return coupling_; }
   // Seeds the grains in the flow at `time` (h/u_tau); they sample `levels`
   // (not owned) from then on.
   void release(const FlowLevels* levels, double time, double crest_height);
@@ -111,6 +113,8 @@ std::vector<GrainGroup> make_grain_groups(const std::vector<GrainGroupSpec>& spe
 
 // What the forces of all groups read: each level is computed once for all.
 SampleNeeds combined_needs(const std::vector<GrainGroup>& groups);
+// Whether a group reads the levels' single-precision copy.
+bool any_single_precision(const std::vector<GrainGroup>& groups);
 
 class GrainsInFlow {
 public:

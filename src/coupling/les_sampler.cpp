@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 #include <Eigen/Core>
 
@@ -15,11 +16,17 @@ using Stop = StaggeredInterpolator::Stop;
 // all twelve derived values) at the stencil (x, y, z) from p (node of the
 // stencil's lowest corner, first of the L values): one set of weights, L
 // lanes the compiler vectorises.
-template <int L>
-inline void trilinear(const double* p, std::ptrdiff_t sx, std::ptrdiff_t sy, std::ptrdiff_t sz,
+// Single-precision records are read as floats and interpolated in double.
+template <int L, class T>
+inline void trilinear(const T* p, std::ptrdiff_t sx, std::ptrdiff_t sy, std::ptrdiff_t sz,
                       const Stop& x, const Stop& y, const Stop& z, double* out) {
   using Lanes = Eigen::Array<double, L, 1>;
-  auto at = [&](std::ptrdiff_t o) { return Eigen::Map<const Lanes>(p + o); };
+  auto at = [&](std::ptrdiff_t o) -> Lanes {
+    if constexpr (std::is_same_v<T, double>)
+      return Eigen::Map<const Lanes>(p + o);
+    else
+      return Eigen::Map<const Eigen::Array<T, L, 1>>(p + o).template cast<double>();
+  };
   auto lerp_lanes = [](const Lanes& lo, const Lanes& hi, double t) -> Lanes {
     return lo + t * (hi - lo);
   };
@@ -32,8 +39,18 @@ inline void trilinear(const double* p, std::ptrdiff_t sx, std::ptrdiff_t sy, std
 } // namespace
 
 SnapshotSampler::SnapshotSampler(const ChannelGrid& g, double d_over_h, double time_origin,
-                                 bool cubic, double crest_height)
-    : g_(g), interp_(g), scale_(d_over_h), t0_(time_origin), crest_(crest_height), cubic_(cubic) {}
+                                 bool cubic, double crest_height, bool single)
+    : g_(g), interp_(g), scale_(d_over_h), t0_(time_origin), crest_(crest_height), cubic_(cubic),
+      single_(single) {
+  if (single && cubic)
+    throw std::logic_error("single-precision samples are read by trilinear interpolation only");
+}
+
+void SnapshotSampler::set_levels(const FlowLevels* levels) {
+  if (single_ && levels != nullptr && !levels->has_single_copy())
+    throw std::logic_error("single-precision samples need levels with a single-precision copy");
+  levels_ = levels;
+}
 
 SnapshotSampler::Columns SnapshotSampler::columns(const Vec3& r) const {
   const double x = interp_.wrap_x(r.x()), z = interp_.near_slab_z(r.z());
@@ -57,15 +74,22 @@ void SnapshotSampler::velocity_levels(const Columns& c, const Vec3& r, Stop& y_c
         both[q][slot] = interp_.cubic_value(vel.view(2 * q + slot), static_cast<Staggering>(q), r);
     return;
   }
-  const FieldView v = vel.view(0);
+  if (single_)
+    trilinear_velocity(levels_->velocity_single(), c, y_centre, yf, both);
+  else
+    trilinear_velocity(vel, c, y_centre, yf, both);
+}
+
+template <class Records>
+void SnapshotSampler::trilinear_velocity(const Records& vel, const Columns& c, const Stop& yc,
+                                         const Stop& yf, double (&both)[3][2]) {
   // u on (x face, y centre, z centre), v on (x centre, y face, z centre), w on (x centre, y centre,
   // z face).
-  const Stop* stops[3][3] = {
-      {&c.xf, &y_centre, &c.zc}, {&c.xc, &yf, &c.zc}, {&c.xc, &y_centre, &c.zf}};
+  const Stop* stops[3][3] = {{&c.xf, &yc, &c.zc}, {&c.xc, &yf, &c.zc}, {&c.xc, &yc, &c.zf}};
+  const std::ptrdiff_t sx = FlowLevels::kVelocityValues, sy = vel.stride_y(), sz = vel.stride_z();
   for (int q = 0; q < 3; ++q) {
     const Stop &x = *stops[q][0], &y = *stops[q][1], &z = *stops[q][2];
-    trilinear<2>(v.origin + x.n * v.sx + y.n * v.sy + z.n * v.sz + 2 * q, v.sx, v.sy, v.sz, x, y, z,
-                 both[q]);
+    trilinear<2>(vel.at(x.n, y.n, z.n) + 2 * q, sx, sy, sz, x, y, z, both[q]);
   }
 }
 
@@ -73,7 +97,6 @@ void SnapshotSampler::prefetch(const Vec3& x, const SampleNeeds& needs) const {
   if (cubic_) return;
   const Vec3 r = to_channel(x);
   const Columns c = columns(r);
-  const auto& vel = levels_->velocity();
   // Rows j .. j + 2 and planes k .. k + 2 from the centres' stops cover the
   // faces' stencils too (a face stop is the centre's or one above); three
   // records of six doubles from the lower x span two or three lines.
@@ -81,7 +104,13 @@ void SnapshotSampler::prefetch(const Vec3& x, const SampleNeeds& needs) const {
     const Stop yc = interp_.y_stop(y, false);
     for (int k = c.zc.n; k <= c.zc.n + 2; ++k)
       for (int j = yc.n; j <= std::min(yc.n + 2, g_.ny); ++j) {
-        const double* row = vel.at(c.xc.n, j, k);
+        if (single_) { // three records of six floats: one or two lines
+          const float* row = levels_->velocity_single().at(c.xc.n, j, k);
+          __builtin_prefetch(row);
+          __builtin_prefetch(row + 16);
+          continue;
+        }
+        const double* row = levels_->velocity().at(c.xc.n, j, k);
         __builtin_prefetch(row);
         __builtin_prefetch(row + 8);
         __builtin_prefetch(row + 16);
@@ -96,6 +125,12 @@ void SnapshotSampler::prefetch(const Vec3& x, const SampleNeeds& needs) const {
     const Stop yc = interp_.y_stop(r.y(), false);
     for (int k = c.zd.n; k <= c.zd.n + 1; ++k)
       for (int j = yc.n; j <= yc.n + 1; ++j) {
+        if (single_) { // two records: 24 floats
+          const float* row = levels_->derived_single().at(c.xc.n, j, k);
+          __builtin_prefetch(row);
+          __builtin_prefetch(row + 16);
+          continue;
+        }
         const double* row = levels_->derived().at(c.xc.n, j, k); // two records: 24 doubles
         for (int line = 0; line < 24; line += 8)
           __builtin_prefetch(row + line);
@@ -132,11 +167,16 @@ FluidSample SnapshotSampler::sample(const Vec3& x, double t, const SampleNeeds& 
   }
   if (needs.vorticity || needs.dudt) {
     // wx wy wz cx cy cz at both levels, from the same eight nodes.
-    const FieldView d = levels_->derived().view(0);
-    const Stop& y = y_centre;
     double derived[FlowLevels::kDerivedValues];
-    trilinear<FlowLevels::kDerivedValues>(d.origin + c.xc.n * d.sx + y.n * d.sy + c.zd.n * d.sz,
-                                          d.sx, d.sy, d.sz, c.xc, y, c.zd, derived);
+    auto read = [&](const auto& d) {
+      trilinear<FlowLevels::kDerivedValues>(d.at(c.xc.n, y_centre.n, c.zd.n),
+                                            FlowLevels::kDerivedValues, d.stride_y(), d.stride_z(),
+                                            c.xc, y_centre, c.zd, derived);
+    };
+    if (single_)
+      read(levels_->derived_single());
+    else
+      read(levels_->derived());
     auto mixed = [&](int first) {
       Vec3 m;
       for (int q = 0; q < 3; ++q)

@@ -21,10 +21,11 @@ public:
   // trilinear; the derived fields (vorticity, (u.grad)u) stay trilinear.
   // crest_height: channel y of the bed crests (the top of the LES roughness
   // layer, flow.roughness.height; 0 for a smooth wall).
+  // single: read the levels' single-precision copy (trilinear only).
   SnapshotSampler(const ChannelGrid& g, double d_over_h, double time_origin, bool cubic = false,
-                  double crest_height = 0.0);
+                  double crest_height = 0.0, bool single = false);
   // The two levels to interpolate between (not owned).
-  void set_levels(const FlowLevels* levels) { levels_ = levels; }
+  void set_levels(const FlowLevels* levels);
   // Channel time at particle time 0 (a replay that loops moves it back a period).
   void set_time_origin(double t0) { t0_ = t0; }
   [[nodiscard]] double time_origin() const { return t0_; }
@@ -52,10 +53,14 @@ private:
   // centres' y stop of r for the derived fields.
   void velocity_levels(const Columns& c, const Vec3& r, StaggeredInterpolator::Stop& y_centre,
                        double (&both)[3][2]) const;
+  template <class Records>
+  static void trilinear_velocity(const Records& vel, const Columns& c,
+                                 const StaggeredInterpolator::Stop& yc,
+                                 const StaggeredInterpolator::Stop& yf, double (&both)[3][2]);
   const ChannelGrid& g_;
   StaggeredInterpolator interp_;
   double scale_, t0_, crest_;
-  bool cubic_;
+  bool cubic_, single_;
   const FlowLevels* levels_ = nullptr;
 };
 

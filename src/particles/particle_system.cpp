@@ -155,7 +155,8 @@ void ParticleSystem::advance_particle(std::size_t p) {
     // restarts the history, and what is left of the step is its first step.
     BassetForce basset;
     if (setup_.params.forces.has(Force::Basset))
-      basset = {basset_coefficient_ * (history_mean_holds ? history_means_[p] : basset_.step_mean(p)),
+      basset = {basset_coefficient_ *
+                    (history_mean_holds ? history_means_[p] : basset_.step_mean(p)),
                 basset_.last_slip(p), basset_coefficient_ * basset_.own_step_gain(p)};
     history_mean_holds = false;
     const GrainFlight::Result flight = flight_.advance({x, u, spin}, basset, h_left, t);

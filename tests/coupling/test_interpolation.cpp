@@ -213,3 +213,56 @@ TEST(Interpolation, LevelsAlternateSlotsAndHoldOnlyTheRowsAskedFor) {
   EXPECT_THROW((void)from_low.sample(Vec3(3.0, 1.0 / d_over_h, z), 0.0, needs), std::logic_error);
   EXPECT_NO_THROW((void)from_all.sample(Vec3(3.0, 1.0 / d_over_h, z), 0.0, needs));
 }
+
+TEST(Interpolation, SinglePrecisionSamplesAgreeWithDoubleToFloatRounding) {
+  // A smooth three-component field at two times: the single-precision copy
+  // reads every sampled quantity within float rounding of the double one
+  // (relative 1e-6 of the field's size), and does differ from it.
+  const Comm c;
+  const ChannelGrid g(small_stretched_grid(), c.rank(), c.size());
+  FlowState st(g);
+  auto fill = [&](double t) {
+    st.time = t;
+    for (int k = -1; k <= g.nz_local; ++k)
+      for (int j = -1; j <= g.ny; ++j)
+        for (int i = -1; i <= g.nx; ++i) {
+          const double x = i * g.dx, y = g.yc(j), z = (g.k0 + k) * g.dz;
+          st.u(i, j, k) = 1.3 + std::sin(x + t) * y * (2.0 - y);
+          st.v(i, j, k) = 0.2 * std::cos(z - t) * y * (2.0 - y);
+          st.w(i, j, k) = 0.3 * std::sin(x + z) * (1.0 + y);
+        }
+  };
+  const SampleNeeds all;
+  FlowLevels levels(g, all, true);
+  fill(0.0);
+  levels.hold(st, MPI_COMM_WORLD);
+  fill(0.1);
+  levels.push(st, MPI_COMM_WORLD);
+  const double d_over_h = 0.05;
+  SnapshotSampler exact(g, d_over_h, 0.0), single(g, d_over_h, 0.0, false, 0.0, true);
+  exact.set_levels(&levels);
+  single.set_levels(&levels);
+  std::mt19937_64 rng(3);
+  auto uniform = [&](double a, double b) {
+    return std::uniform_real_distribution<double>(a, b)(rng);
+  };
+  double worst = 0.0, largest_gap = 0.0;
+  for (int n = 0; n < 200; ++n) {
+    const double z = (g.k0 + uniform(0.0, g.nz_local)) * g.dz / d_over_h;
+    const Vec3 x(uniform(0.0, g.lx / d_over_h), uniform(0.5, 8.0), z);
+    const double t = uniform(0.0, 0.1) / d_over_h;
+    const FluidSample a = exact.sample(x, t, all), b = single.sample(x, t, all);
+    for (const auto& [p, q] :
+         {std::pair{a.u, b.u}, std::pair{a.u_top, b.u_top}, std::pair{a.u_bottom, b.u_bottom},
+          std::pair{a.vorticity, b.vorticity}, std::pair{a.dudt, b.dudt}}) {
+      worst = std::max(worst, (p - q).norm() / std::max(1.0, p.norm()));
+      largest_gap = std::max(largest_gap, (p - q).norm());
+    }
+  }
+  EXPECT_LT(c.max(worst), 1e-6);
+  EXPECT_GT(c.max(largest_gap), 0.0);
+  // A single-precision sampler refuses levels without the copy.
+  FlowLevels doubles_only(g, all);
+  doubles_only.hold(st, MPI_COMM_WORLD);
+  EXPECT_THROW(single.set_levels(&doubles_only), std::logic_error);
+}
