@@ -14,7 +14,10 @@
 #include "particles/particle_system.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <memory>
+#include <random>
+#include <vector>
 
 namespace {
 salto::GridSpec thesis_grid() {
@@ -199,6 +202,68 @@ void BM_FlowLevelsPush(benchmark::State& state) {
                                                          benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_FlowLevelsPush)->Unit(benchmark::kMillisecond);
+
+// The machine's limits the grain kernels are measured against (one core).
+// Streaming bandwidth: a[i] = b[i] + s c[i] over three 64 MB arrays, 24 bytes
+// an element as STREAM counts them (the write's read-for-ownership not counted).
+void BM_MachineTriad(benchmark::State& state) {
+  const std::size_t n = std::size_t{8} << 20;
+  std::vector<double> a(n, 1.0), b(n, 2.0), c(n, 0.5);
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < n; ++i)
+      a[i] = b[i] + 0.5 * c[i];
+    benchmark::DoNotOptimize(a.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * 24 * n));
+  state.SetLabel("stream triad, 3 x 64 MB");
+}
+BENCHMARK(BM_MachineTriad)->Unit(benchmark::kMillisecond);
+
+// Independent reads of 64-byte lines at random places in 256 MB (what a
+// grain's flow reads are on a large grid): the rate at which the memory
+// system serves scattered lines, with every read known in advance.
+void BM_MachineRandomLines(benchmark::State& state) {
+  constexpr std::size_t kLine = 8; // doubles
+  const std::size_t n = std::size_t{32} << 20;
+  std::vector<double> data(n, 1.0);
+  std::vector<std::uint32_t> at(1u << 20);
+  std::mt19937 g(1);
+  for (auto& i : at)
+    i = static_cast<std::uint32_t>(g() % (n / kLine) * kLine);
+  for (auto _ : state) {
+    double sum = 0.0;
+    for (const std::uint32_t i : at)
+      sum += data[i];
+    benchmark::DoNotOptimize(sum);
+  }
+  state.counters["ns_per_line"] = benchmark::Counter(static_cast<double>(at.size()),
+                                                     benchmark::Counter::kIsIterationInvariantRate |
+                                                         benchmark::Counter::kInvert);
+  state.SetLabel("independent 64-byte reads over 256 MB");
+}
+BENCHMARK(BM_MachineRandomLines)->Unit(benchmark::kMillisecond);
+
+// Peak double-precision arithmetic of the build's lanes: 16 independent
+// fused multiply-adds per round on four-wide vectors (x86-64-v3's width).
+void BM_MachineFmaPeak(benchmark::State& state) {
+  using Lanes = double __attribute__((vector_size(32)));
+  constexpr int kChains = 16, kRounds = 1 << 16;
+  Lanes acc[kChains];
+  for (int c = 0; c < kChains; ++c)
+    acc[c] = Lanes{1.0, 1.0, 1.0, 1.0} * (1.0 + 1e-3 * c);
+  const Lanes m = {0.999999, 0.999999, 0.999999, 0.999999}, s = {1e-7, 1e-7, 1e-7, 1e-7};
+  for (auto _ : state) {
+    for (int r = 0; r < kRounds; ++r)
+      for (auto& a : acc)
+        a = a * m + s;
+    benchmark::DoNotOptimize(acc);
+  }
+  state.counters["flops"] = benchmark::Counter(2.0 * 4 * kChains * kRounds,
+                                               benchmark::Counter::kIsIterationInvariantRate);
+  state.SetLabel("four-wide FMA, 16 chains");
+}
+BENCHMARK(BM_MachineFmaPeak)->Unit(benchmark::kMillisecond);
 } // namespace
 
 int main(int argc, char** argv) {

@@ -12,6 +12,8 @@ table heads and call these. Run with Debian's /usr/bin/python3.
     bench_tables.py pressure FOLDER MACHINE         # bench/run_pressure_bench.sh
     bench_tables.py cfl RUN_FOLDER CFL              # studies/cfl_study.sh
     bench_tables.py grains WORK                     # studies/openfoam_channel395.sh
+    bench_tables.py grain_run SUMMARY RUN LABEL     # bench/run_grain_targets.sh
+    bench_tables.py gbench JSON RUN                 # bench/run_grain_targets.sh
 """
 import csv
 import glob
@@ -60,6 +62,27 @@ def scheme_row(summary, scheme, ranks):
     per_time = t["flow_step_s"] / t["timed_steps"] / dt if t["timed_steps"] else float("nan")
     print(f"| {scheme} | {ranks} | {t['flow_ns_per_cell_step']:.0f} | {dt:.2e} | "
           f"{per_time:.0f} | {f['max_divergence']:.1e} | {ph} |")
+
+
+def grain_run_row(summary, run, label):
+    """One run's grain cost per grain and step (every group's particle step)."""
+    t = load(summary)["timing"]
+    print(f"| {run} | {label} | {t['particle_ns_per_particle_step']:.0f} |")
+
+
+def gbench_rows(path, run):
+    """Google Benchmark's JSON: a grain kernel's ns per grain step, or a machine limit."""
+    for b in load(path)["benchmarks"]:
+        name = b["name"].removesuffix("/min_time:2.000")
+        if "ns_per_grain_step" in b or "ns_per_particle_step" in b:
+            ns = b.get("ns_per_grain_step", b.get("ns_per_particle_step")) * 1e9
+            print(f"| {run} | {name} ({b.get('label', '')}) | {ns:.0f} |")
+        elif "bytes_per_second" in b:
+            print(f"| {run} | {name} ({b.get('label', '')}) | {b['bytes_per_second'] / 1e9:.1f} GB/s |")
+        elif "ns_per_line" in b:
+            print(f"| {run} | {name} ({b.get('label', '')}) | {b['ns_per_line'] * 1e9:.2f} ns per line |")
+        elif "flops" in b:
+            print(f"| {run} | {name} ({b.get('label', '')}) | {b['flops'] / 1e9:.1f} GFLOP/s |")
 
 
 def particle_row(summary, label):
@@ -165,7 +188,7 @@ def grains_table(work):
 
 
 COMMANDS = {"flow": flow_row, "sgs": sgs_row, "scheme": scheme_row, "particles": particle_row, "pressure": pressure_table,
-            "cfl": cfl_row, "grains": grains_table}
+            "cfl": cfl_row, "grains": grains_table, "grain_run": grain_run_row, "gbench": gbench_rows}
 
 if __name__ == "__main__":
     if len(sys.argv) < 3 or (sys.argv[1] not in COMMANDS and sys.argv[1] != "scaling"):

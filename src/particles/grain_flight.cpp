@@ -69,34 +69,44 @@ GrainFlight::Rates GrainFlight::rates(const FluidSample& f, const Vec3& u, const
   return r;
 }
 
-GrainFlight::Result GrainFlight::advance(const GrainState& start, const BassetForce& basset,
-                                         double h, double t) const {
+void GrainFlight::advance_lanes(const GrainState* start, const BassetForce* basset, int n, double h,
+                                double t, Result* out) const {
   // Exponential Heun: predict with the rates at the start, correct with the
   // mean of the start and predicted rates. The Basset force is its mean over
   // the step; the step's own part, gain (w_end - w_last) with w_end = u_f - u
   // at the end, is taken implicitly: its gain grows as h^(-1/2), and taken
   // from the predicted end the step would be first order again.
-  const double own_gain = basset.gain * inverse_inertia_;
-  const FluidSample f0 = flow_.sample(start.x, t, needs_);
-  const Rates r0 = rates(f0, start.u, start.spin, basset.history);
-  Result out;
-  GrainState& e = out.end;
-  relax(start.x, start.u, f0.u, r0.k, r0.a, h, e.x, e.u,
-        p_.history_reference(f0.u) - basset.last_slip, own_gain);
-  e.spin = relax_spin(start.spin, 0.5 * f0.vorticity, r0.spin_rate, h);
-  const FluidSample f1 = flow_.sample(e.x, t + h, needs_);
-  const Rates r1 = rates(f1, e.u, e.spin, basset.history);
-  const Vec3 uf = 0.5 * (f0.u + f1.u);
-  const double k = 0.5 * (r0.k + r1.k);
-  const Vec3 a = relax(start.x, start.u, uf, k, 0.5 * (r0.a + r1.a), h, e.x, e.u,
-                       p_.history_reference(f1.u) - basset.last_slip, own_gain);
-  e.spin = relax_spin(start.spin, 0.25 * (f0.vorticity + f1.vorticity),
-                      0.5 * (r0.spin_rate + r1.spin_rate), h);
-  out.slip_end = p_.history_variable(f1.u, e.u);
-  out.k = k;
-  out.uf = uf;
-  out.a = a;
-  return out;
+  FluidSample f0[kLanes], f1[kLanes];
+  Rates r0[kLanes], r1[kLanes];
+  for (int l = 0; l < n; ++l)
+    f0[l] = flow_.sample(start[l].x, t, needs_);
+  for (int l = 0; l < n; ++l)
+    r0[l] = rates(f0[l], start[l].u, start[l].spin, basset[l].history);
+  for (int l = 0; l < n; ++l) {
+    GrainState& e = out[l].end;
+    relax(start[l].x, start[l].u, f0[l].u, r0[l].k, r0[l].a, h, e.x, e.u,
+          p_.history_reference(f0[l].u) - basset[l].last_slip, basset[l].gain * inverse_inertia_);
+    e.spin = relax_spin(start[l].spin, 0.5 * f0[l].vorticity, r0[l].spin_rate, h);
+  }
+  for (int l = 0; l < n; ++l)
+    f1[l] = flow_.sample(out[l].end.x, t + h, needs_);
+  for (int l = 0; l < n; ++l)
+    r1[l] = rates(f1[l], out[l].end.u, out[l].end.spin, basset[l].history);
+  for (int l = 0; l < n; ++l) {
+    Result& o = out[l];
+    GrainState& e = o.end;
+    const Vec3 uf = 0.5 * (f0[l].u + f1[l].u);
+    const double k = 0.5 * (r0[l].k + r1[l].k);
+    const Vec3 a = relax(start[l].x, start[l].u, uf, k, 0.5 * (r0[l].a + r1[l].a), h, e.x, e.u,
+                         p_.history_reference(f1[l].u) - basset[l].last_slip,
+                         basset[l].gain * inverse_inertia_);
+    e.spin = relax_spin(start[l].spin, 0.25 * (f0[l].vorticity + f1[l].vorticity),
+                        0.5 * (r0[l].spin_rate + r1[l].spin_rate), h);
+    o.slip_end = p_.history_variable(f1[l].u, e.u);
+    o.k = k;
+    o.uf = uf;
+    o.a = a;
+  }
 }
 
 double GrainFlight::first_crossing(const GrainState& start, const Result& step, double h,

@@ -49,7 +49,18 @@ public:
   // over the step from `basset` (its own part from the predicted end slip).
   // Second order for smooth flow, exact for frozen rates.
   [[nodiscard]] Result advance(const GrainState& start, const BassetForce& basset, double h,
-                               double t) const;
+                               double t) const {
+    Result out;
+    advance_lanes(&start, &basset, 1, h, t, &out);
+    return out;
+  }
+  // advance() for n <= kLanes grains at once, stage by stage: each grain's
+  // arithmetic is advance()'s (bit for bit), and the grains' independent
+  // chains of square roots, divisions and exponentials sit side by side for
+  // the core to overlap, as their flow reads do.
+  static constexpr int kLanes = 8;
+  void advance_lanes(const GrainState* start, const BassetForce* basset, int n, double h, double t,
+                     Result* out) const;
 
   // The first time in (0, h] at which the path of a step (its frozen rates
   // from `start`) comes down through height `level`, where the step ends below

@@ -135,11 +135,14 @@ bool ParticleSystem::wakes(std::size_t p, const Vec3& x, Vec3& u, Vec3& spin) {
   return true;
 }
 
-void ParticleSystem::advance_particle(std::size_t p) {
+BassetForce ParticleSystem::basset_force(std::size_t p, const Vec3& mean) const {
+  if (!setup_.params.forces.has(Force::Basset)) return {};
+  return {basset_coefficient_ * mean, basset_.last_slip(p),
+          basset_coefficient_ * basset_.own_step_gain(p)};
+}
+
+void ParticleSystem::advance_particle(std::size_t p, const GrainFlight::Result* first_flight) {
   Vec3 x = store_.position(p), u = store_.velocity(p), spin = store_.spin(p);
-  // The history's mean taken for every grain at the start of the step holds
-  // until an impact or a wake restarts the history.
-  bool history_mean_holds = !store_.resting[p];
   if (store_.resting[p] && !wakes(p, x, u, spin)) return;
   double t = time_, h_left = setup_.dt;
   Vec3 slip_end = Vec3::Zero();
@@ -153,13 +156,14 @@ void ParticleSystem::advance_particle(std::size_t p) {
   for (int sub = 0; sub < 8 && h_left > kEndOfStep; ++sub) {
     // The history force's mean over the (rest of the) step; an impact
     // restarts the history, and what is left of the step is its first step.
-    BassetForce basset;
-    if (setup_.params.forces.has(Force::Basset))
-      basset = {basset_coefficient_ *
-                    (history_mean_holds ? history_means_[p] : basset_.step_mean(p)),
-                basset_.last_slip(p), basset_coefficient_ * basset_.own_step_gain(p)};
-    history_mean_holds = false;
-    const GrainFlight::Result flight = flight_.advance({x, u, spin}, basset, h_left, t);
+    // The first part of a flying grain's step is the flight of its block.
+    const bool basset = setup_.params.forces.has(Force::Basset);
+    const GrainFlight::Result flight =
+        sub == 0 && first_flight != nullptr
+            ? *first_flight
+            : flight_.advance({x, u, spin},
+                              basset_force(p, basset ? basset_.step_mean(p) : Vec3::Zero()), h_left,
+                              t);
     const GrainState& f = flight.end;
     slip_end = flight.slip_end;
     slip_end_is_new = true;
@@ -198,6 +202,39 @@ void ParticleSystem::advance_particle(std::size_t p) {
   if (impulse_sink_) impulse_sink_(x, impulse);
 }
 
+void ParticleSystem::advance_all() {
+  const std::size_t n = store_.size();
+  // The history part of every grain's Basset force over the step, in one
+  // pass: a grain's window sum is one chain of dependent additions, and a
+  // loop of only those lets the core run several grains' chains at once.
+  const bool basset = setup_.params.forces.has(Force::Basset);
+  if (basset) {
+    history_means_.resize(n);
+    for (std::size_t p = 0; p < n; ++p)
+      history_means_[p] = basset_.step_mean(p);
+  }
+  constexpr int kLanes = GrainFlight::kLanes;
+  GrainState start[kLanes];
+  BassetForce force[kLanes];
+  GrainFlight::Result flight[kLanes];
+  std::size_t p = 0;
+  while (p < n) {
+    // The next kLanes flying grains from p, and the index past the last.
+    int lanes = 0;
+    std::size_t end = p;
+    for (; end < n && lanes < kLanes; ++end) {
+      if (store_.resting[end]) continue;
+      start[lanes] = {store_.position(end), store_.velocity(end), store_.spin(end)};
+      force[lanes++] = basset_force(end, basset ? history_means_[end] : Vec3::Zero());
+    }
+    for (std::size_t q = end; q < std::min(n, end + kLanes); ++q)
+      if (!store_.resting[q]) flow_.prefetch(store_.position(q), needs_);
+    flight_.advance_lanes(start, force, lanes, setup_.dt, time_, flight);
+    for (int lane = 0; p < end; ++p)
+      advance_particle(p, store_.resting[p] ? nullptr : &flight[lane++]);
+  }
+}
+
 void ParticleSystem::sort_by_place() {
   const std::size_t n = store_.size();
   constexpr double kCell = 2.0; // d
@@ -230,18 +267,7 @@ void ParticleSystem::step() {
     // Free flight is the advance loop less the bed collisions timed inside it.
     const double bed_before = timers_.slot("bed_collision");
     const auto t0 = std::chrono::steady_clock::now();
-    // The history part of every grain's Basset force over the step, in one
-    // pass: a grain's window sum is one chain of dependent additions, and a
-    // loop of only those lets the core run several grains' chains at once.
-    if (setup_.params.forces.has(Force::Basset)) {
-      history_means_.resize(n);
-      for (std::size_t p = 0; p < n; ++p)
-        history_means_[p] = basset_.step_mean(p);
-    }
-    for (std::size_t p = 0; p < n; ++p) {
-      if (p + 1 < n) flow_.prefetch(store_.position(p + 1), needs_);
-      advance_particle(p);
-    }
+    advance_all();
     timers_.slot("free_flight") += seconds_since(t0) - (timers_.slot("bed_collision") - bed_before);
   }
   stop_on_nonfinite_grains();

@@ -111,7 +111,14 @@ public:
                         std::vector<double>& z) const;
 
 private:
-  void advance_particle(std::size_t p);
+  // first_flight: the step's whole flight from its start (advance_lanes), or
+  // null for a grain at rest when the step began.
+  void advance_particle(std::size_t p, const GrainFlight::Result* first_flight);
+  // The grains' flights in blocks of GrainFlight::kLanes, each block's grains
+  // then advanced in index order.
+  void advance_all();
+  // The Basset force over the step of grain p from the history's mean `mean`.
+  [[nodiscard]] BassetForce basset_force(std::size_t p, const Vec3& mean) const;
   // A resting grain whose rest is over, or that was struck, starts a jump with
   // its launch (or struck) velocity u and spin; false while it still rests.
   bool wakes(std::size_t p, const Vec3& x, Vec3& u, Vec3& spin);
