@@ -49,7 +49,7 @@ developed-590: build
 # the rough-walled LES on a coarse grid and carries it onto the thesis grid
 # unless THESIS_STATE holds a developed state, runs every grain group of
 # cases/thesis.toml in the one LES, writes the figures and tables into
-# output/thesis (thesis_report.md). About 14 minutes on 2 ranks of a 2-core AMD EPYC VM.
+# output/thesis (thesis_report.md). About 13 minutes on 2 ranks of a 2-core AMD EPYC VM.
 thesis: build
 	RANKS=$(JOBS) studies/thesis.sh
 
