@@ -127,3 +127,35 @@ TEST(GrainFlight, BedCrossingOnThePathNotTheChord) {
   EXPECT_DOUBLE_EQ(at.x.y(), kContactLevel);
   EXPECT_LT(at.u.y(), 0.0); // coming down
 }
+
+// A block of grains flown together is each grain flown alone, bit for bit:
+// grains that differ in height, velocity, spin and history, every force on.
+TEST(GrainFlight, BlockOfGrainsIsEachGrainAlone) {
+  const ParticleParams p =
+      params({"weight", "drag", "lift", "basset", "magnus", "added_mass", "fluid_acceleration"});
+  const ShearSampler flow(0.8);
+  const GrainFlight flight(p, flow, sample_needs(p));
+  constexpr int n = GrainFlight::kLanes;
+  GrainState start[n];
+  BassetForce basset[n];
+  for (int l = 0; l < n; ++l) {
+    start[l] = {Vec3(0.3 * l, 0.6 + 0.7 * l, -0.2 * l), Vec3(4.0 - 0.5 * l, 1.5 - 0.4 * l, 0.1 * l),
+                Vec3(0.2 * l, -0.1 * l, 1.0 - 0.3 * l)};
+    basset[l] = {Vec3(0.01 * l, -0.02 * l, 0.005), Vec3(0.5 - 0.1 * l, 0.2, -0.05 * l),
+                 0.3 + 0.01 * l};
+  }
+  for (const int lanes : {n, 3, 1}) {
+    GrainFlight::Result together[n];
+    flight.advance_lanes(start, basset, lanes, 0.02, 1.5, together);
+    for (int l = 0; l < lanes; ++l) {
+      const GrainFlight::Result alone = flight.advance(start[l], basset[l], 0.02, 1.5);
+      EXPECT_EQ(together[l].end.x, alone.end.x) << lanes << " lanes, grain " << l;
+      EXPECT_EQ(together[l].end.u, alone.end.u) << lanes << " lanes, grain " << l;
+      EXPECT_EQ(together[l].end.spin, alone.end.spin) << lanes << " lanes, grain " << l;
+      EXPECT_EQ(together[l].slip_end, alone.slip_end);
+      EXPECT_EQ(together[l].k, alone.k);
+      EXPECT_EQ(together[l].uf, alone.uf);
+      EXPECT_EQ(together[l].a, alone.a);
+    }
+  }
+}
