@@ -47,6 +47,17 @@ struct CellGrid {
     for (int jx = lo; jx <= hi; ++jx)
       stretch(wrap(jx, ncx), wrap(jx, ncx));
   }
+  // The grains of the 27 cells around x's cell (its rows within the grid).
+  template <class Visit> void for_each_around(const Vec3& x, Visit&& visit) const {
+    int ix, iy, iz;
+    cell_of(x, ix, iy, iz);
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy) {
+        const int jy = iy + dy;
+        if (jy < 0 || jy >= ncy) continue;
+        for_each_in_row(ix - 1, ix + 1, jy, wrap(iz + dz, ncz), visit);
+      }
+  }
 };
 
 // Sorts the grains into the grid's cells (its sizes already set).
@@ -95,18 +106,11 @@ Pairs pairs_around_active(const CellGrid& g, const std::vector<Vec3>& positions,
   for (int i = 0; i < static_cast<int>(positions.size()); ++i) {
     if (!active[i]) continue;
     const Vec3 pi = positions[i];
-    int ix, iy, iz;
-    g.cell_of(pi, ix, iy, iz);
-    for (int dz = -1; dz <= 1; ++dz)
-      for (int dy = -1; dy <= 1; ++dy) {
-        const int jy = iy + dy;
-        if (jy < 0 || jy >= g.ncy) continue;
-        g.for_each_in_row(ix - 1, ix + 1, jy, CellGrid::wrap(iz + dz, g.ncz), [&](int b2) {
-          const int j = g.order[b2];
-          if (j == i || (active[j] && j < i)) return;
-          if (close(pi, g.sorted[b2])) keep(pairs, i, j);
-        });
-      }
+    g.for_each_around(pi, [&](int b2) {
+      const int j = g.order[b2];
+      if (j == i || (active[j] && j < i)) return;
+      if (close(pi, g.sorted[b2])) keep(pairs, i, j);
+    });
   }
   return pairs;
 }
@@ -219,16 +223,9 @@ void CellTable::near(const Vec3& x, std::vector<int>& out) const {
     return;
   }
   const CellGrid& g = *grid_;
-  int ix, iy, iz;
-  g.cell_of(x, ix, iy, iz);
-  for (int dz = -1; dz <= 1; ++dz)
-    for (int dy = -1; dy <= 1; ++dy) {
-      const int jy = iy + dy;
-      if (jy < 0 || jy >= g.ncy) continue;
-      g.for_each_in_row(ix - 1, ix + 1, jy, CellGrid::wrap(iz + dz, g.ncz), [&](int b) {
-        if (close(x, g.sorted[static_cast<std::size_t>(b)])) out.push_back(g.order[b]);
-      });
-    }
+  g.for_each_around(x, [&](int b) {
+    if (close(x, g.sorted[static_cast<std::size_t>(b)])) out.push_back(g.order[b]);
+  });
 }
 
 std::vector<std::pair<int, int>> neighbour_pairs_brute_force(const std::vector<Vec3>& positions,
