@@ -9,9 +9,9 @@ namespace {
 
 using Pairs = std::vector<std::pair<int, int>>;
 
-// Cell rows a search keeps at least (grains within 64 cut-offs of the lowest
-// have rows of their own: every saltation height).
-constexpr double kMinRows = 64.0;
+// The cells a search keeps at most per grain (its walk and its table are
+// O(cells), its pair tests O(grains x grains a cell)).
+constexpr double kCellsPerGrain = 4.0;
 
 // The grains binned in cells of at least the cut-off, periodic in x and z,
 // counting-sorted by cell so that each cell's grains lie together.
@@ -19,6 +19,10 @@ struct CellGrid {
   int ncx, ncy, ncz;
   double cx, cz, y_min, cutoff;
   PeriodicBox box;
+  // z periodic over the box, or (grains on one arc of it, a rank's slab) cells
+  // from z0 over the arc only, with a gap of three cut-offs or more beyond.
+  bool periodic_z = true;
+  double z0 = 0.0;
   std::vector<int> start;   // the first sorted grain of each cell, and one past the last
   std::vector<int> order;   // the grain at each place of the cell order
   std::vector<Vec3> sorted; // their positions, in that order
@@ -30,10 +34,27 @@ struct CellGrid {
   }
   void cell_of(const Vec3& p, int& ix, int& iy, int& iz) const {
     const double xw = p.x() - box.lx * std::floor(p.x() / box.lx);
-    const double zw = p.z() - box.lz * std::floor(p.z() / box.lz);
     ix = std::min(ncx - 1, static_cast<int>(xw / cx));
-    iz = std::min(ncz - 1, static_cast<int>(zw / cz));
+    iz = z_cell(p.z());
     iy = static_cast<int>(std::min<double>(ncy - 1, (p.y() - y_min) / cutoff));
+  }
+  // On an arc, a point in the gap gets a cell beyond the nearer end of it
+  // (ncz or more, -1 or less): within a cut-off of the arc means next to it.
+  [[nodiscard]] int z_cell(double z) const {
+    if (periodic_z) {
+      const double zw = z - box.lz * std::floor(z / box.lz);
+      return std::min(ncz - 1, static_cast<int>(zw / cz));
+    }
+    const double d = z - z0 - box.lz * std::floor((z - z0) / box.lz); // [0, lz) past z0
+    const double past_end = d - ncz * cz;
+    if (past_end < 0.0) return std::min(ncz - 1, static_cast<int>(d / cz));
+    if (past_end < box.lz - d) return ncz + static_cast<int>(past_end / cz);
+    return -1 - static_cast<int>((box.lz - d) / cz);
+  }
+  // The neighbouring plane iz + dz, or -1 past an arc's ends.
+  [[nodiscard]] int z_neighbour(int iz, int dz) const {
+    if (periodic_z) return wrap(iz + dz, ncz);
+    return iz + dz >= 0 && iz + dz < ncz ? iz + dz : -1;
   }
   // The grains of cells lo..hi (each at most one outside [0, ncx)) of the
   // x-row (iy, iz): one contiguous stretch of the cell order unless the row
@@ -51,12 +72,15 @@ struct CellGrid {
   template <class Visit> void for_each_around(const Vec3& x, Visit&& visit) const {
     int ix, iy, iz;
     cell_of(x, ix, iy, iz);
-    for (int dz = -1; dz <= 1; ++dz)
+    for (int dz = -1; dz <= 1; ++dz) {
+      const int jz = z_neighbour(iz, dz);
+      if (jz < 0) continue;
       for (int dy = -1; dy <= 1; ++dy) {
         const int jy = iy + dy;
         if (jy < 0 || jy >= ncy) continue;
-        for_each_in_row(ix - 1, ix + 1, jy, wrap(iz + dz, ncz), visit);
+        for_each_in_row(ix - 1, ix + 1, jy, jz, visit);
       }
+    }
   }
 };
 
@@ -84,12 +108,20 @@ void fill_cells(CellGrid& g, const std::vector<Vec3>& positions) {
     g.sorted[b] = positions[g.order[b]];
 }
 
-// The test of a pair, with the box and the cut-off by value so they stay in registers.
+// The test of a pair, with the periods and the cut-off by value so they stay
+// in registers. The periods' inverses spare two divisions a test: the image
+// taken changes only for a separation within an ulp of half a period, where
+// both images lie half a period away (beyond the cut-off where the period is
+// three cells or more).
 struct CloseEnough {
-  PeriodicBox periods;
-  double c2;
+  double lx, lz, inv_lx, inv_lz, c2;
+  CloseEnough(const PeriodicBox& box, double cutoff2)
+      : lx(box.lx), lz(box.lz), inv_lx(1.0 / box.lx), inv_lz(1.0 / box.lz), c2(cutoff2) {}
   bool operator()(const Vec3& a, const Vec3& b) const {
-    return periods.minimum_image(b - a).squaredNorm() < c2;
+    Vec3 r = b - a;
+    r.x() -= lx * std::rint(r.x() * inv_lx);
+    r.z() -= lz * std::rint(r.z() * inv_lz);
+    return r.squaredNorm() < c2;
   }
 };
 
@@ -141,11 +173,47 @@ Pairs pairs_in_half_shells(const CellGrid& g) {
         };
         g.for_each_in_row(ix + 1, ix + 1, iy, iz, with_cell);
         if (iy + 1 < g.ncy) g.for_each_in_row(ix - 1, ix + 1, iy + 1, iz, with_cell);
-        const int jz = CellGrid::wrap(iz + 1, g.ncz);
+        const int jz = g.z_neighbour(iz, 1);
+        if (jz < 0) continue;
         for (int jy = std::max(0, iy - 1); jy <= std::min(g.ncy - 1, iy + 1); ++jy)
           g.for_each_in_row(ix - 1, ix + 1, jy, jz, with_cell);
       }
   return pairs;
+}
+
+// Where the grains lie in z: the box's bins of at least the cut-off, and,
+// where a run of them is empty (a rank's grains and its neighbours' copies
+// fill its slab and a band), the arc of bins from z0 that holds them all.
+struct ZArc {
+  bool periodic = true;
+  int box_bins = 1, bins = 1; // the box's, the arc's
+  double bin = 0.0, z0 = 0.0;
+};
+
+ZArc occupied_arc(const std::vector<Vec3>& positions, double lz, double cutoff) {
+  ZArc arc;
+  const int nb = std::max(1, static_cast<int>(lz / cutoff));
+  arc.box_bins = arc.bins = nb;
+  arc.bin = lz / nb;
+  std::vector<char> used(static_cast<std::size_t>(nb), 0);
+  for (const auto& p : positions) {
+    const double zw = p.z() - lz * std::floor(p.z() / lz);
+    used[static_cast<std::size_t>(std::min(nb - 1, static_cast<int>(zw / arc.bin)))] = 1;
+  }
+  // The longest circular run of empty bins: the arc starts after it.
+  int best = 0, best_end = 0, run = 0;
+  for (int b = 0; b < 2 * nb; ++b) {
+    run = used[static_cast<std::size_t>(b % nb)] ? 0 : std::min(run + 1, nb);
+    if (run > best) best = run, best_end = b % nb;
+  }
+  // A gap of three bins or more: a point in it is within a cut-off of one
+  // end of the arc at most.
+  if (best < 3 || best == nb) return arc;
+  arc.periodic = false;
+  const int first = (best_end + 1) % nb;
+  arc.bins = nb - best;
+  arc.z0 = first * arc.bin;
+  return arc;
 }
 
 // The grid for a search within `cutoff`, sized as neighbour_pairs explains;
@@ -158,23 +226,44 @@ bool size_grid(const std::vector<Vec3>& positions, const PeriodicBox& box, doubl
     y_min = std::min(y_min, p.y()), y_max = std::max(y_max, p.y());
   // At least 3 cells per periodic direction so the 27 neighbours are distinct.
   int ncx = std::max(1, static_cast<int>(box.lx / cutoff));
-  int ncz = std::max(1, static_cast<int>(box.lz / cutoff));
-  // Rows of the cut-off's height up from the lowest grain; the last row holds
-  // every grain above. Its grains are still binned in x and z, and the pair
-  // test is on distances, so the bound changes no pair: it keeps a grain far
-  // above the rest from costing a table of empty cells (memory and time).
+  const ZArc arc = occupied_arc(positions, box.lz, cutoff);
+  // A search walks every cell and the table holds them all: grains far
+  // sparser than the cut-off's cells (a saltating layer has a grain in tens
+  // of columns) would spend it on empty cells. So the cells grow in x and z
+  // until there are at most kCellsPerGrain columns a grain (one a grain for a
+  // search from a few active ones), still at least 3 a periodic direction.
+  const double cells_wanted = (few_active ? 1.0 : kCellsPerGrain) * n;
+  int merge = 1; // z bins a cell
+  auto planes = [&] { return (arc.bins + merge - 1) / merge; };
+  while (static_cast<double>(ncx) * planes() > cells_wanted && ncx >= 6 &&
+         planes() >= (arc.periodic ? 6 : 2))
+    ncx /= 2, merge *= 2;
+  // Merged cells may reach into the gap: three bins of it stay clear, or the
+  // box is taken whole.
+  const bool periodic_z = arc.periodic || planes() * merge + 3 > arc.box_bins;
+  const int ncz = periodic_z ? arc.box_bins / merge : planes();
+  // Rows of the cut-off's height up from the lowest grain, as many as the
+  // same budget allows; the last row holds every grain above. Its grains are
+  // still binned in x and z, and the pair test is on distances, so neither
+  // bound changes a pair: they bound the table, not what it finds.
   const double rows_wanted = (y_max - y_min) / cutoff + 1.0;
-  const double max_rows = std::max(
-      kMinRows, 4.0 * n / std::max(1.0, std::floor(box.lx / cutoff) * std::floor(box.lz / cutoff)));
+  const double max_rows = std::max(1.0, cells_wanted / (static_cast<double>(ncx) * ncz));
   const int ncy = std::max(1, static_cast<int>(std::min(rows_wanted, max_rows)));
-  // A search from a few active particles would spend its time building a table
-  // of mostly empty cells: there, cells grow in x and z until there are no more
-  // of them than particles (still at least 3 a direction).
-  if (few_active)
-    while (static_cast<long long>(ncx) * ncy * ncz > n && ncx >= 6 && ncz >= 6)
-      ncx /= 2, ncz /= 2;
-  if (ncx < 3 || ncz < 3) return false;
-  grid = CellGrid{ncx, ncy, ncz, box.lx / ncx, box.lz / ncz, y_min, cutoff, box, {}, {}, {}};
+  if (ncx < 3 || (periodic_z && ncz < 3)) return false;
+  const double cz = periodic_z ? box.lz / ncz : arc.bin * merge;
+  grid = CellGrid{.ncx = ncx,
+                  .ncy = ncy,
+                  .ncz = ncz,
+                  .cx = box.lx / ncx,
+                  .cz = cz,
+                  .y_min = y_min,
+                  .cutoff = cutoff,
+                  .box = box,
+                  .periodic_z = periodic_z,
+                  .z0 = periodic_z ? 0.0 : arc.z0,
+                  .start = {},
+                  .order = {},
+                  .sorted = {}};
   fill_cells(grid, positions);
   return true;
 }

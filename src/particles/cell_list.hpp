@@ -12,9 +12,11 @@ namespace salto {
 
 struct PeriodicBox {
   double lx, lz; // periods in x and z (units of d)
+  // rint (one instruction) rounds as round (a libm call) does but at exact
+  // halves, where either image is half a period away.
   [[nodiscard]] Vec3 minimum_image(Vec3 r) const {
-    r.x() -= lx * std::round(r.x() / lx);
-    r.z() -= lz * std::round(r.z() / lz);
+    r.x() -= lx * std::rint(r.x() / lx);
+    r.z() -= lz * std::rint(r.z() / lz);
     return r;
   }
 };

@@ -194,28 +194,45 @@ TEST(CellList, TableFindsThePairsAndTheGrainsNearAPoint) {
   auto uniform = [&](double a, double b) {
     return std::uniform_real_distribution<double>(a, b)(g);
   };
-  for (const PeriodicBox box : {PeriodicBox{40.0, 25.0}, PeriodicBox{3.5, 3.6}}) {
-    std::vector<Vec3> pos(box.lx > 10.0 ? 800 : 40);
+  // Grains over the whole box (periodic images too), on an arc of z (a
+  // rank's slab: inside the box, and across its seam), and sparse (cells
+  // merged in x and z): pairs and grains near a point against every pair.
+  struct Scene {
+    PeriodicBox box;
+    int count;
+    double z_lo, z_hi; // the grains' z (whole box: -lz .. 2 lz)
+  };
+  const Scene scenes[] = {{{40.0, 25.0}, 800, -25.0, 50.0},  {{3.5, 3.6}, 40, -3.6, 7.2},
+                          {{40.0, 25.0}, 600, 10.0, 18.0},   {{40.0, 25.0}, 600, 21.0, 29.0},
+                          {{40.0, 25.0}, 600, -29.0, -21.0}, {{200.0, 100.0}, 1500, 0.0, 100.0},
+                          {{200.0, 100.0}, 300, 40.0, 70.0}, {{200.0, 100.0}, 1200, 2.0, 96.0}};
+  for (const Scene& sc : scenes) {
+    const PeriodicBox box = sc.box;
+    std::vector<Vec3> pos(static_cast<std::size_t>(sc.count));
     for (auto& p : pos)
-      p = Vec3(uniform(-box.lx, 2 * box.lx), uniform(0.5, 6), uniform(-box.lz, 2 * box.lz));
+      p = Vec3(uniform(-box.lx, 2 * box.lx), uniform(0.5, 6), uniform(sc.z_lo, sc.z_hi));
     const double reach = 1.5;
     const CellTable table(pos, box, reach);
     auto pairs = table.pairs();
     std::sort(pairs.begin(), pairs.end());
-    EXPECT_EQ(pairs, neighbour_pairs_brute_force(pos, box, reach)) << "box " << box.lx;
+    const auto slow_pairs = neighbour_pairs_brute_force(pos, box, reach);
+    EXPECT_EQ(pairs, slow_pairs) << "box " << box.lx << ", z " << sc.z_lo << ".." << sc.z_hi;
+    EXPECT_GT(slow_pairs.size(), 10u);
     int found = 0;
-    for (int trial = 0; trial < 300; ++trial) {
-      const Vec3 x(uniform(-box.lx, 2 * box.lx), uniform(-2, 9), uniform(-box.lz, 2 * box.lz));
+    for (int trial = 0; trial < 600; ++trial) {
+      // Half the points around the grains' z (the gap's edges), half anywhere.
+      const double z = trial % 2 ? uniform(sc.z_lo - 3, sc.z_hi + 3) : uniform(-box.lz, 2 * box.lz);
+      const Vec3 x(uniform(-box.lx, 2 * box.lx), uniform(-2, 9), z);
       std::vector<int> near, slow;
       table.near(x, near);
       std::sort(near.begin(), near.end());
       for (int j = 0; j < static_cast<int>(pos.size()); ++j)
         if (box.minimum_image(pos[static_cast<std::size_t>(j)] - x).squaredNorm() < reach * reach)
           slow.push_back(j);
-      EXPECT_EQ(near, slow) << "box " << box.lx << ", trial " << trial;
+      EXPECT_EQ(near, slow) << "box " << box.lx << ", z " << sc.z_lo << ", trial " << trial;
       found += static_cast<int>(slow.size());
     }
-    EXPECT_GT(found, 100);
+    EXPECT_GT(found, 10);
   }
 }
 
