@@ -15,18 +15,45 @@ constexpr double kTilde[10] = {0.1, 0.3, 1, 3, 10, 40, 190, 1000, 6500, 50000};
 constexpr double kA[10] = {0.23477481312586, 0.28549576238194, 0.28479416718255, 0.26149775537574,
                            0.32056200511938, 0.35354490689146, 0.39635904496921, 0.42253908596514,
                            0.48317384225265, 0.63661146557001};
-// steps, w_last (3), w0 (3), the first step's length in h: the vectors after
-// it start on a lane boundary.
-constexpr std::size_t kHeader = 8;
-// The tail's terms and the ring's steps hold x, y, z and a zero lane: one
-// four-wide operation per term or step.
-constexpr std::size_t kLanes = 4;
+constexpr std::size_t kHeader = BassetHistory::kHeader, kLanes = BassetHistory::kLanes;
 using Lanes = Eigen::Array4d;
 Eigen::Map<const Lanes> lanes(const double* p) {
   return Eigen::Map<const Lanes>(p);
 }
 Eigen::Map<Lanes> lanes(double* p) {
   return Eigen::Map<Lanes>(p);
+}
+
+// The window and tail sums of N grains side by side, lag by lag: each grain's
+// additions in the order one grain alone takes them (newest lag first, then
+// the tail's terms), N independent chains in flight. The lags a young
+// history has not reached yet read the zeros its reset left in the ring:
+// adding w * 0 leaves a sum that never is -0 unchanged, bit for bit.
+template <int N>
+void window_tail_sums(const double* const* state, std::size_t header, long long window,
+                      const double* weight, const double* coefficient, int terms, Lanes* sum) {
+  const double* ring[N];
+  const double* tail[N];
+  long long slot[N];
+  for (int l = 0; l < N; ++l) {
+    const auto steps = static_cast<long long>(state[l][0]);
+    tail[l] = state[l] + header;
+    ring[l] = tail[l] + kLanes * static_cast<std::size_t>(terms);
+    slot[l] = steps > 0 ? (steps - 1) % window : 0; // the newest lag's
+    sum[l] = Lanes::Zero();
+  }
+  for (long long m = 0; m < window; ++m) {
+    const double w = weight[m];
+    for (int l = 0; l < N; ++l) {
+      sum[l] += w * lanes(ring[l] + kLanes * slot[l]);
+      slot[l] = slot[l] == 0 ? window - 1 : slot[l] - 1;
+    }
+  }
+  for (int i = 0; i < terms; ++i) {
+    const double c = coefficient[i];
+    for (int l = 0; l < N; ++l)
+      sum[l] += c * lanes(tail[l] + kLanes * static_cast<std::size_t>(i));
+  }
 }
 } // namespace
 
@@ -102,56 +129,80 @@ double BassetHistory::own_step_gain(std::size_t p) const {
 }
 
 Vec3 BassetHistory::history(std::size_t p, int when) const {
+  if (method_ == BassetMethod::Full) return with_initial_slip(p, full_sum(p, when));
+  const double* s = state(p);
+  Lanes sum;
+  window_tail_sums<1>(&s, kHeader, window_, weight_[when].data(), tail_coefficient_[when].data(),
+                      kTerms, &sum);
+  return with_initial_slip(p, with_first_step(p, when, sum));
+}
+
+void BassetHistory::step_means(std::size_t n, Vec3* out) const {
+  // Four grains at a time: four chains of 42 dependent additions in flight.
+  constexpr int kBlock = 4;
+  std::size_t p = 0;
+  if (method_ == BassetMethod::WindowTail)
+    for (; p + kBlock <= n; p += kBlock) {
+      const double* s[kBlock];
+      for (int l = 0; l < kBlock; ++l)
+        s[l] = state(p + static_cast<std::size_t>(l));
+      Lanes sum[kBlock];
+      window_tail_sums<kBlock>(s, kHeader, window_, weight_[kStepMean].data(),
+                               tail_coefficient_[kStepMean].data(), kTerms, sum);
+      for (int l = 0; l < kBlock; ++l) {
+        const std::size_t q = p + static_cast<std::size_t>(l);
+        out[q] = with_initial_slip(q, with_first_step(q, kStepMean, sum[l]));
+      }
+    }
+  for (; p < n; ++p)
+    out[p] = history(p, kStepMean);
+}
+
+Vec3 BassetHistory::full_sum(std::size_t p, int when) const {
+  const double* s = state(p);
+  const double phi = s[kFirstStepSlot] > 0.0 ? s[kFirstStepSlot] : 1.0;
+  const auto& g = full_[p]; // oldest first, 3 per step
+  const std::size_t n = g.size() / 3;
+  Vec3 b = Vec3::Zero();
+  for (std::size_t j = 0; j < n; ++j) {
+    const double wgt =
+        lag_weight(static_cast<long long>(n - 1 - j), when == kStepMean, j == 0 ? phi : 1.0);
+    for (int c = 0; c < 3; ++c)
+      b[c] += wgt * g[3 * j + c];
+  }
+  return b;
+}
+
+Vec3 BassetHistory::with_first_step(std::size_t p, int when, Eigen::Array4d sum) const {
+  // The first step after the reset (ring slot 0 while in the window) was
+  // phi h long: its own weight instead of a whole step's.
   const double* s = state(p);
   const auto steps = static_cast<long long>(s[0]);
-  const auto& weight = weight_[when];
   const double phi = s[kFirstStepSlot] > 0.0 ? s[kFirstStepSlot] : 1.0;
-  Vec3 b = Vec3::Zero();
-  if (method_ == BassetMethod::Full) {
-    const auto& g = full_[p]; // oldest first, 3 per step
-    const std::size_t n = g.size() / 3;
-    for (std::size_t j = 0; j < n; ++j) {
-      const double wgt =
-          lag_weight(static_cast<long long>(n - 1 - j), when == kStepMean, j == 0 ? phi : 1.0);
-      for (int c = 0; c < 3; ++c)
-        b[c] += wgt * g[3 * j + c];
-    }
-  } else {
-    const double* tail = s + kHeader;
-    const double* ring = tail + kLanes * kTerms;
-    const long long in_window = std::min<long long>(steps, window_);
-    // Newest first: lag m sits m slots back from the last slot written, in
-    // two straight runs (down to slot 0, then down from the ring's end).
-    const long long newest = steps > 0 ? (steps - 1) % window_ : 0;
-    const long long before_wrap = std::min(in_window, newest + 1);
-    Lanes sum = Lanes::Zero();
-    for (long long m = 0; m < before_wrap; ++m)
-      sum += weight[static_cast<std::size_t>(m)] * lanes(ring + kLanes * (newest - m));
-    for (long long m = before_wrap; m < in_window; ++m)
-      sum += weight[static_cast<std::size_t>(m)] * lanes(ring + kLanes * (newest - m + window_));
-    for (int i = 0; i < kTerms; ++i)
-      sum += tail_coefficient_[when][static_cast<std::size_t>(i)] * lanes(tail + kLanes * i);
-    // The first step after the reset (ring slot 0 while in the window) was
-    // phi h long: its own weight instead of a whole step's.
-    if (phi < 1.0 && steps >= 1 && steps <= window_) {
-      const long long m = steps - 1;
-      sum += (lag_weight(m, when == kStepMean, phi) - weight[static_cast<std::size_t>(m)]) *
-             lanes(ring);
-    }
-    b = Vec3(sum[0], sum[1], sum[2]);
+  if (phi < 1.0 && steps >= 1 && steps <= window_) {
+    const long long m = steps - 1;
+    const double* ring = s + kHeader + kLanes * kTerms;
+    sum += (lag_weight(m, when == kStepMean, phi) - weight_[when][static_cast<std::size_t>(m)]) *
+           lanes(ring);
   }
-  if (initial_slip_) {
-    // w0 / sqrt(t - t0) averaged over the coming step (singular at t0: the
-    // mean is what a step can use, at t_n and over the step alike); t_n - t0
-    // is (steps - 1 + phi) h after the first step, phi h long.
-    double avg = 2.0 / (std::sqrt(phi) * sqrt_h_);
-    if (steps > 0) {
-      const double tn = static_cast<double>(steps) - 1.0 + phi;
-      avg = 2.0 * (std::sqrt(tn + 1.0) - std::sqrt(tn)) / sqrt_h_;
-    }
-    for (int c = 0; c < 3; ++c)
-      b[c] += s[4 + c] * avg;
+  return {sum[0], sum[1], sum[2]};
+}
+
+Vec3 BassetHistory::with_initial_slip(std::size_t p, Vec3 b) const {
+  if (!initial_slip_) return b;
+  // w0 / sqrt(t - t0) averaged over the coming step (singular at t0: the
+  // mean is what a step can use, at t_n and over the step alike); t_n - t0
+  // is (steps - 1 + phi) h after the first step, phi h long.
+  const double* s = state(p);
+  const auto steps = static_cast<long long>(s[0]);
+  const double phi = s[kFirstStepSlot] > 0.0 ? s[kFirstStepSlot] : 1.0;
+  double avg = 2.0 / (std::sqrt(phi) * sqrt_h_);
+  if (steps > 0) {
+    const double tn = static_cast<double>(steps) - 1.0 + phi;
+    avg = 2.0 * (std::sqrt(tn + 1.0) - std::sqrt(tn)) / sqrt_h_;
   }
+  for (int c = 0; c < 3; ++c)
+    b[c] += s[4 + c] * avg;
   return b;
 }
 

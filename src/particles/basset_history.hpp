@@ -10,6 +10,8 @@
 // is added, averaged exactly over the coming step (it is singular at t0).
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "core/vec3.hpp"
 
 namespace salto {
@@ -32,8 +34,21 @@ public:
   // w_end the slip at its end. Held at B(t_n) instead, the force lags the
   // slip by a step: first order in h.
   [[nodiscard]] Vec3 step_mean(std::size_t p) const;
+  // step_mean of grains 0 .. n - 1 into out[0 .. n - 1]: the same sums, bit
+  // for bit, several grains' chains of additions at once.
+  void step_means(std::size_t n, Vec3* out) const;
   [[nodiscard]] Vec3 last_slip(std::size_t p) const;
   [[nodiscard]] double own_step_gain(std::size_t p) const;
+  // Asks for the lines push() reads and rewrites (the header, the tail and
+  // the ring's oldest slot) ahead of it.
+  void prefetch(std::size_t p) const {
+    if (method_ != BassetMethod::WindowTail) return;
+    const double* s = state(p);
+    for (std::size_t at = 0; at < kHeaderAndTail; at += 8)
+      __builtin_prefetch(s + at, 1);
+    const auto steps = static_cast<long long>(s[0]);
+    __builtin_prefetch(s + kHeaderAndTail + kLanes * (steps % window_), 1);
+  }
   // Appends the slip at the end of the step just taken.
   void push(std::size_t p, const Vec3& w_new);
   // Copies the whole state of particle `from` to `to` (for compaction after migration).
@@ -50,14 +65,25 @@ public:
   [[nodiscard]] BassetMethod method() const { return method_; }
 
   static constexpr int kTerms = 10;
+  // A grain's state: a header (steps, w_last (3), w0 (3), the first step's
+  // length in h), so that the vectors after it start on a lane boundary; then
+  // the tail's terms and the ring's steps, each x, y, z and a zero lane (one
+  // four-wide operation per term or step).
+  static constexpr std::size_t kHeader = 8, kLanes = 4;
   // A first step shorter than this (in h) is taken as this long.
   static constexpr double kShortestFirstStep = 1e-6;
 
 private:
   static constexpr int kAtNow = 0, kStepMean = 1;
   static constexpr std::size_t kFirstStepSlot = 7; // in the header: steps, w_last, w0, this
+  static constexpr std::size_t kHeaderAndTail = kHeader + kLanes * kTerms;
   // The history part of B at t_n (kAtNow) or over the coming step (kStepMean).
   [[nodiscard]] Vec3 history(std::size_t p, int when) const;
+  // Its parts: the Full method's sum; the first step's own weight added to a
+  // window-and-tail sum (x, y, z, 0); the initial-slip term added to b.
+  [[nodiscard]] Vec3 full_sum(std::size_t p, int when) const;
+  [[nodiscard]] Vec3 with_first_step(std::size_t p, int when, Eigen::Array4d sum) const;
+  [[nodiscard]] Vec3 with_initial_slip(std::size_t p, Vec3 b) const;
   // The exact kernel weight of the step m steps back, phi h long.
   [[nodiscard]] double lag_weight(long long m, bool step_mean, double phi) const;
   [[nodiscard]] double* state(std::size_t p) { return data_.data() + p * stride_; }

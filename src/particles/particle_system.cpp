@@ -205,13 +205,12 @@ void ParticleSystem::advance_particle(std::size_t p, const GrainFlight::Result* 
 void ParticleSystem::advance_all() {
   const std::size_t n = store_.size();
   // The history part of every grain's Basset force over the step, in one
-  // pass: a grain's window sum is one chain of dependent additions, and a
-  // loop of only those lets the core run several grains' chains at once.
+  // pass: a grain's window sum is one chain of dependent additions, taken
+  // for several grains side by side.
   const bool basset = setup_.params.forces.has(Force::Basset);
   if (basset) {
     history_means_.resize(n);
-    for (std::size_t p = 0; p < n; ++p)
-      history_means_[p] = basset_.step_mean(p);
+    basset_.step_means(n, history_means_.data());
   }
   constexpr int kLanes = GrainFlight::kLanes;
   GrainState start[kLanes];
@@ -227,8 +226,11 @@ void ParticleSystem::advance_all() {
       start[lanes] = {store_.position(end), store_.velocity(end), store_.spin(end)};
       force[lanes++] = basset_force(end, basset ? history_means_[end] : Vec3::Zero());
     }
-    for (std::size_t q = end; q < std::min(n, end + kLanes); ++q)
-      if (!store_.resting[q]) flow_.prefetch(store_.position(q), needs_);
+    for (std::size_t q = end; q < std::min(n, end + kLanes); ++q) {
+      if (store_.resting[q]) continue;
+      flow_.prefetch(store_.position(q), needs_);
+      if (basset) basset_.prefetch(q);
+    }
     flight_.advance_lanes(start, force, lanes, setup_.dt, time_, flight);
     for (int lane = 0; p < end; ++p)
       advance_particle(p, store_.resting[p] ? nullptr : &flight[lane++]);
