@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "core/mpi_comm.hpp"
 #include "coupling/analytic_samplers.hpp"
@@ -124,6 +125,52 @@ TEST(Basset, WindowTailMatchesFullQuadrature) {
   }
   std::printf("[ basset ] window 32 + tail vs full: max |diff| / max |B| = %.2e\n", worst / scale);
   EXPECT_LT(worst / scale, 5e-3); // the kernel-fit floor of the m = 10 set (< 1 % to t/t_win = 100)
+}
+
+// The history pass takes grains four at a time, every lag of the window
+// whatever a grain's age: each grain's mean is the one it has alone, bit for
+// bit, and a young history (or one restarted over a full ring) reads nothing
+// of the ring's older steps: it equals the Full method's sum to rounding.
+TEST(Basset, MeansOfManyGrainsAreEachGrainsOwn) {
+  const double h = 0.02;
+  const int window = 8;
+  constexpr std::size_t kGrains = 7; // a block of four and three alone
+  BassetHistory fast(BassetMethod::WindowTail, window, h, true);
+  BassetHistory full(BassetMethod::Full, window, h, true);
+  fast.resize(kGrains);
+  full.resize(kGrains);
+  auto slip = [](std::size_t p, int n) {
+    const double t = 0.37 * n + static_cast<double>(p);
+    return Vec3(std::sin(t), std::cos(1.3 * t), 0.2 * std::sin(0.7 * t));
+  };
+  for (std::size_t p = 0; p < kGrains; ++p) {
+    const int steps = 3 * static_cast<int>(p); // 0 .. 18: young and full windows
+    for (auto* b : {&fast, &full})
+      b->reset(p, slip(p, 0));
+    for (int n = 1; n <= steps; ++n)
+      for (auto* b : {&fast, &full})
+        b->push(p, slip(p, n));
+  }
+  // Two grains restart over a full ring, one with a partial first step.
+  for (const std::size_t p : {std::size_t{5}, std::size_t{6}}) {
+    for (auto* b : {&fast, &full})
+      b->reset(p, slip(p, 40), p == 5 ? 0.4 : 1.0);
+    for (int n = 1; n <= 3; ++n)
+      for (auto* b : {&fast, &full})
+        b->push(p, slip(p, 40 + n));
+  }
+  std::vector<Vec3> means(kGrains);
+  fast.step_means(kGrains, means.data());
+  for (std::size_t p = 0; p < kGrains; ++p) {
+    const Vec3 alone = fast.step_mean(p);
+    for (int c = 0; c < 3; ++c)
+      EXPECT_EQ(means[p][c], alone[c]) << "grain " << p << ", component " << c;
+    // Within the window (every grain but 3 and 4, whose older steps went to
+    // the tail's fit) the window's sum is the Full sum in another order.
+    if (p == 3 || p == 4) continue;
+    const Vec3 reference = full.step_mean(p);
+    EXPECT_LT((alone - reference).norm(), 1e-12 * (1.0 + reference.norm())) << "grain " << p;
+  }
 }
 
 TEST(Basset, QuadratureOrderOnAnExactIntegral) {
