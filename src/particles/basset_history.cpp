@@ -160,7 +160,7 @@ void BassetHistory::step_means(std::size_t n, Vec3* out) const {
 
 Vec3 BassetHistory::full_sum(std::size_t p, int when) const {
   const double* s = state(p);
-  const double phi = s[kFirstStepSlot] > 0.0 ? s[kFirstStepSlot] : 1.0;
+  const double phi = first_step_phi(s);
   const auto& g = full_[p]; // oldest first, 3 per step
   const std::size_t n = g.size() / 3;
   Vec3 b = Vec3::Zero();
@@ -178,7 +178,7 @@ Vec3 BassetHistory::with_first_step(std::size_t p, int when, Eigen::Array4d sum)
   // phi h long: its own weight instead of a whole step's.
   const double* s = state(p);
   const auto steps = static_cast<long long>(s[0]);
-  const double phi = s[kFirstStepSlot] > 0.0 ? s[kFirstStepSlot] : 1.0;
+  const double phi = first_step_phi(s);
   if (phi < 1.0 && steps >= 1 && steps <= window_) {
     const long long m = steps - 1;
     const double* ring = s + kHeader + kLanes * kTerms;
@@ -195,7 +195,7 @@ Vec3 BassetHistory::with_initial_slip(std::size_t p, Vec3 b) const {
   // is (steps - 1 + phi) h after the first step, phi h long.
   const double* s = state(p);
   const auto steps = static_cast<long long>(s[0]);
-  const double phi = s[kFirstStepSlot] > 0.0 ? s[kFirstStepSlot] : 1.0;
+  const double phi = first_step_phi(s);
   double avg = 2.0 / (std::sqrt(phi) * sqrt_h_);
   if (steps > 0) {
     const double tn = static_cast<double>(steps) - 1.0 + phi;

@@ -77,6 +77,10 @@ private:
   static constexpr int kAtNow = 0, kStepMean = 1;
   static constexpr std::size_t kFirstStepSlot = 7; // in the header: steps, w_last, w0, this
   static constexpr std::size_t kHeaderAndTail = kHeader + kLanes * kTerms;
+  // The first step's length in h from a grain's state (unset: a whole step).
+  [[nodiscard]] static double first_step_phi(const double* s) {
+    return s[kFirstStepSlot] > 0.0 ? s[kFirstStepSlot] : 1.0;
+  }
   // The history part of B at t_n (kAtNow) or over the coming step (kStepMean).
   [[nodiscard]] Vec3 history(std::size_t p, int when) const;
   // Its parts: the Full method's sum; the first step's own weight added to a
