@@ -20,7 +20,10 @@ else()
 endif()
 # -fno-math-errno: salto never reads errno, and sqrt without it vectorises (the
 # SGS viscosity); results are the same bits (IEEE sqrt is exact-rounded).
-set(CMAKE_CXX_FLAGS_RELEASE "-O3 ${SALTO_ARCH_FLAGS} -fno-math-errno -DNDEBUG")
+# -fno-trapping-math: salto never reads the floating-point exception flags,
+# so a loop may compute both sides of a choice and keep one (the grains' drag
+# and spin laws in lanes); it changes no value, only what may be speculated.
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 ${SALTO_ARCH_FLAGS} -fno-math-errno -fno-trapping-math -DNDEBUG")
 # `make sanitize`: the whole suite under AddressSanitizer and UBSan.
 option(SALTO_SANITIZE "build with -fsanitize=address,undefined" OFF)
 if(SALTO_SANITIZE)

@@ -16,11 +16,13 @@ inline double yen_drag_coefficient(double re) {
 // (C_D |u_r| -> 24 / Re*).
 inline double drag_factor(double slip_speed, double re_star) {
   const double re = re_star * slip_speed;
-  if (re < 1e-8) return 0.75 * 24.0 / re_star;
   const double sr = std::sqrt(re);
   const double cd_times_speed =
       24.0 / re_star * (1.0 + 0.15 * sr + 0.017 * re) - 0.208 * slip_speed / (1.0 + 1e4 / sr);
-  return 0.75 * cd_times_speed;
+  // Both sides computed, then chosen (the Stokes limit near rest): straight
+  // lines that a loop over grains runs as vector instructions. At rest
+  // 1e4 / sr is inf and the quotient 0, harmless.
+  return re < 1e-8 ? 0.75 * 24.0 / re_star : 0.75 * cd_times_speed;
 }
 
 // K with C_D held at its value for the relative speed cd_speed (u*): the

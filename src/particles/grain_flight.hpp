@@ -54,10 +54,11 @@ public:
     advance_lanes(&start, &basset, 1, h, t, &out);
     return out;
   }
-  // advance() for n <= kLanes grains at once, stage by stage: each grain's
-  // arithmetic is advance()'s (bit for bit), and the grains' independent
-  // chains of square roots, divisions and exponentials sit side by side for
-  // the core to overlap, as their flow reads do.
+  // advance() for n <= kLanes grains at once. The block's grains sit in
+  // lanes, one array slot each, and every stage is one loop over the lanes:
+  // straight-line arithmetic the compiler turns into vector instructions, so
+  // the grains' square roots and divisions run side by side. A grain's
+  // result does not depend on the others in its block, nor on n.
   static constexpr int kLanes = 8;
   void advance_lanes(const GrainState* start, const BassetForce* basset, int n, double h, double t,
                      Result* out) const;
@@ -70,23 +71,24 @@ public:
   [[nodiscard]] static double first_crossing(const GrainState& start, const Result& step, double h,
                                              double level, GrainState& at);
 
-private:
-  // The frozen rates at one point: drag rate k (1/time), the other forces as
-  // an acceleration a, and the spin relaxation rate.
-  struct Rates {
-    double k = 0.0, spin_rate = 0.0;
-    Vec3 a = Vec3::Zero();
+  // What the forces of a scene are, in the units the rates use: constant
+  // over a run, read by every grain twice per step.
+  struct Forces {
+    double re_star = 0.0, inverse_inertia = 0.0;
+    double weight_y = 0.0;      // submerged weight per unit volume (0 without it)
+    double lift_factor = 0.0;   // 3/4 C_L
+    double fluid_inertia = 0.0; // 1 + C_m, 1 or C_m, as the forces say
+    double held_drag = 0.0;     // 3/4 C_D(Re* cd_speed) when C_D is held, else 0
+    double s = 0.0;             // density ratio
+    bool lift = false, magnus = false, magnus_thesis = false, drag = false;
+    bool fluid_acceleration = false, spin = false;
   };
-  [[nodiscard]] Rates rates(const FluidSample& f, const Vec3& u, const Vec3& spin,
-                            const Vec3& basset) const;
 
+private:
   const ParticleParams& p_;
   const FlowSampler& flow_;
   SampleNeeds needs_;
-  // Constant over a run, read twice per step by every grain.
-  double re_star_, inverse_inertia_;
-  Vec3 weight_;
-  bool lift_, magnus_, drag_, fluid_inertia_;
+  Forces forces_;
 };
 
 } // namespace salto

@@ -9,26 +9,23 @@
 namespace salto {
 
 inline double rotational_drag_coefficient(double re_r) {
-  struct Row {
-    double upper, c1, c2, c3;
-  };
-  static constexpr Row table[] = {{1.0, 0.0, 16.0 * M_PI, 0.0},
-                                  {10.0, 0.0, 16.0 * M_PI, 0.0418},
-                                  {20.0, 5.32, 37.2, 0.0},
-                                  {50.0, 6.44, 32.2, 0.0},
-                                  {1e300, 6.45, 32.1, 0.0}}; // last row frozen beyond 100
-  for (const Row& r : table)
-    if (re_r < r.upper) return r.c1 / std::sqrt(re_r) + r.c2 / re_r + r.c3 * re_r;
-  return 0.0;
+  // The table's rows by their upper bounds of Re_r (1, 10, 20, 50, the last
+  // frozen beyond 100), chosen by comparisons, not a search: the loop over
+  // grains runs it as vector instructions.
+  const bool below10 = re_r < 10.0, below20 = re_r < 20.0, below50 = re_r < 50.0;
+  const double c1 = below10 ? 0.0 : below20 ? 5.32 : below50 ? 6.44 : 6.45;
+  const double c2 = below10 ? 16.0 * M_PI : below20 ? 37.2 : below50 ? 32.2 : 32.1;
+  const double c3 = below10 ? (re_r < 1.0 ? 0.0 : 0.0418) : 0.0;
+  return c1 / std::sqrt(re_r) + c2 / re_r + c3 * re_r;
 }
 
 // Relaxation rate lambda (in u*/d) of d omega/dt = lambda omega_r; finite as
 // |omega_r| -> 0, where C_t |omega_r| -> 64 pi / Re*.
 inline double spin_relaxation_rate(double relative_spin, double re_star, double s) {
   const double re_r = re_star * relative_spin / 4.0;
-  const double ct_times_spin =
-      re_r < 1.0 ? 64.0 * M_PI / re_star : rotational_drag_coefficient(re_r) * relative_spin;
-  return 15.0 / (16.0 * M_PI * s) * ct_times_spin;
+  const double stokes = 64.0 * M_PI / re_star;
+  const double table = rotational_drag_coefficient(re_r) * relative_spin;
+  return 15.0 / (16.0 * M_PI * s) * (re_r < 1.0 ? stokes : table);
 }
 
 } // namespace salto

@@ -7,6 +7,8 @@
 #include "order_check.hpp"
 #include "particles/drag.hpp"
 #include "particles/grain_flight.hpp"
+#include "particles/hydrodynamic_forces.hpp"
+#include "particles/rotational_drag.hpp"
 
 using namespace salto;
 
@@ -156,6 +158,112 @@ TEST(GrainFlight, BlockOfGrainsIsEachGrainAlone) {
       EXPECT_EQ(together[l].k, alone.k);
       EXPECT_EQ(together[l].uf, alone.uf);
       EXPECT_EQ(together[l].a, alone.a);
+    }
+  }
+}
+
+namespace {
+// Every field of a sample non-zero and varying with place and time: the
+// oracle below needs each force to act, not a consistent flow.
+class BusySampler final : public FlowSampler {
+public:
+  using FlowSampler::sample;
+  [[nodiscard]] FluidSample sample(const Vec3& x, double t, const SampleNeeds&) const override {
+    FluidSample f;
+    f.u = Vec3(3.0 * x.y() + std::sin(t), 0.4 * x.z() - 0.2, 0.3 * x.x() + 0.1);
+    f.u_top = f.u + Vec3(1.5, 0.1, -0.2);
+    f.u_bottom = f.u - Vec3(1.2, -0.1, 0.3);
+    f.vorticity = Vec3(0.5 + 0.1 * x.x(), -0.3 * t, -3.0 + 0.2 * x.z());
+    f.dudt = Vec3(std::cos(t), -0.5 * x.y(), 0.25);
+    return f;
+  }
+  [[nodiscard]] const char* name() const override { return "busy"; }
+};
+
+// One exponential-Heun step of one grain written with the per-grain force
+// laws of hydrodynamic_forces.hpp in vector form: the oracle for the lanes,
+// which compute the same step component by component.
+GrainFlight::Result vector_form_step(const ParticleParams& p, const FlowSampler& flow,
+                                     const GrainState& s0, const BassetForce& b, double h,
+                                     double t) {
+  const SampleNeeds needs = sample_needs(p);
+  const double inverse_inertia = 1.0 / p.inertia(), g = b.gain * inverse_inertia;
+  struct Rates {
+    double k, spin_rate;
+    Vec3 a;
+  };
+  const auto rates = [&](const FluidSample& f, const Vec3& u, const Vec3& spin) {
+    const Vec3 force = b.history + submerged_weight(p) + lift_force(p, f, u) +
+                       magnus_force(f, u, spin, p.magnus_form) + fluid_inertia_force(p, f);
+    return Rates{p.drag_k((f.u - u).norm()) * inverse_inertia,
+                 spin_relaxation_rate(relative_spin(f, spin).norm(), p.re_star(), p.s()),
+                 force * inverse_inertia};
+  };
+  const auto relax = [&](const Vec3& uf, double k, Vec3 a, const Vec3& c, GrainState& e) {
+    const double z = k * h, em1 = -std::expm1(-z);
+    const double phi1 = em1 / z, phi2 = (z - em1) / (z * z);
+    const Vec3 u_end = (s0.u + (uf - s0.u) * em1 + (a + g * c) * (h * phi1)) / (1.0 + g * h * phi1);
+    a += g * (c - u_end);
+    e.u = s0.u + (uf - s0.u) * em1 + a * (h * phi1);
+    e.x = s0.x + s0.u * h + (uf - s0.u) * (h * (1.0 - phi1)) + a * (h * h * phi2);
+    return a;
+  };
+  const auto spun = [&](const Vec3& rotation, double rate) {
+    return Vec3(s0.spin + (rotation - s0.spin) * -std::expm1(-rate * h));
+  };
+  const FluidSample f0 = flow.sample(s0.x, t, needs);
+  const Rates r0 = rates(f0, s0.u, s0.spin);
+  GrainState mid;
+  relax(f0.u, r0.k, r0.a, f0.u - b.last_slip, mid);
+  mid.spin = spun(0.5 * f0.vorticity, r0.spin_rate);
+  const FluidSample f1 = flow.sample(mid.x, t + h, needs);
+  const Rates r1 = rates(f1, mid.u, mid.spin);
+  GrainFlight::Result out;
+  out.uf = 0.5 * (f0.u + f1.u);
+  out.k = 0.5 * (r0.k + r1.k);
+  out.a = relax(out.uf, out.k, 0.5 * (r0.a + r1.a), f1.u - b.last_slip, out.end);
+  out.end.spin = spun(0.25 * (f0.vorticity + f1.vorticity), 0.5 * (r0.spin_rate + r1.spin_rate));
+  out.slip_end = f1.u - out.end.u;
+  return out;
+}
+
+void expect_close(const Vec3& lanes, const Vec3& vector_form, double scale, const char* what,
+                  int l) {
+  for (int c = 0; c < 3; ++c)
+    EXPECT_NEAR(lanes[c], vector_form[c], 1e-13 * scale) << what << ", grain " << l << ", " << c;
+}
+} // namespace
+
+// The lanes' step, component by component, is the vector form's step to
+// rounding (1e-13 of each quantity's scale): the two differ only in the
+// order of their additions and in which products the compiler fuses. Every
+// force on, a Basset force with its own-step part, both Magnus forms.
+TEST(GrainFlight, LanesAreTheVectorFormToRounding) {
+  ParticleParams p =
+      params({"weight", "drag", "lift", "basset", "magnus", "added_mass", "fluid_acceleration"});
+  const BusySampler flow;
+  constexpr int n = GrainFlight::kLanes;
+  GrainState start[n];
+  BassetForce basset[n];
+  for (int l = 0; l < n; ++l) {
+    start[l] = {Vec3(0.3 * l, 0.6 + 0.9 * l, -0.2 * l), Vec3(4.0 - 0.7 * l, 1.5 - 0.4 * l, 0.1 * l),
+                Vec3(0.2 * l, -0.1 * l, 1.0 - 0.6 * l)};
+    basset[l] = {Vec3(0.01 * l, -0.02 * l, 0.005), Vec3(0.5 - 0.1 * l, 0.2, -0.05 * l),
+                 0.3 + 0.01 * l};
+  }
+  for (const MagnusForm form : {MagnusForm::Vector, MagnusForm::Thesis}) {
+    p.magnus_form = form;
+    const GrainFlight flight(p, flow, sample_needs(p));
+    GrainFlight::Result lanes[n];
+    flight.advance_lanes(start, basset, n, 0.05, 0.7, lanes);
+    for (int l = 0; l < n; ++l) {
+      const GrainFlight::Result v = vector_form_step(p, flow, start[l], basset[l], 0.05, 0.7);
+      expect_close(lanes[l].end.x, v.end.x, 10.0, "position", l);
+      expect_close(lanes[l].end.u, v.end.u, 10.0, "velocity", l);
+      expect_close(lanes[l].end.spin, v.end.spin, 10.0, "spin", l);
+      expect_close(lanes[l].slip_end, v.slip_end, 10.0, "slip", l);
+      expect_close(lanes[l].a, v.a, 10.0, "acceleration", l);
+      EXPECT_NEAR(lanes[l].k, v.k, 1e-13 * v.k) << "drag rate, grain " << l;
     }
   }
 }
