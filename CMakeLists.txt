@@ -73,6 +73,23 @@ salto_module(flow)
 target_link_libraries(salto_flow PUBLIC salto_core PkgConfig::PETSC PkgConfig::FFTW)
 salto_module(particles)
 target_link_libraries(salto_particles PUBLIC salto_core)
+# glibc's vector math library (libmvec, glibc 2.35 and later): the grains'
+# expm1 four lanes at a time where the build targets AVX2; elsewhere the
+# scalar expm1, lane by lane.
+include(CheckCXXSourceCompiles)
+set(CMAKE_REQUIRED_FLAGS "${SALTO_ARCH_FLAGS}")
+set(CMAKE_REQUIRED_LIBRARIES mvec)
+check_cxx_source_compiles([[
+#include <immintrin.h>
+extern "C" __m256d expm1_x4(__m256d) __asm__("_ZGVdN4v_expm1");
+int main() { return _mm256_cvtsd_f64(expm1_x4(_mm256_set1_pd(0.5))) > 0.0 ? 0 : 1; }
+]] SALTO_HAVE_LIBMVEC_EXPM1)
+unset(CMAKE_REQUIRED_FLAGS)
+unset(CMAKE_REQUIRED_LIBRARIES)
+if(SALTO_HAVE_LIBMVEC_EXPM1)
+  target_compile_definitions(salto_particles PRIVATE SALTO_LIBMVEC_EXPM1)
+  target_link_libraries(salto_particles PUBLIC mvec)
+endif()
 salto_module(coupling)
 target_link_libraries(salto_coupling PUBLIC salto_flow salto_particles)
 salto_module(app)
