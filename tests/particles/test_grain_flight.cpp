@@ -38,6 +38,21 @@ ParticleParams params(const std::vector<std::string>& forces) {
   return p;
 }
 
+// A block of grains that differ in height, velocity, spin and history.
+struct VariedBlock {
+  GrainState start[GrainFlight::kLanes];
+  BassetForce basset[GrainFlight::kLanes];
+  VariedBlock() {
+    for (int l = 0; l < GrainFlight::kLanes; ++l) {
+      start[l] = {Vec3(0.3 * l, 0.6 + 0.7 * l, -0.2 * l),
+                  Vec3(4.0 - 0.5 * l, 1.5 - 0.4 * l, 0.1 * l),
+                  Vec3(0.2 * l, -0.1 * l, 1.0 - 0.3 * l)};
+      basset[l] = {Vec3(0.01 * l, -0.02 * l, 0.005), Vec3(0.5 - 0.1 * l, 0.2, -0.05 * l),
+                   0.3 + 0.01 * l};
+    }
+  }
+};
+
 GrainState fly(const GrainFlight& flight, GrainState s, double h, double t_end) {
   const int n = static_cast<int>(std::lround(t_end / h));
   for (int q = 0; q < n; ++q)
@@ -138,14 +153,9 @@ TEST(GrainFlight, BlockOfGrainsIsEachGrainAlone) {
   const ShearSampler flow(0.8);
   const GrainFlight flight(p, flow, sample_needs(p));
   constexpr int n = GrainFlight::kLanes;
-  GrainState start[n];
-  BassetForce basset[n];
-  for (int l = 0; l < n; ++l) {
-    start[l] = {Vec3(0.3 * l, 0.6 + 0.7 * l, -0.2 * l), Vec3(4.0 - 0.5 * l, 1.5 - 0.4 * l, 0.1 * l),
-                Vec3(0.2 * l, -0.1 * l, 1.0 - 0.3 * l)};
-    basset[l] = {Vec3(0.01 * l, -0.02 * l, 0.005), Vec3(0.5 - 0.1 * l, 0.2, -0.05 * l),
-                 0.3 + 0.01 * l};
-  }
+  const VariedBlock block;
+  const GrainState* start = block.start;
+  const BassetForce* basset = block.basset;
   for (const int lanes : {n, 3, 1}) {
     GrainFlight::Result together[n];
     flight.advance_lanes(start, basset, lanes, 0.02, 1.5, together);
@@ -243,14 +253,9 @@ TEST(GrainFlight, LanesAreTheVectorFormToRounding) {
       params({"weight", "drag", "lift", "basset", "magnus", "added_mass", "fluid_acceleration"});
   const BusySampler flow;
   constexpr int n = GrainFlight::kLanes;
-  GrainState start[n];
-  BassetForce basset[n];
-  for (int l = 0; l < n; ++l) {
-    start[l] = {Vec3(0.3 * l, 0.6 + 0.9 * l, -0.2 * l), Vec3(4.0 - 0.7 * l, 1.5 - 0.4 * l, 0.1 * l),
-                Vec3(0.2 * l, -0.1 * l, 1.0 - 0.6 * l)};
-    basset[l] = {Vec3(0.01 * l, -0.02 * l, 0.005), Vec3(0.5 - 0.1 * l, 0.2, -0.05 * l),
-                 0.3 + 0.01 * l};
-  }
+  const VariedBlock block;
+  const GrainState* start = block.start;
+  const BassetForce* basset = block.basset;
   for (const MagnusForm form : {MagnusForm::Vector, MagnusForm::Thesis}) {
     p.magnus_form = form;
     const GrainFlight flight(p, flow, sample_needs(p));
